@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.18)
+project(kneewear VERSION 0.1.0 LANGUAGES CXX)
+
+# Debian's Simbody 3.7 is built without NDEBUG and StateImpl's layout depends
+# on it: a translation unit that includes Simbody with NDEBUG defined crashes in
+# realizeTopology(). Strip it from every configuration before any target exists.
+foreach(config RELEASE RELWITHDEBINFO MINSIZEREL DEBUG)
+  foreach(lang CXX C)
+    string(REGEX REPLACE "(^| )[-/]DNDEBUG( |$)" " "
+      CMAKE_${lang}_FLAGS_${config} "${CMAKE_${lang}_FLAGS_${config}}")
+    set(CMAKE_${lang}_FLAGS_${config} "${CMAKE_${lang}_FLAGS_${config}}"
+      CACHE STRING "Flags for ${config} (NDEBUG stripped: Simbody ABI)" FORCE)
+  endforeach()
+endforeach()
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(KNEEWEAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KNEEWEAR_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+if(KNEEWEAR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Simbody 3.7 REQUIRED CONFIG)
+find_package(assimp REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+
+add_subdirectory(plugin)
+add_subdirectory(rigs)
+add_subdirectory(plugin/cli)
+
+if(KNEEWEAR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(CMakePackageConfigHelpers)
+include(GNUInstallDirs)
+install(EXPORT kneewearTargets NAMESPACE kneewear::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kneewear)
+configure_package_config_file(cmake/kneewearConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/kneewearConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kneewear)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/kneewearConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kneewearConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/kneewearConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kneewear)

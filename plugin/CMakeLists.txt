@@ -1,0 +1,28 @@
+add_library(kneewear
+  units/units.cc
+  mesh/surface_mesh.cc
+  mesh/mesh_writer.cc
+  mesh/mesh_generators.cc
+  mesh/triangle_bvh.cc
+  mesh/layer_thickness.cc
+  material/foundation_material.cc
+  damage/damage_field.cc
+  contact/elastic_foundation_contact.cc
+)
+add_library(kneewear::kneewear ALIAS kneewear)
+target_include_directories(kneewear PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kneewear>)
+target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon PRIVATE assimp::assimp)
+# Every consumer of kneewear includes Simbody: undo any -DNDEBUG its build
+# type adds (the option follows the flags on the command line, so it wins).
+target_compile_options(kneewear PUBLIC -UNDEBUG)
+target_compile_options(kneewear PRIVATE -Wall -Wextra)
+
+include(GNUInstallDirs)
+install(TARGETS kneewear EXPORT kneewearTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kneewear
+        FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)

@@ -1,0 +1,15 @@
+// Subcommands of the kneewear command-line tool.
+#pragma once
+
+#include <ostream>
+
+namespace kneewear::cli {
+
+/// Sphere-indenter contact demo: static equilibrium under a load, printed
+/// against the closed form.
+int runContactDemo(double loadNewtons, int layerCells, std::ostream& out);
+
+/// Contact-evaluation benchmark, kneewear vs Simbody's ElasticFoundationForce.
+int runContactBench(bool json, double secondsPerCase, std::ostream& out);
+
+}  // namespace kneewear::cli

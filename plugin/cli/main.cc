@@ -1,0 +1,45 @@
+// kneewear command-line tool.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "common/input_error.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"kneewear: wear and creep prediction for knee-implant inserts"};
+    app.require_subcommand(1);
+
+    CLI::App* demo = app.add_subcommand("demo", "Runs a demonstration");
+    CLI::App* demoContact = demo->add_subcommand(
+        "contact", "Sphere pressed into a UHMWPE layer: equilibrium vs closed form");
+    demo->require_subcommand(1);
+    double load = 1000;
+    int cells = 120;
+    demoContact->add_option("--load", load, "Axial load (N)")->check(CLI::PositiveNumber);
+    demoContact->add_option("--cells", cells, "Layer cells per side (2 triangles each)")
+        ->check(CLI::Range(4, 2000));
+
+    CLI::App* bench = app.add_subcommand("bench", "Runs a benchmark");
+    bench->require_subcommand(1);
+    CLI::App* benchContact = bench->add_subcommand(
+        "contact", "One contact evaluation, kneewear vs Simbody's elastic foundation");
+    bool json = false;
+    double seconds = 0.5;
+    benchContact->add_flag("--json", json, "Print one JSON object per size");
+    benchContact->add_option("--seconds", seconds, "Timing budget per case (s)")
+        ->check(CLI::PositiveNumber);
+
+    CLI11_PARSE(app, argc, argv);
+    try {
+        if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
+        if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);
+    } catch (const kneewear::InputError& e) {
+        std::cerr << "kneewear: error: " << e.what() << '\n';
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "kneewear: error: " << e.what() << '\n';
+        return 1;
+    }
+    return 0;
+}

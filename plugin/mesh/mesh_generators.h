@@ -1,0 +1,26 @@
+// Analytic test and benchmark geometry as SurfaceMesh (metres, outward
+// normals). Used by tests with closed-form answers, the benchmark and demos.
+#pragma once
+
+#include "mesh/surface_mesh.h"
+
+namespace kneewear {
+
+/// Flat rectangle [-lx/2, lx/2] x [-ly/2, ly/2] in the plane z = 0, normal
+/// +z, nx x ny cells of two triangles each.
+SurfaceMesh makeRectangleMesh(double lx, double ly, int nx, int ny);
+
+/// Closed box [-lx/2, lx/2] x [-ly/2, ly/2] x [-thickness, 0] whose top face
+/// is the nx x ny grid of makeRectangleMesh and whose other faces are coarse;
+/// outward normals. For contact models that need a closed manifold.
+SurfaceMesh makeSlabMesh(double lx, double ly, double thickness, int nx, int ny);
+
+/// Closed sphere of `radius` about the origin: a subdivided icosahedron
+/// (20 * 4^levels triangles) with vertices on the sphere, outward normals.
+SurfaceMesh makeIcosphereMesh(double radius, int levels);
+
+/// Closed cylinder of `radius` about the y axis, y in [-length/2, length/2],
+/// `around` facets around and `along` rings along, with capped ends.
+SurfaceMesh makeCylinderMesh(double radius, double length, int around, int along);
+
+}  // namespace kneewear

@@ -1,0 +1,236 @@
+#include "mesh/surface_mesh.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "common/input_error.h"
+
+namespace kneewear {
+namespace {
+
+// Welds positions closer than `tol` by hashing onto a grid of that size and
+// checking the 27 neighbouring cells, so points straddling a cell face merge.
+std::vector<int> weldVertices(const std::vector<SimTK::Vec3>& positions, double tol,
+                              std::vector<SimTK::Vec3>& welded) {
+    struct KeyHash {
+        size_t operator()(const std::array<long long, 3>& k) const {
+            // Unsigned arithmetic: wraps instead of overflowing.
+            const auto u = [](long long v) { return static_cast<unsigned long long>(v); };
+            return static_cast<size_t>(u(k[0]) * 73856093ULL ^ u(k[1]) * 19349663ULL ^
+                                       u(k[2]) * 83492791ULL);
+        }
+    };
+    std::unordered_map<std::array<long long, 3>, std::vector<int>, KeyHash> grid;
+    std::vector<int> remap(positions.size());
+    for (size_t i = 0; i < positions.size(); ++i) {
+        const SimTK::Vec3& p = positions[i];
+        const std::array<long long, 3> key{std::llround(p[0] / tol), std::llround(p[1] / tol),
+                                           std::llround(p[2] / tol)};
+        int found = -1;
+        for (int dx = -1; dx <= 1 && found < 0; ++dx)
+            for (int dy = -1; dy <= 1 && found < 0; ++dy)
+                for (int dz = -1; dz <= 1 && found < 0; ++dz) {
+                    auto it = grid.find({key[0] + dx, key[1] + dy, key[2] + dz});
+                    if (it == grid.end()) continue;
+                    for (int w : it->second)
+                        if ((welded[w] - p).normSqr() <= tol * tol) {
+                            found = w;
+                            break;
+                        }
+                }
+        if (found < 0) {
+            found = static_cast<int>(welded.size());
+            welded.push_back(p);
+            grid[key].push_back(found);
+        }
+        remap[i] = found;
+    }
+    return remap;
+}
+
+}  // namespace
+
+double SurfaceMesh::calcTotalArea() const {
+    double sum = 0;
+    for (double a : areas) sum += a;
+    return sum;
+}
+
+double SurfaceMesh::calcExtent() const {
+    if (vertices.empty()) return 0;
+    SimTK::Vec3 lo = vertices[0], hi = vertices[0];
+    for (const SimTK::Vec3& v : vertices)
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], v[k]);
+            hi[k] = std::max(hi[k], v[k]);
+        }
+    return SimTK::max(hi - lo);
+}
+
+SurfaceMesh buildSurfaceMesh(const std::vector<SimTK::Vec3>& positions,
+                             const std::vector<std::array<int, 3>>& triangles,
+                             const std::string& source, const MeshBuildOptions& options,
+                             MeshBuildLog* log) {
+    MeshBuildLog local;
+    MeshBuildLog& out = log ? *log : local;
+    out = MeshBuildLog{};
+    out.numInputTriangles = static_cast<int>(triangles.size());
+
+    for (size_t i = 0; i < positions.size(); ++i)
+        if (!positions[i].isFinite()) {
+            std::ostringstream msg;
+            msg << "vertex " << i << " has a non-finite coordinate (" << positions[i] << ")";
+            throw InputError(source, msg.str(), "Re-export the mesh; NaN/Inf are not geometry");
+        }
+    for (size_t t = 0; t < triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+            if (triangles[t][k] < 0 || triangles[t][k] >= static_cast<int>(positions.size()))
+                throw InputError(source,
+                                 "triangle " + std::to_string(t) + " refers to vertex " +
+                                     std::to_string(triangles[t][k]) + " of " +
+                                     std::to_string(positions.size()),
+                                 "The file is corrupt; re-export it");
+    if (!(options.weldTolerance > 0))
+        throw InputError(source, "weld tolerance " + std::to_string(options.weldTolerance) +
+                                     " m is not positive",
+                         "Use a small positive tolerance such as 1e-9 m");
+
+    SurfaceMesh mesh;
+    mesh.source = source;
+    const std::vector<int> remap = weldVertices(positions, options.weldTolerance, mesh.vertices);
+    out.numWeldedVertices = static_cast<int>(positions.size() - mesh.vertices.size());
+
+    // A triangle is degenerate when welded vertices repeat or its area is
+    // negligible against its longest edge (a needle or a point).
+    for (const auto& tri : triangles) {
+        std::array<int, 3> t{remap[tri[0]], remap[tri[1]], remap[tri[2]]};
+        if (options.flipNormals) std::swap(t[1], t[2]);
+        const SimTK::Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]],
+                          &c = mesh.vertices[t[2]];
+        const SimTK::Vec3 cross = SimTK::cross(b - a, c - a);
+        const double twiceArea = cross.norm();
+        const double longest =
+            std::max({(b - a).normSqr(), (c - b).normSqr(), (a - c).normSqr()});
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || twiceArea <= 1e-12 * longest) {
+            ++out.numDegenerateDropped;
+            continue;
+        }
+        mesh.triangles.push_back(t);
+        mesh.centroids.push_back((a + b + c) / 3.0);
+        mesh.normals.push_back(SimTK::UnitVec3(cross / twiceArea, true));
+        mesh.areas.push_back(0.5 * twiceArea);
+    }
+    if (mesh.triangles.empty())
+        throw InputError(source,
+                         "no usable triangles (" + std::to_string(out.numInputTriangles) +
+                             " read, " + std::to_string(out.numDegenerateDropped) +
+                             " degenerate)",
+                         "Check that the file holds a surface mesh, not points or lines");
+
+    // Consistent orientation: two triangles sharing an edge must traverse it
+    // in opposite directions.
+    std::map<std::pair<int, int>, std::array<int, 2>> edgeUse;  // (lo,hi) -> {forward, backward}
+    for (const auto& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) {
+            const int u = t[k], v = t[(k + 1) % 3];
+            auto& use = edgeUse[{std::min(u, v), std::max(u, v)}];
+            ++use[u < v ? 0 : 1];
+        }
+    for (const auto& [edge, use] : edgeUse) {
+        if (use[0] + use[1] > 2) ++out.numNonManifoldEdges;
+        else if (use[0] == 2 || use[1] == 2) ++out.numInconsistentEdges;
+    }
+    if (out.numDegenerateDropped > 0)
+        out.warnings.push_back(source + ": dropped " + std::to_string(out.numDegenerateDropped) +
+                               " degenerate triangle(s)");
+    if (out.numInconsistentEdges > 0)
+        out.warnings.push_back(source + ": " + std::to_string(out.numInconsistentEdges) +
+                               " edge(s) where neighbouring triangles have opposite "
+                               "orientation; normals are inconsistent. Repair the mesh "
+                               "so all triangles wind the same way");
+    if (out.numNonManifoldEdges > 0)
+        out.warnings.push_back(source + ": " + std::to_string(out.numNonManifoldEdges) +
+                               " edge(s) shared by more than two triangles");
+    return mesh;
+}
+
+SurfaceMesh loadSurfaceMesh(const std::string& path, const MeshLoadOptions& options,
+                            MeshBuildLog* log) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::exists(path, ec))
+        throw InputError(path, "file does not exist", "Check the path (relative paths are "
+                                                      "resolved from the working directory)");
+    if (!std::ifstream(path).good())
+        throw InputError(path, "file cannot be opened for reading", "Check its permissions");
+
+    Assimp::Importer importer;
+    // Triangulate polygons (OBJ/PLY quads); flatten node transforms. Welding
+    // and degeneracy checks are ours, so they are counted and logged.
+    const aiScene* scene =
+        importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
+    if (!scene)
+        throw InputError(path, std::string("cannot be read as a triangle mesh: ") + importer.GetErrorString(),
+                         "Use STL (ASCII or binary), OBJ or PLY");
+
+    const double scale = getMetresPer(options.unit);
+    std::vector<SimTK::Vec3> positions;
+    std::vector<std::array<int, 3>> triangles;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+        const aiMesh* am = scene->mMeshes[m];
+        const int base = static_cast<int>(positions.size());
+        for (unsigned v = 0; v < am->mNumVertices; ++v) {
+            const aiVector3D& p = am->mVertices[v];
+            positions.emplace_back(scale * p.x, scale * p.y, scale * p.z);
+        }
+        for (unsigned f = 0; f < am->mNumFaces; ++f) {
+            const aiFace& face = am->mFaces[f];
+            if (face.mNumIndices != 3) continue;  // points and lines are not surface
+            triangles.push_back({base + static_cast<int>(face.mIndices[0]),
+                                 base + static_cast<int>(face.mIndices[1]),
+                                 base + static_cast<int>(face.mIndices[2])});
+        }
+    }
+    if (triangles.empty())
+        throw InputError(path, "contains no triangles",
+                         "Export the surface as a triangle mesh (STL, OBJ or PLY)");
+
+    SurfaceMesh mesh = buildSurfaceMesh(positions, triangles, path, options.build, log);
+
+    // An implant is 40-100 mm across. Three orders of magnitude off means the
+    // unit is wrong; a smaller discrepancy is only suspicious.
+    const double extent = mesh.calcExtent();
+    const double extentInFileUnits = extent / scale;
+    const LengthUnit other = options.unit == LengthUnit::Millimetre ? LengthUnit::Metre
+                                                                     : LengthUnit::Millimetre;
+    const std::string fix = std::string("If the file is in ") + getName(other) +
+                            ", set its unit to \"" + getName(other) + "\"";
+    std::ostringstream what;
+    what << "extent " << extentInFileUnits << ' ' << getName(options.unit) << " ("
+         << extent * 1e3 << " mm) for a unit of " << getName(options.unit);
+    if (extent > 10.0 || extent < 1e-4)
+        throw InputError(path, what.str() + " is three orders of magnitude off an implant's 40-100 mm",
+                         fix);
+    if ((extent > 0.5 || extent < 5e-3) && log)
+        log->warnings.push_back(path + ": " + what.str() +
+                                " looks unusual for an implant (40-100 mm). " + fix);
+    return mesh;
+}
+
+SurfaceMesh transformSurfaceMesh(const SurfaceMesh& mesh, const SimTK::Transform& X) {
+    SurfaceMesh out = mesh;
+    for (SimTK::Vec3& v : out.vertices) v = X * v;
+    for (SimTK::Vec3& c : out.centroids) c = X * c;
+    for (SimTK::UnitVec3& n : out.normals) n = X.R() * n;
+    return out;
+}
+
+}  // namespace kneewear

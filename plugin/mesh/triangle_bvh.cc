@@ -1,0 +1,166 @@
+#include "mesh/triangle_bvh.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace kneewear {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::vector<Aabb> calcTriangleBoxes(const SurfaceMesh& mesh) {
+    std::vector<Aabb> boxes;
+    boxes.reserve(mesh.getNumElements());
+    for (const auto& t : mesh.triangles) {
+        SimTK::Vec3 lo = mesh.vertices[t[0]], hi = lo;
+        for (int k = 1; k < 3; ++k)
+            for (int i = 0; i < 3; ++i) {
+                lo[i] = std::min(lo[i], mesh.vertices[t[k]][i]);
+                hi[i] = std::max(hi[i], mesh.vertices[t[k]][i]);
+            }
+        boxes.push_back(Aabb::fromCorners(lo, hi));
+    }
+    return boxes;
+}
+
+}  // namespace
+
+AabbTree::AabbTree(const std::vector<Aabb>& items, double pad) {
+    const int n = static_cast<int>(items.size());
+    m_order.resize(n);
+    for (int i = 0; i < n; ++i) m_order[i] = i;
+    if (n > 0) {
+        m_nodes.reserve(n / 2 + 2);
+        build(0, n, items, pad);
+    }
+}
+
+int AabbTree::build(int begin, int end, const std::vector<Aabb>& items, double pad) {
+    const int index = static_cast<int>(m_nodes.size());
+    m_nodes.emplace_back();
+    SimTK::Vec3 lo(kInf), hi(-kInf), clo(kInf), chi(-kInf);
+    for (int i = begin; i < end; ++i) {
+        const Aabb& b = items[m_order[i]];
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], b.centre[k] - b.half[k]);
+            hi[k] = std::max(hi[k], b.centre[k] + b.half[k]);
+            clo[k] = std::min(clo[k], b.centre[k]);
+            chi[k] = std::max(chi[k], b.centre[k]);
+        }
+    }
+    m_nodes[index].box = Aabb::fromCorners(lo - SimTK::Vec3(pad), hi + SimTK::Vec3(pad));
+    m_nodes[index].spread = 0.5 * SimTK::max(chi - clo);
+    if (end - begin <= 4) {
+        m_nodes[index].first = begin;
+        m_nodes[index].count = end - begin;
+        return index;
+    }
+    const SimTK::Vec3 span = chi - clo;
+    const int axis =
+        span[0] >= span[1] ? (span[0] >= span[2] ? 0 : 2) : (span[1] >= span[2] ? 1 : 2);
+    const int mid = (begin + end) / 2;
+    std::nth_element(m_order.begin() + begin, m_order.begin() + mid, m_order.begin() + end,
+                     [&](int a, int b) { return items[a].centre[axis] < items[b].centre[axis]; });
+    build(begin, mid, items, pad);  // left child = index + 1
+    const int right = build(mid, end, items, pad);
+    m_nodes[index].first = right;
+    m_nodes[index].count = 0;
+    return index;
+}
+
+TriangleBvh::TriangleBvh(const SurfaceMesh& mesh)
+    : m_tree(calcTriangleBoxes(mesh), 1e-9 * std::max(mesh.calcExtent(), 1e-3)) {
+    m_tri.reserve(mesh.getNumElements());
+    for (int i = 0; i < mesh.getNumElements(); ++i) {
+        const auto& t = mesh.triangles[i];
+        const SimTK::Vec3& a = mesh.vertices[t[0]];
+        m_tri.push_back({a, mesh.vertices[t[1]] - a, mesh.vertices[t[2]] - a,
+                         SimTK::Vec3(mesh.normals[i])});
+    }
+}
+
+bool TriangleBvh::intersectTriangle(int tri, const SimTK::Vec3& origin, const SimTK::Vec3& dir,
+                                    double tMin, double tMax, RayFacing facing, double* t) const {
+    const Tri& T = m_tri[tri];
+    if (facing == RayFacing::Opposing && SimTK::dot(T.normal, dir) >= 0) return false;
+    const SimTK::Vec3 p = SimTK::cross(dir, T.e2);
+    const double det = SimTK::dot(T.e1, p);
+    if (det == 0) return false;
+    const double inv = 1.0 / det;
+    const SimTK::Vec3 s = origin - T.a;
+    const double u = SimTK::dot(s, p) * inv;
+    if (u < 0 || u > 1) return false;
+    const SimTK::Vec3 q = SimTK::cross(s, T.e1);
+    const double v = SimTK::dot(dir, q) * inv;
+    if (v < 0 || u + v > 1) return false;
+    const double tt = SimTK::dot(T.e2, q) * inv;
+    if (tt < tMin || tt > tMax) return false;
+    *t = tt;
+    return true;
+}
+
+double TriangleBvh::enterBox(const Aabb& box, const SimTK::Vec3& origin, const SimTK::Vec3& dir,
+                             const SimTK::Vec3& invDir, double tMin, double tMax) {
+    double t0 = tMin, t1 = tMax;
+    for (int k = 0; k < 3; ++k) {
+        const double lo = box.centre[k] - box.half[k], hi = box.centre[k] + box.half[k];
+        if (dir[k] == 0) {  // parallel to this slab: inside or out
+            if (origin[k] < lo || origin[k] > hi) return kInf;
+            continue;
+        }
+        double a = (lo - origin[k]) * invDir[k], b = (hi - origin[k]) * invDir[k];
+        if (a > b) std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+        if (t0 > t1) return kInf;
+    }
+    return t0;
+}
+
+bool TriangleBvh::findFirstHit(const SimTK::Vec3& origin, const SimTK::Vec3& dir, double tMin,
+                               double tMax, RayFacing facing, int hint, RayHit* hit) const {
+    RayHit best;
+    best.t = tMax;
+    auto consider = [&](int tri) {
+        double t;
+        if (intersectTriangle(tri, origin, dir, tMin, best.t, facing, &t) && isBetter(t, tri, best)) {
+            best.triangle = tri;
+            best.t = t;
+        }
+    };
+    if (hint >= 0 && hint < getNumTriangles()) consider(hint);
+    const auto& nodes = m_tree.getNodes();
+    const auto& order = m_tree.getOrder();
+    if (nodes.empty()) return false;
+
+    SimTK::Vec3 inv;
+    for (int k = 0; k < 3; ++k) inv[k] = dir[k] != 0 ? 1.0 / dir[k] : kInf;
+    std::pair<int, double> stack[64];  // (node, entry t); depth is log2(n / 4)
+    int top = 0;
+    if (const double t0 = enterBox(nodes[0].box, origin, dir, inv, tMin, best.t); t0 < kInf)
+        stack[top++] = {0, t0};
+    while (top > 0) {
+        const auto [index, tEnter] = stack[--top];
+        if (tEnter > best.t) continue;  // a closer hit was found since the push
+        const AabbTree::Node& nd = nodes[index];
+        if (nd.count > 0) {
+            for (int i = nd.first; i < nd.first + nd.count; ++i) consider(order[i]);
+            continue;
+        }
+        // Nearer child on top of the stack so best.t tightens early.
+        int near = index + 1, far = nd.first;
+        double tNear = enterBox(nodes[near].box, origin, dir, inv, tMin, best.t);
+        double tFar = enterBox(nodes[far].box, origin, dir, inv, tMin, best.t);
+        if (tFar < tNear) {
+            std::swap(near, far);
+            std::swap(tNear, tFar);
+        }
+        if (tFar < kInf) stack[top++] = {far, tFar};
+        if (tNear < kInf) stack[top++] = {near, tNear};
+    }
+    if (best.triangle < 0) return false;
+    *hit = best;
+    return true;
+}
+
+}  // namespace kneewear

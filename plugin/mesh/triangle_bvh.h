@@ -1,0 +1,96 @@
+// Bounding-volume hierarchies for the contact proximity queries: an
+// axis-aligned box tree over arbitrary boxes (used for the layer's ray
+// segments), and a triangle tree with ray casts (the rigid surface, and the
+// backing surface for layer thickness).
+#pragma once
+
+#include <vector>
+
+#include "mesh/surface_mesh.h"
+
+namespace kneewear {
+
+/// An axis-aligned box as centre and half-widths (m).
+struct Aabb {
+    SimTK::Vec3 centre{0}, half{0};
+    static Aabb fromCorners(const SimTK::Vec3& lo, const SimTK::Vec3& hi) {
+        return {0.5 * (lo + hi), 0.5 * (hi - lo)};
+    }
+};
+
+/// Median-split tree over boxes, leaves of up to 4 items, nodes in pre-order:
+/// an inner node's left child is the next node, its right child `first`.
+class AabbTree {
+public:
+    struct Node {
+        Aabb box;
+        int first = 0;  ///< leaf: first index into getOrder(); inner: right child
+        int count = 0;  ///< leaf: number of items; inner: 0
+        double spread = 0;  ///< largest half-width of the box around the items' centres (m)
+    };
+    /// `pad` (m) widens every node so round-off never excludes a true contact.
+    AabbTree(const std::vector<Aabb>& items, double pad);
+    const std::vector<Node>& getNodes() const { return m_nodes; }
+    /// Item indices, grouped by leaf.
+    const std::vector<int>& getOrder() const { return m_order; }
+
+private:
+    int build(int begin, int end, const std::vector<Aabb>& items, double pad);
+    std::vector<Node> m_nodes;
+    std::vector<int> m_order;
+};
+
+/// Which triangles a ray may hit.
+enum class RayFacing {
+    Any,       ///< every triangle
+    Opposing,  ///< only triangles whose normal points against the ray (n . dir < 0)
+};
+
+/// A ray hit: the point origin + t * dir on `triangle`.
+struct RayHit {
+    int triangle = -1;   ///< index into the mesh's triangles; -1 for no hit
+    double t = 0;        ///< ray parameter (m when dir is a unit vector)
+};
+
+/// Triangle tree with ray casts over a mesh whose geometry it copies.
+/// Queries are const and thread-safe.
+class TriangleBvh {
+public:
+    explicit TriangleBvh(const SurfaceMesh& mesh);
+
+    /// Finds the hit with the smallest t in [tMin, tMax] along origin + t dir
+    /// among triangles allowed by `facing`; ties go to the lower triangle
+    /// index, so the result does not depend on traversal order. `hint` (a
+    /// triangle index, or -1) is tested first to tighten the search; it
+    /// changes speed only, never the result. Returns false if nothing is hit.
+    bool findFirstHit(const SimTK::Vec3& origin, const SimTK::Vec3& dir, double tMin,
+                      double tMax, RayFacing facing, int hint, RayHit* hit) const;
+
+    /// Ray/triangle test (Moller-Trumbore) that findFirstHit uses: true and t
+    /// if the ray hits triangle `tri` with t in [tMin, tMax].
+    bool intersectTriangle(int tri, const SimTK::Vec3& origin, const SimTK::Vec3& dir,
+                           double tMin, double tMax, RayFacing facing, double* t) const;
+
+    /// Keeps `best` the (t, triangle) lexicographic minimum: the rule that
+    /// makes every search order give the same answer.
+    static bool isBetter(double t, int tri, const RayHit& best) {
+        return best.triangle < 0 || t < best.t || (t == best.t && tri < best.triangle);
+    }
+
+    /// Entry parameter of the ray into `box` clipped to [tMin, tMax], or +inf
+    /// if it misses. `invDir` is 1/dir per component (inf where dir is 0).
+    static double enterBox(const Aabb& box, const SimTK::Vec3& origin, const SimTK::Vec3& dir,
+                           const SimTK::Vec3& invDir, double tMin, double tMax);
+
+    const AabbTree& getTree() const { return m_tree; }
+    int getNumTriangles() const { return static_cast<int>(m_tri.size()); }
+
+private:
+    struct Tri {
+        SimTK::Vec3 a, e1, e2, normal;
+    };
+    std::vector<Tri> m_tri;
+    AabbTree m_tree;
+};
+
+}  // namespace kneewear

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per component, mirroring plugin/.
+function(kneewear_add_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE kneewear kneewear_rig_indenter GTest::gtest_main)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${name} PRIVATE
+    KNEEWEAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+endfunction()
+
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+
+kneewear_add_test(ndebug_guard_test common/ndebug_guard_test.cc)
+kneewear_add_test(units_test units/units_test.cc)
+kneewear_add_test(surface_mesh_test mesh/surface_mesh_test.cc)
+kneewear_add_test(mesh_generators_test mesh/mesh_generators_test.cc)
+kneewear_add_test(triangle_bvh_test mesh/triangle_bvh_test.cc)
+kneewear_add_test(layer_thickness_test mesh/layer_thickness_test.cc)
+kneewear_add_test(foundation_material_test material/foundation_material_test.cc)
+kneewear_add_test(damage_field_test damage/damage_field_test.cc)
+kneewear_add_test(elastic_foundation_contact_test contact/elastic_foundation_contact_test.cc)
+
+# The NDEBUG guard itself: a translation unit that includes kneewear's
+# Simbody header with NDEBUG defined must not compile.
+add_test(NAME ndebug_guard_rejects_NDEBUG
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DNDEBUG
+          -I${PROJECT_SOURCE_DIR}/plugin -I${Simbody_INCLUDE_DIR}
+          ${PROJECT_SOURCE_DIR}/plugin/common/simbody.h)
+set_tests_properties(ndebug_guard_rejects_NDEBUG PROPERTIES WILL_FAIL TRUE LABELS unit)

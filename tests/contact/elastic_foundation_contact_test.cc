@@ -1,0 +1,324 @@
+#include "contact/elastic_foundation_contact.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "indenter/sphere_indenter.h"
+#include "mesh/layer_thickness.h"
+#include "mesh/mesh_generators.h"
+
+namespace kneewear {
+namespace {
+
+// Rigid surface on a free body A; layer on ground, or on a second free body B.
+struct FreeBodiesRig {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    SimTK::MobilizedBody::Free rigid, layerBody;
+    std::unique_ptr<ElasticFoundationContact> contact;
+
+    FreeBodiesRig(SurfaceMesh rigidInA, SurfaceMesh layerInB, ElasticFoundationParameters p,
+                  bool layerOnFreeBody = false) {
+        const SimTK::Body::Rigid body(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1)));
+        rigid = SimTK::MobilizedBody::Free(matter.updGround(), body);
+        if (layerOnFreeBody) layerBody = SimTK::MobilizedBody::Free(matter.updGround(), body);
+        const SimTK::MobilizedBody B =
+            layerOnFreeBody ? SimTK::MobilizedBody(layerBody) : SimTK::MobilizedBody(matter.updGround());
+        contact = std::make_unique<ElasticFoundationContact>(forces, rigid, std::move(rigidInA), B,
+                                                             std::move(layerInB), std::move(p));
+        system.realizeTopology();
+    }
+    SimTK::State makeState(const SimTK::Transform& X_GA, const SimTK::SpatialVec& V_GA = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0))) {
+        SimTK::State s = system.getDefaultState();
+        rigid.setQToFitTransform(s, X_GA);
+        rigid.setUToFitVelocity(s, V_GA);
+        system.realize(s, SimTK::Stage::Dynamics);
+        return s;
+    }
+};
+
+SurfaceMesh makeFlipped(const SurfaceMesh& m) {
+    MeshBuildOptions flip;
+    flip.flipNormals = true;
+    return buildSurfaceMesh(m.vertices, m.triangles, m.source + " (flipped)", flip);
+}
+
+ElasticFoundationParameters makeParams(const SurfaceMesh& layer, double h,
+                                       FoundationMaterial material = FoundationMaterial::linearUhmwpe()) {
+    ElasticFoundationParameters p;
+    p.material = material;
+    p.thickness = makeUniformThickness(layer, h);
+    return p;
+}
+
+const double kK = calcConfinedModulus(463e6, 0.46);
+
+}  // namespace
+
+TEST(ElasticFoundationContact, FlatPunchGivesE1Exactly) {
+    // Rigid plane (normal -z) pressed d into a uniform layer: every element
+    // sees p = K d / h (E1) and the force is p times the layer area.
+    const double h = 0.006, d = 5e-5;
+    const SurfaceMesh layer = makeRectangleMesh(0.01, 0.01, 10, 10);
+    FreeBodiesRig rig(makeFlipped(makeRectangleMesh(0.02, 0.02, 4, 4)), layer, makeParams(layer, h));
+    const SimTK::State s = rig.makeState(SimTK::Transform(SimTK::Vec3(0, 0, -d)));
+    const ContactReport& r = rig.contact->getContactReport(s);
+    ASSERT_EQ(r.proximity.size(), 200u);
+    for (const ElementContact& c : r.proximity) {
+        EXPECT_NEAR(c.deflection, d, 1e-18);
+        EXPECT_NEAR(c.pressure, kK * d / h, 1e-9 * kK * d / h);
+    }
+    EXPECT_NEAR(r.total.forceOnLayerInG[2], -kK * d / h * 1e-4, 1e-9);
+    EXPECT_NEAR(r.total.contactArea, 1e-4, 1e-15);
+    EXPECT_EQ(r.total.numInContact, 200);
+    EXPECT_NEAR(r.total.centreOfPressureInG[0], 0, 1e-15);
+    EXPECT_NEAR(r.total.meanPressure, r.total.peakPressure, 1e-6);
+}
+
+TEST(ElasticFoundationContact, DamageOffsetFollowsE2AndCommitsRefresh) {
+    const double h = 0.006, d = 5e-5;
+    const SurfaceMesh layer = makeRectangleMesh(0.01, 0.01, 5, 5);
+    auto damage = std::make_shared<DamageField>(layer.getNumElements());
+    ElasticFoundationParameters p = makeParams(layer, h);
+    p.damage = damage;
+    FreeBodiesRig rig(makeFlipped(makeRectangleMesh(0.02, 0.02, 2, 2)), layer, p);
+    const SimTK::State s = rig.makeState(SimTK::Transform(SimTK::Vec3(0, 0, -d)));
+    EXPECT_NEAR(rig.contact->getContactReport(s).proximity[7].pressure, kK * d / h, 1e-3);
+
+    // Offsets from 0 to 1.5 d: E2 per element; none where delta >= d.
+    std::vector<double> wear(layer.getNumElements()), creep(layer.getNumElements());
+    for (int e = 0; e < layer.getNumElements(); ++e) {
+        wear[e] = 1e-6 * e;
+        creep[e] = 0.5e-6 * e;
+    }
+    damage->commit(wear, creep);
+    const ContactReport& r = rig.contact->getContactReport(s);  // same state: refreshed by revision
+    EXPECT_EQ(r.damageRevision, damage->getRevision());
+    int zero = 0;
+    for (const ElementContact& c : r.proximity) {
+        const double delta = 1.5e-6 * c.element;
+        const double expected = delta >= d ? 0 : kK * (d - delta) / (h - delta);
+        EXPECT_NEAR(c.pressure, expected, 1e-9 * kK * d / h) << c.element;
+        zero += c.pressure == 0;
+    }
+    EXPECT_EQ(zero, layer.getNumElements() - 34);  // delta_e < d for e <= 33
+}
+
+TEST(ElasticFoundationContact, SphereMatchesClosedFormUnderRefinement) {
+    // Elastic foundation under a rigid sphere, springs along the layer normal:
+    // F = (K/h) pi delta^2 (R - delta/3) (integral of E1 over the cap).
+    const double delta = 2e-4;
+    double previous = 1;
+    const struct {
+        int cells;
+        double tolerance;
+    } levels[] = {{15, 0.10}, {30, 0.03}, {60, 0.01}, {120, 0.005}};
+    for (const auto& level : levels) {
+        SphereIndenterSpec spec;
+        spec.layerCells = level.cells;
+        spec.sphereLevels = 7;
+        const SphereIndenter rig(spec);
+        const double F = -rig.getContact().getContactReport(rig.makeState(delta)).total.forceOnLayerInG[2];
+        const double exact = calcSphereOnLayerForce(kK, spec.layerThickness, spec.sphereRadius, delta);
+        const double error = std::abs(F / exact - 1);
+        EXPECT_LT(error, level.tolerance) << level.cells << " cells: " << F << " N vs " << exact;
+        EXPECT_LT(error, previous) << level.cells;
+        previous = error;
+    }
+}
+
+TEST(ElasticFoundationContact, NonlinearSphereMatchesQuadrature) {
+    // Nonlinear law: F = integral_0^a p(d(r)/h) 2 pi r dr, d(r) = delta - R + sqrt(R^2 - r^2).
+    SphereIndenterSpec spec;
+    spec.layerCells = 120;
+    spec.sphereLevels = 7;
+    spec.material = FoundationMaterial::nonlinearUhmwpe();
+    const double delta = 3e-4, R = spec.sphereRadius, h = spec.layerThickness;
+    const SphereIndenter rig(spec);
+    const double F = -rig.getContact().getContactReport(rig.makeState(delta)).total.forceOnLayerInG[2];
+    const double a = std::sqrt(delta * (2 * R - delta));
+    const int n = 20000;
+    double exact = 0;
+    for (int i = 0; i < n; ++i) {
+        const double r = a * (i + 0.5) / n;
+        exact += calcPressureFromLayerStrain(spec.material, (delta - R + std::sqrt(R * R - r * r)) / h) *
+                 2 * SimTK::Pi * r * a / n;
+    }
+    EXPECT_NEAR(F / exact, 1, 0.005);
+}
+
+TEST(ElasticFoundationContact, ElementForcesSumToEqualAndOppositeBodyForces) {
+    // Layer on a free body at a general pose; sphere tilted and offset into it.
+    const SurfaceMesh layer = makeRectangleMesh(0.03, 0.03, 40, 40);
+    FreeBodiesRig rig(makeIcosphereMesh(0.02, 5), layer, makeParams(layer, 0.006), true);
+    SimTK::State s = rig.system.getDefaultState();
+    const SimTK::Transform X_GB(SimTK::Rotation(0.3, SimTK::UnitVec3(1, 2, 3)), SimTK::Vec3(0.1, -0.2, 0.3));
+    rig.layerBody.setQToFitTransform(s, X_GB);
+    rig.rigid.setQToFitTransform(s, X_GB * SimTK::Transform(SimTK::Rotation(0.7, SimTK::ZAxis),
+                                                           SimTK::Vec3(0.003, -0.002, 0.02 - 2e-4)));
+    rig.system.realize(s, SimTK::Stage::Dynamics);
+    const ContactReport& r = rig.contact->getContactReport(s);
+    ASSERT_GT(r.total.numInContact, 50);
+    SimTK::Vec3 F(0), M(0);
+    for (const ElementContact& c : r.proximity) {
+        F += c.forceOnLayerInG;
+        M += SimTK::cross(c.contactPointInG, c.forceOnLayerInG);
+    }
+    const auto& bodyForces = rig.system.getRigidBodyForces(s, SimTK::Stage::Dynamics);
+    const SimTK::SpatialVec& onB = bodyForces[rig.layerBody.getMobilizedBodyIndex()];
+    const SimTK::SpatialVec& onA = bodyForces[rig.rigid.getMobilizedBodyIndex()];
+    const double scale = F.norm();
+    EXPECT_GT(scale, 100);
+    EXPECT_NEAR((onB[1] - F).norm(), 0, 1e-12 * scale);
+    EXPECT_NEAR((onA[1] + F).norm(), 0, 1e-12 * scale);
+    // Moments about the ground origin: Simbody reports them about body origins.
+    const SimTK::Vec3 M_B = onB[0] + SimTK::cross(rig.layerBody.getBodyOriginLocation(s), onB[1]);
+    const SimTK::Vec3 M_A = onA[0] + SimTK::cross(rig.rigid.getBodyOriginLocation(s), onA[1]);
+    EXPECT_NEAR((M_B - M).norm(), 0, 1e-12 * scale);
+    EXPECT_NEAR((M_A + M_B).norm(), 0, 1e-12 * scale);
+}
+
+TEST(ElasticFoundationContact, ForceIsMinusGradientOfStrainEnergy) {
+    // Conservative: F_z = -dE/dz, central difference on the sphere height.
+    for (const FoundationMaterial& m : {FoundationMaterial::linearUhmwpe(), FoundationMaterial::nonlinearUhmwpe()}) {
+        SphereIndenterSpec spec;
+        spec.material = m;
+        const SphereIndenter rig(spec);
+        const double delta = 2e-4, dz = 1e-9;
+        const double F = -rig.getContact().getContactReport(rig.makeState(delta)).total.forceOnLayerInG[2];
+        const double Eplus = rig.getSystem().calcPotentialEnergy(rig.makeState(delta + dz));
+        const double Eminus = rig.getSystem().calcPotentialEnergy(rig.makeState(delta - dz));
+        EXPECT_NEAR((Eplus - Eminus) / (2 * dz) / F, 1, 1e-5);
+    }
+}
+
+TEST(ElasticFoundationContact, SpinningCylinderSlipsAtOmegaR) {
+    // Cylinder of radius R spinning at omega about its own axis (y), axis at
+    // height R - d over a plate: the rigid point Q under an element moves at
+    // omega x (Q - axis); its tangential part is omega times Q's depth below
+    // the axis, R - d + deflection, i.e. omega R to within 1 - cos(a/R).
+    const double R = 0.04, omega = 2 * SimTK::Pi, d = 1e-4;
+    const SurfaceMesh plate = makeRectangleMesh(0.04, 0.02, 400, 1);
+    FreeBodiesRig rig(makeCylinderMesh(R, 0.03, 3600, 1), plate, makeParams(plate, 0.01));
+    const SimTK::State s = rig.makeState(SimTK::Transform(SimTK::Vec3(0, 0, R - d)),
+                                         SimTK::SpatialVec(SimTK::Vec3(0, omega, 0), SimTK::Vec3(0)));
+    const ContactReport& r = rig.contact->getContactReport(s);
+    ASSERT_GT(r.total.numInContact, 20);
+    for (const ElementContact& c : r.proximity) {
+        if (!c.isInContact()) continue;
+        EXPECT_NEAR(c.slipVelocityInB.norm(), omega * (R - d + c.deflection), 1e-12);
+        EXPECT_NEAR(c.slipVelocityInB.norm() / (omega * R), 1, 1 - std::cos(std::sqrt(2 * R * d) / R));
+        EXPECT_LT(c.slipVelocityInB[0], 0);  // spinning +y: the bottom moves towards -x
+        EXPECT_NEAR(c.slipVelocityInB[2], 0, 1e-12);  // tangential
+        EXPECT_LT(std::abs(c.slipVelocityInB[1]), 1e-9);
+    }
+}
+
+TEST(ElasticFoundationContact, CachedSearchEqualsUncachedSearch) {
+    // The broad phase and warm starts must not change a single bit.
+    const SurfaceMesh layer = makeRectangleMesh(0.03, 0.03, 50, 50);
+    FreeBodiesRig rig(makeIcosphereMesh(0.02, 5), layer, makeParams(layer, 0.006));
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    SimTK::State s = rig.system.getDefaultState();
+    int compared = 0;
+    for (int i = 0; i < 40; ++i) {
+        // A small random walk, so warm-start hints are mostly, not always, right.
+        const SimTK::Transform X(SimTK::Rotation(0.05 * u(rng), SimTK::UnitVec3(u(rng), u(rng), 1)),
+                                 SimTK::Vec3(0.004 * u(rng), 0.004 * u(rng), 0.02 - 3e-4 * (1 + u(rng))));
+        rig.rigid.setQToFitTransform(s, X);
+        rig.system.realize(s, SimTK::Stage::Dynamics);
+        const ContactReport& cached = rig.contact->getContactReport(s);
+        const ContactReport fresh = rig.contact->calcContactReportUncached(s);
+        ASSERT_EQ(cached.proximity.size(), fresh.proximity.size());
+        for (size_t k = 0; k < fresh.proximity.size(); ++k) {
+            const ElementContact &a = cached.proximity[k], &b = fresh.proximity[k];
+            ASSERT_EQ(a.element, b.element);
+            ASSERT_EQ(a.triangle, b.triangle);
+            ASSERT_EQ(a.deflection, b.deflection);
+            ASSERT_EQ(a.pressure, b.pressure);
+            ASSERT_EQ(a.forceOnLayerInG, b.forceOnLayerInG);
+        }
+        ASSERT_EQ(cached.total.forceOnLayerInG, fresh.total.forceOnLayerInG);
+        compared += cached.total.numInContact;
+    }
+    EXPECT_GT(compared, 2000);
+}
+
+TEST(ElasticFoundationContact, DampingAndFriction) {
+    // Punch approaching at v_n and sliding at v_t over a uniform layer:
+    // p = K d/h (1 + c v_n), friction per element mu p A tanh(|v_t|/v_s) along v_t.
+    const double h = 0.006, d = 5e-5, c = 2.0, mu = 0.1, vs = 1e-3;
+    const SurfaceMesh layer = makeRectangleMesh(0.01, 0.01, 4, 4);
+    ElasticFoundationParameters p = makeParams(layer, h);
+    p.dampingCoefficient = c;
+    p.frictionCoefficient = mu;
+    p.frictionTransitionSpeed = vs;
+    FreeBodiesRig rig(makeFlipped(makeRectangleMesh(0.02, 0.02, 2, 2)), layer, p);
+    const SimTK::Vec3 v(0.002, 0, -0.05);
+    const SimTK::State s = rig.makeState(SimTK::Transform(SimTK::Vec3(0, 0, -d)),
+                                         SimTK::SpatialVec(SimTK::Vec3(0), v));
+    const ContactReport& r = rig.contact->getContactReport(s);
+    const double pExpected = kK * d / h * (1 + c * 0.05);
+    const double N = pExpected * 1e-4;
+    EXPECT_NEAR(r.total.forceOnLayerInG[2], -N, 1e-9 * N);
+    EXPECT_NEAR(r.total.forceOnLayerInG[0], mu * N * std::tanh(0.002 / vs), 1e-9 * N);
+    EXPECT_NEAR(r.total.forceOnLayerInG[1], 0, 1e-9 * N);
+    EXPECT_NEAR(r.proximity[0].slipVelocityInB[0], 0.002, 1e-15);
+}
+
+TEST(ElasticFoundationContact, RegionsSplitTheTotals) {
+    const double h = 0.006, d = 5e-5;
+    const SurfaceMesh layer = makeRectangleMesh(0.02, 0.01, 20, 10);
+    ElasticFoundationParameters p = makeParams(layer, h);
+    p.regions = ContactRegions::splitByPlane(layer, SimTK::Vec3(0), SimTK::UnitVec3(1, 0, 0), "medial", "lateral");
+    // Punch tilted about y (z = -d - 0.002 x): more load on the +x (lateral) side.
+    FreeBodiesRig rig(makeFlipped(makeRectangleMesh(0.04, 0.04, 2, 2)), layer, p);
+    const SimTK::State s = rig.makeState(SimTK::Transform(SimTK::Rotation(0.002, SimTK::YAxis), SimTK::Vec3(0, 0, -d)));
+    const ContactReport& r = rig.contact->getContactReport(s);
+    ASSERT_EQ(r.regions.size(), 2u);
+    const SimTK::Vec3 sum = r.regions[0].forceOnLayerInG + r.regions[1].forceOnLayerInG;
+    EXPECT_NEAR((sum - r.total.forceOnLayerInG).norm(), 0, 1e-9 * r.total.forceOnLayerInG.norm());
+    EXPECT_EQ(r.regions[0].numInContact + r.regions[1].numInContact, r.total.numInContact);
+    EXPECT_GT(-r.regions[1].forceOnLayerInG[2], -r.regions[0].forceOnLayerInG[2]);
+    EXPECT_LT(r.regions[0].centreOfPressureInG[0], 0);
+    EXPECT_GT(r.regions[1].centreOfPressureInG[0], 0);
+    EXPECT_GT(r.total.centreOfPressureInG[0], 0);
+}
+
+TEST(ElasticFoundationContact, InvalidParametersNameTheField) {
+    const SurfaceMesh layer = makeRectangleMesh(0.01, 0.01, 2, 2);
+    const SurfaceMesh punch = makeFlipped(layer);
+    auto expectMessage = [&](ElasticFoundationParameters p, const std::string& part) {
+        try {
+            FreeBodiesRig rig(punch, layer, p);
+            FAIL() << "expected invalid_argument for " << part;
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+        }
+    };
+    ElasticFoundationParameters p = makeParams(layer, 0.006);
+    p.thickness.pop_back();
+    expectMessage(p, "parameters.thickness has 7 values");
+    p = makeParams(layer, 0.006);
+    p.thickness[3] = 0;
+    expectMessage(p, "parameters.thickness[3]");
+    p = makeParams(layer, 0.006);
+    p.reach = 0;
+    expectMessage(p, "parameters.reach");
+    p = makeParams(layer, 0.006);
+    p.regions = {{"a"}, std::vector<int>(8, 1)};
+    expectMessage(p, "label 1");
+    p = makeParams(layer, 0.006);
+    p.damage = std::make_shared<DamageField>(3);
+    expectMessage(p, "parameters.damage has 3 elements");
+    p = makeParams(layer, 0.006);
+    p.material.poissonsRatio = -0.1;
+    expectMessage(p, "poissonsRatio");
+}
+
+}  // namespace kneewear

@@ -1,0 +1,74 @@
+#include "mesh/triangle_bvh.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "mesh/mesh_generators.h"
+
+namespace kneewear {
+namespace {
+
+// Reference: test every triangle, keep the (t, index) minimum.
+bool findFirstHitBruteForce(const TriangleBvh& bvh, const SimTK::Vec3& o, const SimTK::Vec3& d,
+                            double tMin, double tMax, RayFacing facing, RayHit* hit) {
+    RayHit best;
+    for (int tri = 0; tri < bvh.getNumTriangles(); ++tri) {
+        double t;
+        if (bvh.intersectTriangle(tri, o, d, tMin, tMax, facing, &t) &&
+            TriangleBvh::isBetter(t, tri, best)) {
+            best.triangle = tri;
+            best.t = t;
+        }
+    }
+    *hit = best;
+    return best.triangle >= 0;
+}
+
+}  // namespace
+
+TEST(TriangleBvh, RayThroughSphereHitsBothSides) {
+    const double R = 0.02;
+    const SurfaceMesh sphere = makeIcosphereMesh(R, 4);
+    const TriangleBvh bvh(sphere);
+    RayHit hit;
+    // From below along +z: the near side at t = 0.03 - sqrt(R^2 - x^2 - y^2),
+    // to within the facets' sag inside the sphere (< 2e-5 m at 5120 facets).
+    const double z = std::sqrt(R * R - 0.001 * 0.001 - 0.002 * 0.002);
+    ASSERT_TRUE(bvh.findFirstHit({0.001, 0.002, -0.03}, {0, 0, 1}, -1, 1, RayFacing::Any, -1, &hit));
+    EXPECT_NEAR(hit.t, 0.03 - z, 2e-5);
+    // Facing filter: from inside, only the far side would be hit, and it faces away.
+    EXPECT_FALSE(bvh.findFirstHit({0.001, 0.002, 0}, {0, 0, 1}, 0, 1, RayFacing::Opposing, -1, &hit));
+    ASSERT_TRUE(bvh.findFirstHit({0.001, 0.002, 0}, {0, 0, 1}, 0, 1, RayFacing::Any, -1, &hit));
+    EXPECT_NEAR(hit.t, z, 2e-5);
+    EXPECT_FALSE(bvh.findFirstHit({0.03, 0.03, -0.03}, {0, 0, 1}, -1, 1, RayFacing::Any, -1, &hit));
+}
+
+TEST(TriangleBvh, MatchesBruteForceAndHintsChangeNothing) {
+    const SurfaceMesh sphere = makeIcosphereMesh(0.02, 3);
+    const TriangleBvh bvh(sphere);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-0.03, 0.03);
+    std::uniform_int_distribution<int> tri(-1, bvh.getNumTriangles() - 1);
+    int hits = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const SimTK::Vec3 o(u(rng), u(rng), u(rng));
+        // Include axis-parallel rays, which exercise the zero-direction slab case.
+        const SimTK::Vec3 d = i % 5 == 0 ? SimTK::Vec3(0, 0, 1) : SimTK::Vec3(u(rng), u(rng), u(rng)).normalize();
+        const RayFacing facing = i % 2 ? RayFacing::Any : RayFacing::Opposing;
+        RayHit ref, fast, hinted;
+        const bool hitRef = findFirstHitBruteForce(bvh, o, d, -0.01, 0.02, facing, &ref);
+        ASSERT_EQ(bvh.findFirstHit(o, d, -0.01, 0.02, facing, -1, &fast), hitRef);
+        ASSERT_EQ(bvh.findFirstHit(o, d, -0.01, 0.02, facing, tri(rng), &hinted), hitRef);
+        if (!hitRef) continue;
+        ++hits;
+        EXPECT_EQ(fast.triangle, ref.triangle);
+        EXPECT_EQ(fast.t, ref.t);
+        EXPECT_EQ(hinted.triangle, ref.triangle);
+        EXPECT_EQ(hinted.t, ref.t);
+    }
+    EXPECT_GT(hits, 500);  // the comparison saw real hits
+}
+
+}  // namespace kneewear
