@@ -35,6 +35,7 @@ find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(assimp REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(Boost 1.74 REQUIRED)
 
 add_subdirectory(plugin)
 add_subdirectory(rigs)

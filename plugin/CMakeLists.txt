@@ -1,4 +1,5 @@
 add_library(kneewear
+  common/root_finding.cc
   units/units.cc
   mesh/surface_mesh.cc
   mesh/mesh_writer.cc
@@ -7,13 +8,18 @@ add_library(kneewear
   mesh/layer_thickness.cc
   material/foundation_material.cc
   damage/damage_field.cc
+  damage/creep.cc
+  damage/damage_analysis.cc
+  evolution/evolution_rule.cc
+  driver/damage_driver.cc
+  io/checkpoint.cc
   contact/elastic_foundation_contact.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kneewear>)
-target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon PRIVATE assimp::assimp)
+target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon PRIVATE assimp::assimp nlohmann_json::nlohmann_json Boost::headers)
 # Every consumer of kneewear includes Simbody: undo any -DNDEBUG its build
 # type adds (the option follows the flags on the command line, so it wins).
 target_compile_options(kneewear PUBLIC -UNDEBUG)

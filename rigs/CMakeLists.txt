@@ -1,1 +1,2 @@
 add_subdirectory(indenter)
+add_subdirectory(cylinder)

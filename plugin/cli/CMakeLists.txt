@@ -2,9 +2,11 @@ add_executable(kneewear_cli
   main.cc
   contact_demo.cc
   contact_bench.cc
+  validate_cylinder.cc
 )
 set_target_properties(kneewear_cli PROPERTIES OUTPUT_NAME kneewear)
-target_link_libraries(kneewear_cli PRIVATE kneewear kneewear_rig_indenter CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(kneewear_cli PRIVATE kneewear kneewear_rig_indenter kneewear_rig_cylinder CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(kneewear_cli PRIVATE -Wall -Wextra)
+target_compile_definitions(kneewear_cli PRIVATE KNEEWEAR_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
 install(TARGETS kneewear_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <ostream>
+#include <string>
 
 namespace kneewear::cli {
 
@@ -11,5 +12,8 @@ int runContactDemo(double loadNewtons, int layerCells, std::ostream& out);
 
 /// Contact-evaluation benchmark, kneewear vs Simbody's ElasticFoundationForce.
 int runContactBench(bool json, double secondsPerCase, std::ostream& out);
+
+/// Cylinder-on-plate validation sweep; `outDir` (optional) gets CSV and PNG.
+int runCylinderValidation(bool json, const std::string& outDir, std::ostream& out);
 
 }  // namespace kneewear::cli

@@ -1,6 +1,7 @@
 #include <iomanip>
 
 #include "cli/commands.h"
+#include "common/root_finding.h"
 #include "indenter/sphere_indenter.h"
 
 namespace kneewear::cli {
@@ -24,16 +25,13 @@ int runContactDemo(double load, int cells, std::ostream& out) {
         const double indentation = rig.findIndentationForLoad(load);
         const ContactSummary& sum = rig.getContact().getContactReport(rig.makeState(indentation)).total;
         const bool linear = material.law == FoundationMaterial::Law::Linear;
-        // Closed form (linear only): solve F(delta) = load by bisection.
-        double lo = 0, hi = spec.layerThickness;
         const double K = calcConfinedModulus(material.youngsModulus, material.poissonsRatio);
-        for (int i = 0; linear && i < 200; ++i) {
-            const double mid = 0.5 * (lo + hi);
-            (calcSphereOnLayerForce(K, spec.layerThickness, spec.sphereRadius, mid) < load ? lo : hi) = mid;
-        }
         out << std::left << std::setw(10) << (linear ? "linear" : "nonlinear") << std::right
             << std::setw(16) << indentation * 1e3 << std::setw(16);
-        if (linear) out << 0.5 * (lo + hi) * 1e3;
+        if (linear)  // closed form: F(delta) = load
+            out << 1e3 * findRoot([&](double d) {
+                       return calcSphereOnLayerForce(K, spec.layerThickness, spec.sphereRadius, d) - load;
+                   }, 0, spec.layerThickness, "closed-form sphere indentation");
         else out << "-";
         out << std::setw(14) << -sum.forceOnLayerInG[2] << std::setw(14) << sum.contactArea * 1e6
             << std::setw(14) << sum.peakPressure * 1e-6 << std::setw(14)

@@ -30,10 +30,21 @@ int main(int argc, char** argv) {
     benchContact->add_option("--seconds", seconds, "Timing budget per case (s)")
         ->check(CLI::PositiveNumber);
 
+    CLI::App* validate = app.add_subcommand("validate", "Runs a validation against a closed form");
+    validate->require_subcommand(1);
+    CLI::App* validateCylinder = validate->add_subcommand(
+        "cylinder", "Cylinder-on-plate wear: 12 evolution criteria against A1-A6 (method.md 6)");
+    bool validateJson = false;
+    std::string outDir;
+    validateCylinder->add_flag("--json", validateJson, "Print the table as JSON");
+    validateCylinder->add_option("--out", outDir, "Folder for CSV files and PNG plots");
+
     CLI11_PARSE(app, argc, argv);
     try {
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
         if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);
+        if (validateCylinder->parsed())
+            return kneewear::cli::runCylinderValidation(validateJson, outDir, std::cout);
     } catch (const kneewear::InputError& e) {
         std::cerr << "kneewear: error: " << e.what() << '\n';
         return 2;

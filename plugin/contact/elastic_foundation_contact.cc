@@ -359,7 +359,10 @@ void ElasticFoundationContact::Impl::calcReport(const SimTK::State& s,
         const SimTK::Vec3 v_GQB = V_GB[1] + SimTK::cross(V_GB[0], p_GQ - X_GB.p());
         const SimTK::Vec3 v_rel = v_GQA - v_GQB;
         const double v_n = SimTK::dot(v_rel, n_G);
-        const SimTK::Vec3 v_t = v_rel - v_n * n_G;
+        // Slip is tangent to the rigid surface: in contact the layer is pressed
+        // into the rigid shape, so the interface is the rigid surface.
+        const SimTK::Vec3 nRigid_G = X_GA.R() * SimTK::Vec3(m_rigid.normals[hit.triangle]);
+        const SimTK::Vec3 v_t = v_rel - SimTK::dot(v_rel, nRigid_G) * nRigid_G;
         if (m_params.dampingCoefficient > 0)
             p = std::max(0.0, p * (1 - m_params.dampingCoefficient * v_n));
         if (p <= 0) continue;

@@ -8,6 +8,8 @@
 //     with t in [-(h_e + reach), reach]; the deflection is d = -t;
 //   - pressure p = law((d - delta) / (h - delta))  (method.md E1-E3);
 //   - optional damping p <- p (1 + c_d ddot), ddot = -(v_rel . n) (approach rate);
+//   - slip v_t: the relative velocity of the rigid surface point at Q with
+//     respect to B, minus its component along the rigid surface normal;
 //   - force on B at the hit point Q: F_B = -p A n + friction, with regularised
 //     Coulomb friction mu p A tanh(|v_t| / v_s) v_t/|v_t| (off by default);
 //   - A receives -F_B at Q, so forces and moments are equal and opposite.
@@ -69,7 +71,7 @@ struct ElementContact {
     int triangle = -1;                   ///< rigid triangle its ray hits
     double deflection = 0;               ///< d (m) along the original normal: > 0 interpenetration, < 0 gap
     double pressure = 0;                 ///< p (Pa), including damping; 0 when d <= delta
-    SimTK::Vec3 slipVelocityInB{0};      ///< tangential velocity of the rigid surface point relative to the element, in B (m/s)
+    SimTK::Vec3 slipVelocityInB{0};      ///< velocity of the rigid surface point relative to the element, tangent to the rigid surface, in B (m/s)
     SimTK::Vec3 forceOnLayerInG{0};      ///< element force on B (N)
     SimTK::Vec3 contactPointInG{0};      ///< Q = ray hit, where the element force acts (m)
     bool isInContact() const { return pressure > 0; }

@@ -1,9 +1,11 @@
-// Per-element damage of the deformable surface: wear depth, creep depth and
-// their sum, the damage depth delta that offsets the contact law (E2, E6).
+// Per-element damage of the deformable surface and the history it is
+// computed from: wear depth, creep depth (their sum is the damage depth delta
+// that offsets the contact law, E2/E6), and the creep sums of E5.
 //
 // The contact force reads this field and never writes it. The damage
-// analysis computes candidates; only commit() changes what contact sees, and
-// each commit bumps the revision so cached contact results are refreshed.
+// analysis computes a candidate DamageState; only commit() changes what
+// contact sees, and each commit bumps the revision so cached contact results
+// are refreshed.
 #pragma once
 
 #include <cstdint>
@@ -11,27 +13,44 @@
 
 namespace kneewear {
 
+/// Damage and history of every element after some number of cycles.
+struct DamageState {
+    explicit DamageState(int numElements = 0)
+        : wearDepth(numElements, 0.0), creepDepth(numElements, 0.0),
+          pressureCycleSum(numElements, 0.0) {}
+
+    std::vector<double> wearDepth;         ///< delta_wear (m), along the original normal
+    std::vector<double> creepDepth;        ///< delta_creep (m); falls on recovery
+    std::vector<double> pressureCycleSum;  ///< sum_j N_j pmean_j (Pa cycles), for E5's pbar
+    double cycles = 0;                     ///< Ncum = sum_j N_j
+    int simulations = 0;                   ///< simulations committed so far
+
+    int getNumElements() const { return static_cast<int>(wearDepth.size()); }
+    /// delta_damage = wear + creep of element e (m).
+    double getDamageDepth(int e) const { return wearDepth[e] + creepDepth[e]; }
+};
+
 class DamageField {
 public:
     explicit DamageField(int numElements);
 
-    int getNumElements() const { return static_cast<int>(m_wear.size()); }
-    /// Wear depth per element (m), along the element's original normal.
-    const std::vector<double>& getWearDepths() const { return m_wear; }
-    /// Creep depth per element (m); may fall through recovery.
-    const std::vector<double>& getCreepDepths() const { return m_creep; }
+    int getNumElements() const { return m_state.getNumElements(); }
+    const DamageState& getState() const { return m_state; }
+    const std::vector<double>& getWearDepths() const { return m_state.wearDepth; }
+    const std::vector<double>& getCreepDepths() const { return m_state.creepDepth; }
     /// Damage depth delta = wear + creep per element (m).
     const std::vector<double>& getDamageDepths() const { return m_damage; }
     /// Incremented by every commit.
     std::uint64_t getRevision() const { return m_revision; }
 
-    /// Replaces wear and creep depths (m). Throws std::invalid_argument if a
-    /// size differs from getNumElements() or a value is not finite, or wear
-    /// is negative.
-    void commit(std::vector<double> wearDepths, std::vector<double> creepDepths);
+    /// Makes `next` the current damage. Throws std::invalid_argument (and
+    /// keeps the current state) if sizes differ, a value is not finite, wear
+    /// or a pressure sum is negative, or cycles go backwards.
+    void commit(DamageState next);
 
 private:
-    std::vector<double> m_wear, m_creep, m_damage;
+    DamageState m_state;
+    std::vector<double> m_damage;
     std::uint64_t m_revision = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "indenter/sphere_indenter.h"
 
+#include "common/root_finding.h"
 #include "mesh/layer_thickness.h"
 #include "mesh/mesh_generators.h"
 
@@ -32,13 +33,11 @@ SimTK::State SphereIndenter::makeState(double indentation, double speed) const {
 }
 
 double SphereIndenter::findIndentationForLoad(double load) const {
-    double lo = 0, hi = 0.99 * m_spec.layerThickness;
-    for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        const double force = -m_contact->getContactReport(makeState(mid)).total.forceOnLayerInG[2];
-        (force < load ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
+    RootOptions options;
+    options.absTolerance = 1e-15;  // m
+    return findRoot(
+        [&](double d) { return -m_contact->getContactReport(makeState(d)).total.forceOnLayerInG[2] - load; },
+        0, 0.99 * m_spec.layerThickness, "SphereIndenter::findIndentationForLoad", options);
 }
 
 

@@ -90,12 +90,12 @@ TEST(ElasticFoundationContact, DamageOffsetFollowsE2AndCommitsRefresh) {
     EXPECT_NEAR(rig.contact->getContactReport(s).proximity[7].pressure, kK * d / h, 1e-3);
 
     // Offsets from 0 to 1.5 d: E2 per element; none where delta >= d.
-    std::vector<double> wear(layer.getNumElements()), creep(layer.getNumElements());
+    DamageState next(layer.getNumElements());
     for (int e = 0; e < layer.getNumElements(); ++e) {
-        wear[e] = 1e-6 * e;
-        creep[e] = 0.5e-6 * e;
+        next.wearDepth[e] = 1e-6 * e;
+        next.creepDepth[e] = 0.5e-6 * e;
     }
-    damage->commit(wear, creep);
+    damage->commit(next);
     const ContactReport& r = rig.contact->getContactReport(s);  // same state: refreshed by revision
     EXPECT_EQ(r.damageRevision, damage->getRevision());
     int zero = 0;
@@ -197,10 +197,9 @@ TEST(ElasticFoundationContact, ForceIsMinusGradientOfStrainEnergy) {
 }
 
 TEST(ElasticFoundationContact, SpinningCylinderSlipsAtOmegaR) {
-    // Cylinder of radius R spinning at omega about its own axis (y), axis at
-    // height R - d over a plate: the rigid point Q under an element moves at
-    // omega x (Q - axis); its tangential part is omega times Q's depth below
-    // the axis, R - d + deflection, i.e. omega R to within 1 - cos(a/R).
+    // Cylinder of radius R spinning at omega about its own axis (y) over a
+    // plate: the rigid surface slides over every contact point at omega R
+    // (to within the facets: 2 (1 - cos(pi / 3600)) < 1e-6).
     const double R = 0.04, omega = 2 * SimTK::Pi, d = 1e-4;
     const SurfaceMesh plate = makeRectangleMesh(0.04, 0.02, 400, 1);
     FreeBodiesRig rig(makeCylinderMesh(R, 0.03, 3600, 1), plate, makeParams(plate, 0.01));
@@ -210,11 +209,9 @@ TEST(ElasticFoundationContact, SpinningCylinderSlipsAtOmegaR) {
     ASSERT_GT(r.total.numInContact, 20);
     for (const ElementContact& c : r.proximity) {
         if (!c.isInContact()) continue;
-        EXPECT_NEAR(c.slipVelocityInB.norm(), omega * (R - d + c.deflection), 1e-12);
-        EXPECT_NEAR(c.slipVelocityInB.norm() / (omega * R), 1, 1 - std::cos(std::sqrt(2 * R * d) / R));
+        EXPECT_NEAR(c.slipVelocityInB.norm() / (omega * R), 1, 1e-6);
         EXPECT_LT(c.slipVelocityInB[0], 0);  // spinning +y: the bottom moves towards -x
-        EXPECT_NEAR(c.slipVelocityInB[2], 0, 1e-12);  // tangential
-        EXPECT_LT(std::abs(c.slipVelocityInB[1]), 1e-9);
+        EXPECT_LT(std::abs(c.slipVelocityInB[1]), 1e-9);  // no motion along the axis
     }
 }
 

@@ -1,0 +1,75 @@
+#include "damage/damage_analysis.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "damage/archard_wear.h"
+
+namespace kneewear {
+
+CycleLoading calcCycleLoading(const ElasticFoundationContact& contact,
+                              const std::vector<SimTK::State>& frames, double cycleDuration) {
+    if (frames.empty() || !(cycleDuration > 0))
+        throw std::invalid_argument("calcCycleLoading(): need >= 1 frame and a cycle duration > 0 s; got " +
+                                    std::to_string(frames.size()) + " frames, " +
+                                    std::to_string(cycleDuration) + " s");
+    const int n = contact.getNumElements();
+    CycleLoading loading;
+    loading.cycleDuration = cycleDuration;
+    loading.archardIntegral.assign(n, 0.0);
+    loading.meanPressure.assign(n, 0.0);
+    const double dt = cycleDuration / frames.size();
+    for (const SimTK::State& s : frames)
+        for (const ElementContact& c : contact.getContactReport(s).proximity) {
+            if (!c.isInContact()) continue;
+            loading.archardIntegral[c.element] += c.pressure * c.slipVelocityInB.norm() * dt;
+            loading.meanPressure[c.element] += c.pressure / frames.size();
+        }
+    return loading;
+}
+
+DamageState calcDamageCandidate(const DamageState& current, const CycleLoading& loading,
+                                double cycles, const DamageLaws& laws,
+                                const std::vector<double>& thickness) {
+    const int n = current.getNumElements();
+    if (!(cycles >= 0) || static_cast<int>(loading.archardIntegral.size()) != n ||
+        static_cast<int>(thickness.size()) != n)
+        throw std::invalid_argument("calcDamageCandidate(): cycles = " + std::to_string(cycles) +
+                                    " (expected >= 0), " +
+                                    std::to_string(loading.archardIntegral.size()) +
+                                    " loadings and " + std::to_string(thickness.size()) +
+                                    " thicknesses for " + std::to_string(n) + " elements");
+    DamageState next = current;
+    next.cycles = current.cycles + cycles;
+    const double totalTime = loading.cycleDuration * next.cycles;
+    for (int e = 0; e < n; ++e) {
+        next.wearDepth[e] += calcArchardWearDepth(laws.wearFactor, cycles * loading.archardIntegral[e]);
+        next.pressureCycleSum[e] += cycles * loading.meanPressure[e];
+        next.creepDepth[e] =
+            laws.creepEnabled && next.cycles > 0
+                ? calcCreepStrain(laws.creep, totalTime, next.pressureCycleSum[e] / next.cycles) * thickness[e]
+                : 0.0;
+    }
+    return next;
+}
+
+std::vector<DamageMeasures> calcDamageMeasures(const DamageState& state, const SurfaceMesh& layer,
+                                               const ContactRegions& regions,
+                                               double detectionThreshold) {
+    std::vector<DamageMeasures> m(regions.names.size() + 1);
+    for (int e = 0; e < state.getNumElements(); ++e) {
+        const double wear = state.wearDepth[e], damage = state.getDamageDepth(e), A = layer.areas[e];
+        for (DamageMeasures* r : {&m[regions.labels[e]], &m.back()}) {
+            r->wearVolume += wear * A;
+            r->damageVolume += damage * A;
+            r->wearDepth = std::max(r->wearDepth, wear);
+            r->damageDepth = std::max(r->damageDepth, damage);
+            if (wear > detectionThreshold) r->wearArea += A;
+            if (damage > detectionThreshold) r->damageArea += A;
+        }
+    }
+    return m;
+}
+
+}  // namespace kneewear

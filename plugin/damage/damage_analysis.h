@@ -1,0 +1,65 @@
+// Inverse and damage analysis (method.md section 1, steps 3-4; section 4).
+//
+// Inverse analysis: from the states at n frames of one cycle, each element's
+// one-cycle Archard integral W_e = sum_i p_i |v_i| dt_i (Pa m) and mean
+// pressure pmean_e = sum_i p_i / n (Pa, over all frames, loaded or not).
+// Damage analysis: the state after N more cycles,
+//     wear'  = wear + N k W_e                                   (E4)
+//     S'     = S + N pmean_e,  Ncum' = Ncum + N
+//     creep' = eps_creep(T Ncum', S' / Ncum') h_e               (E5)
+// Measures: per region and total, wear/damage volume sum delta_e A_e, depth
+// max delta_e, area sum A_e over elements deeper than a detection threshold.
+#pragma once
+
+#include <vector>
+
+#include "contact/elastic_foundation_contact.h"
+#include "damage/creep.h"
+#include "damage/damage_field.h"
+
+namespace kneewear {
+
+/// One element's loading over one simulated cycle, from the inverse analysis.
+struct CycleLoading {
+    double cycleDuration = 0;                    ///< T (s)
+    std::vector<double> archardIntegral;         ///< W_e = sum_i p_i |v_i| dt_i (Pa m)
+    std::vector<double> meanPressure;            ///< pmean_e = sum_i p_i / n (Pa)
+};
+
+/// Damage laws of a run. SI units.
+struct DamageLaws {
+    double wearFactor = 0;        ///< Archard k (m^3/(N m)); convert mm^3/(N m) at the edge
+    bool creepEnabled = true;     ///< add E5 creep to the damage
+    LeePienkowskiCreep creep;
+};
+
+/// Inverse analysis: frames are states realized to Velocity at
+/// t_i = t_0 + i T / n, i = 0..n-1, of one periodic cycle of duration T (s);
+/// each frame weighs dt = T / n.
+CycleLoading calcCycleLoading(const ElasticFoundationContact& contact,
+                              const std::vector<SimTK::State>& frames, double cycleDuration);
+
+/// Damage analysis: the candidate state `cycles` (>= 0) cycles after
+/// `current` at the loading of one cycle. `thickness` is h_e (m).
+DamageState calcDamageCandidate(const DamageState& current, const CycleLoading& loading,
+                                double cycles, const DamageLaws& laws,
+                                const std::vector<double>& thickness);
+
+/// Reported measures of one region (SI: m^3, m, m^2).
+struct DamageMeasures {
+    double wearVolume = 0;    ///< sum delta_wear,e A_e (m^3)
+    double damageVolume = 0;  ///< sum delta_damage,e A_e (m^3)
+    double wearDepth = 0;     ///< max delta_wear,e (m)
+    double damageDepth = 0;   ///< max delta_damage,e (m)
+    double wearArea = 0;      ///< sum A_e where delta_wear,e > threshold (m^2)
+    double damageArea = 0;    ///< sum A_e where delta_damage,e > threshold (m^2)
+};
+
+/// Measures per region (in `regions.names` order) followed by the total.
+/// An element counts toward an area when its depth exceeds `detectionThreshold`
+/// (m): 0 counts any nonzero depth; a CMM of 0.01 mm accuracy suggests 1e-5.
+std::vector<DamageMeasures> calcDamageMeasures(const DamageState& state, const SurfaceMesh& layer,
+                                               const ContactRegions& regions,
+                                               double detectionThreshold);
+
+}  // namespace kneewear

@@ -1,0 +1,65 @@
+// The outer loop of method.md section 1: static, forward, inverse, damage and
+// evolution analysis, repeated until the total number of cycles is reached,
+// with a checkpoint after every simulation.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "driver/rig.h"
+#include "evolution/evolution_rule.h"
+
+namespace kneewear {
+
+/// Settings of a damage run. SI units.
+struct DriverSettings {
+    DamageLaws laws;
+    EvolutionRule evolution;
+    double totalCycles = 5e6;          ///< cycles to simulate, > 0
+    int framesPerCycle = 50;           ///< inverse-analysis frames n, >= 1
+    double detectionThreshold = 0;     ///< depth (m) above which an element counts toward areas
+    std::vector<double> probeCycles;   ///< also report measures at these cycle counts
+    std::string checkpointPath;        ///< written after every simulation; empty: none
+    /// Identifies the run (study, meshes, settings); a checkpoint written for
+    /// another fingerprint is refused on resume.
+    std::string fingerprint;
+};
+
+/// One simulation: damage went from startCycles to startCycles + cycles.
+struct StepRecord {
+    int simulation = 0;                    ///< 1-based
+    double startCycles = 0;
+    double cycles = 0;                     ///< N_m
+    std::vector<DamageMeasures> measures;  ///< after the step: regions, then total
+};
+
+/// Measures at a requested cycle count, from the rate of the simulation that spans it.
+struct ProbeRecord {
+    double cycles = 0;
+    std::vector<DamageMeasures> measures;
+};
+
+struct DriverResult {
+    std::vector<StepRecord> steps;
+    std::vector<ProbeRecord> probes;
+    DamageState finalState;
+};
+
+class DamageDriver {
+public:
+    /// Throws std::invalid_argument naming the setting, value and legal range.
+    DamageDriver(Rig& rig, DriverSettings settings);
+
+    /// Runs to settings.totalCycles. With `resume`, continues from the
+    /// checkpoint (InputError if it is missing, corrupt or for another run).
+    /// `onStep` is called after each committed simulation.
+    DriverResult run(bool resume = false,
+                     const std::function<void(const StepRecord&)>& onStep = {});
+
+private:
+    Rig& m_rig;
+    DriverSettings m_settings;
+};
+
+}  // namespace kneewear

@@ -1,0 +1,40 @@
+// The interface a simulator-machine model implements for the damage driver.
+//
+// A rig owns its Simbody system and the DamageField its contact element
+// reads. The driver never touches Simbody directly: it asks the rig for the
+// static pose (step 1), one cycle of frames (step 2), and reads the contact
+// outputs at those frames (step 3) to compute and commit damage (steps 4-5).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "contact/elastic_foundation_contact.h"
+#include "damage/damage_field.h"
+
+namespace kneewear {
+
+class Rig {
+public:
+    virtual ~Rig() = default;
+
+    /// Short name, e.g. "cylinder-on-plate".
+    virtual std::string getName() const = 0;
+    /// The contact element whose layer wears.
+    virtual const ElasticFoundationContact& getContact() const = 0;
+    /// The damage field the contact reads; the driver commits to it.
+    virtual DamageField& updDamageField() = 0;
+    /// Duration of one load/motion cycle (s).
+    virtual double getCycleDuration() const = 0;
+
+    /// Static analysis: the pose of the free axes in equilibrium under the
+    /// initial loads, with the current damage. Must not depend on earlier
+    /// calls (a resumed run starts fresh), only on the committed damage.
+    virtual SimTK::State findStaticPose() = 0;
+
+    /// Forward analysis over exactly one cycle from `start`: the states
+    /// realized to Velocity at t_i = t_start + i T / n, i = 0..n-1.
+    virtual std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames) = 0;
+};
+
+}  // namespace kneewear
