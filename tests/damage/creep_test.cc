@@ -1,0 +1,40 @@
+#include "damage/creep.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "units/units.h"
+
+namespace kneewear {
+
+TEST(LeePienkowskiCreep, HandComputedAgainstPaperUnits) {
+    // E5 in paper units: T = 1 s = 1/60 min, N = 1e6, pbar = 5 MPa:
+    // (3.491e-3 + 7.966e-4 (log10(1e6 / 60) - 4)) * 5 = 0.018339...
+    const double paper = (3.491e-3 + 7.966e-4 * (std::log10(1e6 / 60.0) - 4)) * 5;
+    const LeePienkowskiCreep law;
+    EXPECT_NEAR(calcCreepStrain(law, 1.0 * 1e6, pascalsFromMegapascals(5)), paper, 1e-15);
+    EXPECT_NEAR(paper, 0.0183, 1e-4);
+    // Depth = strain * h: on a 6 mm layer about 0.11 mm.
+    EXPECT_NEAR(paper * 6e-3, 1.10e-4, 1e-6);
+}
+
+TEST(LeePienkowskiCreep, ClampedAtShortTimes) {
+    const LeePienkowskiCreep law;
+    // Bracket zero at log10(t / t_ref) = -C1/C2: t0 = 6e5 * 10^(-4.3824) s = 24.8 s.
+    const double t0 = law.referenceTime * std::pow(10.0, -law.c1 / law.c2);
+    EXPECT_NEAR(t0, 24.8, 0.1);
+    EXPECT_EQ(calcCreepStrain(law, 0.99 * t0, 5e6), 0);
+    EXPECT_GT(calcCreepStrain(law, 1.01 * t0, 5e6), 0);
+    EXPECT_EQ(calcCreepStrain(law, 0, 5e6), 0);
+    EXPECT_EQ(calcCreepStrain(law, -1, 5e6), 0);
+}
+
+TEST(LeePienkowskiCreep, LinearInPressureLogarithmicInTime) {
+    const LeePienkowskiCreep law;
+    EXPECT_DOUBLE_EQ(calcCreepStrain(law, 1e6, 6e6), 2 * calcCreepStrain(law, 1e6, 3e6));
+    // One decade of time adds C2 * pbar.
+    EXPECT_NEAR(calcCreepStrain(law, 1e7, 4e6) - calcCreepStrain(law, 1e6, 4e6), law.c2 * 4e6, 1e-15);
+}
+
+}  // namespace kneewear
