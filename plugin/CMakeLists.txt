@@ -13,6 +13,8 @@ add_library(kneewear
   evolution/evolution_rule.cc
   driver/damage_driver.cc
   io/checkpoint.cc
+  io/periodic_spline.cc
+  io/waveforms.cc
   contact/elastic_foundation_contact.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)

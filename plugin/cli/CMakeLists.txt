@@ -3,6 +3,7 @@ add_executable(kneewear_cli
   contact_demo.cc
   contact_bench.cc
   validate_cylinder.cc
+  cylinder_bench.cc
 )
 set_target_properties(kneewear_cli PROPERTIES OUTPUT_NAME kneewear)
 target_link_libraries(kneewear_cli PRIVATE kneewear kneewear_rig_indenter kneewear_rig_cylinder CLI11::CLI11 nlohmann_json::nlohmann_json)

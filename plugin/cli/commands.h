@@ -13,6 +13,9 @@ int runContactDemo(double loadNewtons, int layerCells, std::ostream& out);
 /// Contact-evaluation benchmark, kneewear vs Simbody's ElasticFoundationForce.
 int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 
+/// Wall time of single cylinder-on-plate runs (best of `repeats`).
+int runCylinderBench(bool json, int repeats, std::ostream& out);
+
 /// Cylinder-on-plate validation sweep; `outDir` (optional) gets CSV and PNG.
 int runCylinderValidation(bool json, const std::string& outDir, std::ostream& out);
 

@@ -23,7 +23,7 @@ int runContactDemo(double load, int cells, std::ostream& out) {
         spec.material = material;
         const SphereIndenter rig(spec);
         const double indentation = rig.findIndentationForLoad(load);
-        const ContactSummary& sum = rig.getContact().getContactReport(rig.makeState(indentation)).total;
+        const ContactSummary sum = rig.getContact().getContactReport(rig.makeState(indentation)).total;
         const bool linear = material.law == FoundationMaterial::Law::Linear;
         const double K = calcConfinedModulus(material.youngsModulus, material.poissonsRatio);
         out << std::left << std::setw(10) << (linear ? "linear" : "nonlinear") << std::right

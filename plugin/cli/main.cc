@@ -30,6 +30,13 @@ int main(int argc, char** argv) {
     benchContact->add_option("--seconds", seconds, "Timing budget per case (s)")
         ->check(CLI::PositiveNumber);
 
+    CLI::App* benchCylinder = bench->add_subcommand(
+        "cylinder", "Wall time of one 5 Mc cylinder-on-plate run (0.5 % variable, 0.25 Mc fixed)");
+    int repeats = 3;
+    benchCylinder->add_flag("--json", json, "Print one JSON object per run");
+    benchCylinder->add_option("--repeats", repeats, "Runs per case; the best is reported")
+        ->check(CLI::Range(1, 100));
+
     CLI::App* validate = app.add_subcommand("validate", "Runs a validation against a closed form");
     validate->require_subcommand(1);
     CLI::App* validateCylinder = validate->add_subcommand(
@@ -43,6 +50,7 @@ int main(int argc, char** argv) {
     try {
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
         if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);
+        if (benchCylinder->parsed()) return kneewear::cli::runCylinderBench(json, repeats, std::cout);
         if (validateCylinder->parsed())
             return kneewear::cli::runCylinderValidation(validateJson, outDir, std::cout);
     } catch (const kneewear::InputError& e) {

@@ -110,7 +110,8 @@ public:
 
     /// Per-element outputs; state realized to Velocity. Computed once per
     /// state (cached) with warm-started ray casts; recomputed if the damage
-    /// field was committed since.
+    /// field was committed since. The reference lives in the state's cache:
+    /// it is valid while `state` exists and is not changed.
     const ContactReport& getContactReport(const SimTK::State& state) const;
 
     /// The same outputs computed without the cache, the layer-tree broad phase

@@ -61,7 +61,8 @@ TEST(CylinderClosedForm, FlatAtZeroCyclesAndWearWidensContact) {
 TEST(CylinderClosedForm, ZeroCyclesMatchesTheContactModelsHalfWidth) {
     // The rig's static pose: elements in contact span 2a (to one 0.1 mm cell).
     CylinderOnPlateRig rig;
-    const ContactReport& r = rig.getContact().getContactReport(rig.findStaticPose());
+    const SimTK::State s = rig.findStaticPose();
+    const ContactReport& r = rig.getContact().getContactReport(s);
     const SurfaceMesh& plate = rig.getContact().getLayerSurface();
     double xmax = 0;
     for (const ElementContact& c : r.proximity)

@@ -1,0 +1,152 @@
+#include "io/waveforms.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "common/input_error.h"
+
+namespace kneewear {
+namespace {
+
+std::vector<std::string> splitFields(const std::string& line, bool csv) {
+    std::vector<std::string> out;
+    if (csv) {
+        std::stringstream ss(line);
+        std::string f;
+        while (std::getline(ss, f, ',')) out.push_back(f);
+        if (!line.empty() && line.back() == ',') out.emplace_back();
+    } else {
+        std::stringstream ss(line);
+        std::string f;
+        while (ss >> f) out.push_back(f);
+    }
+    for (std::string& f : out) {
+        const size_t a = f.find_first_not_of(" \t\r"), b = f.find_last_not_of(" \t\r");
+        f = a == std::string::npos ? "" : f.substr(a, b - a + 1);
+    }
+    return out;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+WaveformTable readWaveformTable(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path, "cannot be opened", "Check the waveform file path");
+    const bool storage = endsWith(path, ".sto") || endsWith(path, ".mot");
+    WaveformTable t;
+    t.source = path;
+    std::string line;
+    int lineNo = 0;
+    if (storage) {
+        bool ended = false;
+        while (std::getline(in, line)) {
+            ++lineNo;
+            if (line.find("endheader") != std::string::npos) {
+                ended = true;
+                break;
+            }
+        }
+        if (!ended) throw InputError(path, "has no 'endheader' line", "An OpenSim .sto/.mot file needs its header");
+    }
+    while (std::getline(in, line)) {
+        ++lineNo;
+        const size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        const std::vector<std::string> fields = splitFields(line, !storage);
+        if (t.columns.empty()) {
+            t.columns = fields;
+            t.data.assign(fields.size(), {});
+            continue;
+        }
+        if (fields.size() != t.columns.size())
+            throw InputError(path + ":" + std::to_string(lineNo),
+                             "row has " + std::to_string(fields.size()) + " cells; the header has " +
+                                 std::to_string(t.columns.size()),
+                             "Fill every cell (gaps are not interpolated)");
+        for (size_t c = 0; c < fields.size(); ++c) {
+            size_t used = 0;
+            double v = 0;
+            try {
+                v = std::stod(fields[c], &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (fields[c].empty() || used != fields[c].size())
+                throw InputError(path + ":" + std::to_string(lineNo),
+                                 "column '" + t.columns[c] + "' has '" + fields[c] + "', not a number",
+                                 "Fill every cell with a number (gaps are not interpolated)");
+            if (!std::isfinite(v))
+                throw InputError(path + ":" + std::to_string(lineNo),
+                                 "column '" + t.columns[c] + "' is " + fields[c],
+                                 "Waveforms must be finite numbers");
+            t.data[c].push_back(v);
+        }
+    }
+    if (t.columns.empty() || t.data[0].empty())
+        throw InputError(path, "has no header or no data rows", "Expected a header row and one row per sample");
+    return t;
+}
+
+Waveforms::Waveforms(const WaveformTable& table, const std::string& timeColumn,
+                     const std::vector<WaveformChannel>& channels, double period)
+    : m_period(period), m_source(table.source) {
+    auto column = [&](const std::string& name) -> const std::vector<double>& {
+        for (size_t c = 0; c < table.columns.size(); ++c)
+            if (table.columns[c] == name) return table.data[c];
+        std::string have;
+        for (const std::string& c : table.columns) have += (have.empty() ? "" : ", ") + c;
+        throw InputError(table.source, "has no column '" + name + "' (columns: " + have + ")",
+                         "Rename the column, or map it in the study's [waveforms.columns]");
+    };
+    if (!(period > 0)) throw InputError(table.source, "cycle period " + std::to_string(period) + " s", "Expected > 0");
+    std::vector<double> t = column(timeColumn);
+    for (size_t i = 0; i < t.size(); ++i) {
+        if (i == 0 && t[0] < 0)
+            throw InputError(table.source, "time starts at " + std::to_string(t[0]) + " s", "Start the cycle at t >= 0");
+        if (i > 0 && !(t[i] > t[i - 1]))
+            throw InputError(table.source, "time does not increase at row " + std::to_string(i + 1) + " (" +
+                                               std::to_string(t[i - 1]) + " s then " + std::to_string(t[i]) + " s)",
+                             "Sort the rows by time and remove duplicates");
+        if (i > 0 && t[i] - t[i - 1] > 0.1 * period)
+            throw InputError(table.source, "gap of " + std::to_string(t[i] - t[i - 1]) + " s between rows " +
+                                               std::to_string(i) + " and " + std::to_string(i + 1),
+                             "Sample the cycle at least every tenth of its period");
+    }
+    const double end = t.front() + period;
+    size_t rows = t.size();
+    const bool closes = std::abs(t.back() - end) <= 1e-9 * period;
+    if (!closes && t.back() > end)
+        throw InputError(table.source, "spans " + std::to_string(t.back() - t.front()) + " s, more than the cycle's " +
+                                           std::to_string(period) + " s",
+                         "Give exactly one cycle, or set the cycle period");
+    if (closes) --rows;
+    t.resize(rows);
+    for (const WaveformChannel& ch : channels) {
+        std::vector<double> y = column(ch.column);
+        if (closes) {
+            const double scale = std::max({std::abs(y.front()), std::abs(y.back()), 1.0});
+            if (std::abs(y.back() - y.front()) > 1e-6 * scale)
+                throw InputError(table.source, "column '" + ch.column + "' ends the cycle at " +
+                                                   std::to_string(y.back()) + " but starts at " +
+                                                   std::to_string(y.front()),
+                                 "A cycle must end where it starts");
+            y.pop_back();
+        }
+        for (double& v : y) v *= ch.toSi;
+        m_splines.emplace(ch.name, PeriodicSpline(t, y, period));
+    }
+}
+
+const PeriodicSpline& Waveforms::get(const std::string& name) const {
+    auto it = m_splines.find(name);
+    if (it == m_splines.end())
+        throw std::invalid_argument("Waveforms::get(): no channel '" + name + "' in " + m_source);
+    return it->second;
+}
+
+}  // namespace kneewear
