@@ -1,5 +1,6 @@
 #include "io/waveforms.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
