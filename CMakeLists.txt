@@ -36,6 +36,7 @@ find_package(assimp REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED CONFIG)
 
 add_subdirectory(plugin)
 add_subdirectory(rigs)

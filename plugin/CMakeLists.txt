@@ -15,13 +15,17 @@ add_library(kneewear
   io/checkpoint.cc
   io/periodic_spline.cc
   io/waveforms.cc
+  io/study.cc
+  io/result_files.cc
+  machine/waveform_axis.cc
+  mesh/implant_geometry.cc
   contact/elastic_foundation_contact.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kneewear>)
-target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon PRIVATE assimp::assimp nlohmann_json::nlohmann_json Boost::headers)
+target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon PRIVATE assimp::assimp nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Boost::headers)
 # Every consumer of kneewear includes Simbody: undo any -DNDEBUG its build
 # type adds (the option follows the flags on the command line, so it wins).
 target_compile_options(kneewear PUBLIC -UNDEBUG)

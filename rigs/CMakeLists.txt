@@ -1,2 +1,3 @@
 add_subdirectory(indenter)
 add_subdirectory(cylinder)
+add_subdirectory(amti)

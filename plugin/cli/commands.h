@@ -13,6 +13,12 @@ int runContactDemo(double loadNewtons, int layerCells, std::ostream& out);
 /// Contact-evaluation benchmark, kneewear vs Simbody's ElasticFoundationForce.
 int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 
+/// Full damage prediction of a study into `outDir` (resuming from its checkpoint).
+int runStudy(const std::string& studyPath, const std::string& outDir, bool resume, std::ostream& out);
+
+/// Writes the default parametric implant's meshes (binary STL, mm) to `outDir`.
+int runMeshImplant(const std::string& outDir, std::ostream& out);
+
 /// Wall time of single cylinder-on-plate runs (best of `repeats`).
 int runCylinderBench(bool json, int repeats, std::ostream& out);
 

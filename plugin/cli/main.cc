@@ -10,6 +10,19 @@ int main(int argc, char** argv) {
     CLI::App app{"kneewear: wear and creep prediction for knee-implant inserts"};
     app.require_subcommand(1);
 
+    CLI::App* run = app.add_subcommand("run", "Predicts wear and creep of a study (default: the AMTI default case)");
+    std::string study = KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml", runOut = "kneewear-out";
+    bool resume = false;
+    run->add_option("study", study, "Study file (.toml or .json)");
+    run->add_option("--out", runOut, "Output folder (created)");
+    run->add_flag("--resume", resume, "Continue from the folder's checkpoint");
+
+    CLI::App* mesh = app.add_subcommand("mesh", "Writes generated meshes");
+    mesh->require_subcommand(1);
+    CLI::App* meshImplant = mesh->add_subcommand("implant", "The default parametric cruciate-retaining implant");
+    std::string meshOut = KNEEWEAR_SOURCE_DIR "/meshes/default";
+    meshImplant->add_option("--out", meshOut, "Folder for the STL files");
+
     CLI::App* demo = app.add_subcommand("demo", "Runs a demonstration");
     CLI::App* demoContact = demo->add_subcommand(
         "contact", "Sphere pressed into a UHMWPE layer: equilibrium vs closed form");
@@ -48,6 +61,8 @@ int main(int argc, char** argv) {
 
     CLI11_PARSE(app, argc, argv);
     try {
+        if (run->parsed()) return kneewear::cli::runStudy(study, runOut, resume, std::cout);
+        if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
         if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);
         if (benchCylinder->parsed()) return kneewear::cli::runCylinderBench(json, repeats, std::cout);

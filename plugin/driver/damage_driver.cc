@@ -23,7 +23,8 @@ DamageDriver::DamageDriver(Rig& rig, DriverSettings settings)
     m_settings.evolution.validate();
 }
 
-DriverResult DamageDriver::run(bool resume, const std::function<void(const StepRecord&)>& onStep) {
+DriverResult DamageDriver::run(bool resume,
+                               const std::function<void(const StepRecord&, const SimulationView&)>& onStep) {
     const ElasticFoundationContact& contact = m_rig.getContact();
     const SurfaceMesh& layer = contact.getLayerSurface();
     const ContactRegions& regions = contact.getParameters().regions;
@@ -78,7 +79,7 @@ DriverResult DamageDriver::run(bool resume, const std::function<void(const StepR
         if (!m_settings.checkpointPath.empty())
             writeCheckpoint(m_settings.checkpointPath,
                             {m_settings.fingerprint, field.getState(), result.steps, result.probes});
-        if (onStep) onStep(step);
+        if (onStep) onStep(step, SimulationView{frames, loading});
     }
     result.finalState = field.getState();
     return result;

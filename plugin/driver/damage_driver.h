@@ -40,6 +40,13 @@ struct ProbeRecord {
     std::vector<DamageMeasures> measures;
 };
 
+/// What one simulation saw: its frames (states realized to Velocity) and
+/// the inverse analysis of them. Valid only during the callback.
+struct SimulationView {
+    const std::vector<SimTK::State>& frames;
+    const CycleLoading& loading;
+};
+
 struct DriverResult {
     std::vector<StepRecord> steps;
     std::vector<ProbeRecord> probes;
@@ -53,9 +60,9 @@ public:
 
     /// Runs to settings.totalCycles. With `resume`, continues from the
     /// checkpoint (InputError if it is missing, corrupt or for another run).
-    /// `onStep` is called after each committed simulation.
+    /// `onStep` is called after each committed (and checkpointed) simulation.
     DriverResult run(bool resume = false,
-                     const std::function<void(const StepRecord&)>& onStep = {});
+                     const std::function<void(const StepRecord&, const SimulationView&)>& onStep = {});
 
 private:
     Rig& m_rig;

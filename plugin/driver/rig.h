@@ -33,7 +33,8 @@ public:
     virtual SimTK::State findStaticPose() = 0;
 
     /// Forward analysis over exactly one cycle from `start`: the states
-    /// realized to Velocity at t_i = t_start + i T / n, i = 0..n-1.
+    /// realized to Velocity at t_i = t_start + i T / n, i = 0..n-1. (A copy
+    /// of a State must be realized again before its cache is read.)
     virtual std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames) = 0;
 };
 

@@ -5,29 +5,35 @@
 #include <map>
 
 namespace kneewear {
-namespace {
-
-// Grid of (nu + 1) x (nv + 1) vertices from f(u, v), u, v in [0, 1], split
-// into two counter-clockwise triangles per cell (as seen along the normal).
-void appendGrid(std::vector<SimTK::Vec3>& vertices, std::vector<std::array<int, 3>>& triangles,
-                int nu, int nv, const std::function<SimTK::Vec3(double, double)>& f) {
+void appendGridPatch(std::vector<SimTK::Vec3>& vertices, std::vector<std::array<int, 3>>& triangles,
+                     int nu, int nv, const std::function<SimTK::Vec3(double, double)>& f,
+                     const SimTK::Vec3& outward) {
     const int base = static_cast<int>(vertices.size());
     for (int j = 0; j <= nv; ++j)
         for (int i = 0; i <= nu; ++i) vertices.push_back(f(double(i) / nu, double(j) / nv));
+    bool flip = false;
+    if (outward.normSqr() > 0) {
+        const SimTK::Vec3 du = f(0.51, 0.5) - f(0.49, 0.5), dv = f(0.5, 0.51) - f(0.5, 0.49);
+        flip = SimTK::dot(SimTK::cross(du, dv), outward) < 0;
+    }
     auto at = [&](int i, int j) { return base + j * (nu + 1) + i; };
     for (int j = 0; j < nv; ++j)
         for (int i = 0; i < nu; ++i) {
-            triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-            triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+            std::array<int, 3> a{at(i, j), at(i + 1, j), at(i + 1, j + 1)};
+            std::array<int, 3> b{at(i, j), at(i + 1, j + 1), at(i, j + 1)};
+            if (flip) {
+                std::swap(a[1], a[2]);
+                std::swap(b[1], b[2]);
+            }
+            triangles.push_back(a);
+            triangles.push_back(b);
         }
 }
-
-}  // namespace
 
 SurfaceMesh makeRectangleMesh(double lx, double ly, int nx, int ny) {
     std::vector<SimTK::Vec3> v;
     std::vector<std::array<int, 3>> t;
-    appendGrid(v, t, nx, ny, [&](double u, double w) {
+    appendGridPatch(v, t, nx, ny, [&](double u, double w) {
         return SimTK::Vec3((u - 0.5) * lx, (w - 0.5) * ly, 0);
     });
     return buildSurfaceMesh(v, t, "rectangle");
@@ -40,22 +46,22 @@ SurfaceMesh makeSlabMesh(double lx, double ly, double thickness, int nx, int ny)
     auto lerp = [](double a, double b, double s) { return a + (b - a) * s; };
     // Each face is parameterised so that (d/du x d/dv) points outward; the
     // shared boundary vertices coincide and are welded.
-    appendGrid(v, t, nx, ny, [&](double u, double w) {  // top, +z
+    appendGridPatch(v, t, nx, ny, [&](double u, double w) {  // top, +z
         return SimTK::Vec3(lerp(x0, -x0, u), lerp(y0, -y0, w), 0);
     });
-    appendGrid(v, t, ny, nx, [&](double u, double w) {  // bottom, -z
+    appendGridPatch(v, t, ny, nx, [&](double u, double w) {  // bottom, -z
         return SimTK::Vec3(lerp(x0, -x0, w), lerp(y0, -y0, u), z0);
     });
-    appendGrid(v, t, nx, 1, [&](double u, double w) {  // -y
+    appendGridPatch(v, t, nx, 1, [&](double u, double w) {  // -y
         return SimTK::Vec3(lerp(x0, -x0, u), y0, lerp(z0, 0, w));
     });
-    appendGrid(v, t, nx, 1, [&](double u, double w) {  // +y
+    appendGridPatch(v, t, nx, 1, [&](double u, double w) {  // +y
         return SimTK::Vec3(lerp(x0, -x0, u), -y0, lerp(0, z0, w));
     });
-    appendGrid(v, t, ny, 1, [&](double u, double w) {  // -x
+    appendGridPatch(v, t, ny, 1, [&](double u, double w) {  // -x
         return SimTK::Vec3(x0, lerp(y0, -y0, u), lerp(0, z0, w));
     });
-    appendGrid(v, t, ny, 1, [&](double u, double w) {  // +x
+    appendGridPatch(v, t, ny, 1, [&](double u, double w) {  // +x
         return SimTK::Vec3(-x0, lerp(y0, -y0, u), lerp(z0, 0, w));
     });
     return buildSurfaceMesh(v, t, "slab");
@@ -100,7 +106,7 @@ SurfaceMesh makeCylinderMesh(double radius, double length, int around, int along
     std::vector<std::array<int, 3>> t;
     // Side: u around the y axis, w along +y; (d/du x d/dw) points outward
     // when the angle runs from +z towards +x.
-    appendGrid(v, t, around, along, [&](double u, double w) {
+    appendGridPatch(v, t, around, along, [&](double u, double w) {
         const double a = 2 * SimTK::Pi * u;
         return SimTK::Vec3(radius * std::sin(a), (w - 0.5) * length, radius * std::cos(a));
     });

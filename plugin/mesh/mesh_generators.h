@@ -2,9 +2,19 @@
 // normals). Used by tests with closed-form answers, the benchmark and demos.
 #pragma once
 
+#include <functional>
+
 #include "mesh/surface_mesh.h"
 
 namespace kneewear {
+
+/// Appends the grid surface f(u, v), u, v in [0, 1], of (nu + 1) x (nv + 1)
+/// vertices and two triangles per cell. Triangles wind counter-clockwise
+/// about df/du x df/dv, or, if `outward` is nonzero, so that their normals
+/// agree with it at the patch centre.
+void appendGridPatch(std::vector<SimTK::Vec3>& vertices, std::vector<std::array<int, 3>>& triangles,
+                     int nu, int nv, const std::function<SimTK::Vec3(double, double)>& f,
+                     const SimTK::Vec3& outward = SimTK::Vec3(0));
 
 /// Flat rectangle [-lx/2, lx/2] x [-ly/2, ly/2] in the plane z = 0, normal
 /// +z, nx x ny cells of two triangles each.

@@ -61,7 +61,7 @@ TEST(DamageDriver, ResumeIsBitIdenticalToAnUninterruptedRun) {
     {  // Stop after the second simulation, as a crash would.
         CylinderOnPlateRig rig;
         int steps = 0;
-        EXPECT_THROW(DamageDriver(rig, makeSettings(interruptedPath)).run(false, [&](const StepRecord&) {
+        EXPECT_THROW(DamageDriver(rig, makeSettings(interruptedPath)).run(false, [&](const StepRecord&, const SimulationView&) {
             if (++steps == 2) throw Interrupted{};
         }),
                      Interrupted);

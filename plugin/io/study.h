@@ -1,0 +1,54 @@
+// A study: everything one damage prediction needs, read from a TOML or JSON
+// file (rigs/amti/default.toml is the documented example). Every field has a
+// default that reproduces the embedded default case; unknown or mistyped
+// fields are errors naming the field and the file. Values arrive in the
+// units their names state (mm, deg, MPa, mm^3/(N m), Mc) and are stored here
+// in SI.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "common/simbody.h"
+#include "damage/damage_analysis.h"
+#include "evolution/evolution_rule.h"
+#include "material/foundation_material.h"
+#include "units/units.h"
+
+namespace kneewear {
+
+struct Study {
+    std::string source;                   ///< the study file ("" for built-in defaults)
+    std::string rig = "amti";
+
+    // [implant] (paths resolved against the study file's folder)
+    std::string femoralMesh, insertMesh, backingMesh;
+    LengthUnit meshUnit = LengthUnit::Millimetre;
+    std::optional<double> thickness;      ///< constant layer thickness (m) instead of the backing
+    SimTK::Transform femoralPose;         ///< X_GF0: femoral frame (origin on the flexion axis) at zero flexion
+    SimTK::Transform insertPose;          ///< X_GI0: insert frame with every tibial axis at zero
+    std::string medialSide = "-y";        ///< "-y" or "+y": which side of the insert's sagittal plane is medial
+
+    // [waveforms]
+    std::string waveformsFile;
+    double cyclePeriod = 1.0;             ///< s
+    std::string timeColumn = "time_s", flexionColumn = "flexion_deg", apColumn = "ap_mm",
+                ieColumn = "ie_deg", axialColumn = "axial_N";
+
+    FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();  ///< [material]
+    DamageLaws laws;                      ///< [wear]: wearFactor in SI
+    double wearFactorSd = 0;              ///< one standard deviation of k (m^3/(N m))
+    EvolutionRule evolution;              ///< [evolution]
+    double totalCycles = 5e6;             ///< [run]
+    int framesPerCycle = 50;
+    bool dynamic = false;                 ///< forward analysis: "dynamic" or "quasi-static"
+    double detectionThreshold = 1e-5;     ///< m (CMM accuracy 0.01 mm)
+};
+
+/// Reads a .toml or .json study. Throws InputError naming the file and field.
+Study readStudy(const std::string& path);
+
+/// The study as run, in the file's units (for summary.json and fingerprints).
+std::string describeStudy(const Study& study);
+
+}  // namespace kneewear

@@ -1,0 +1,109 @@
+// AMTI knee-simulator station (method.md section 7), as a Simbody system.
+//
+// Ground G: x anterior, y medial-lateral, z superior.
+//   Femoral side: Ground -> Pin "flexion" (about -y through the flexion axis)
+//                 -> femoral component (frame F, origin on the flexion axis).
+//   Tibial side:  Ground -> Slider "ap" (x) -> Slider "ml" (y) -> Slider "si" (z)
+//                 -> Pin "ie" (about z) -> Pin "vv" (about x) -> insert (frame I).
+// Each of ap, ml, si, ie, vv is motion-controlled (WaveformMotion), load-
+// controlled (WaveformMobilityForce) or free; flexion is always motion-
+// controlled. The AMTI station in displacement control (the default): flexion,
+// ap and ie motion; si load (the axial force pushes the tibia up, N); ml and
+// vv free, so the load shares between the condyles as the contact dictates.
+//
+// Static analysis and the quasi-static forward analysis solve the
+// equilibrium of every non-motion axis (Newton, finite-difference Jacobian):
+// the generalized contact force balances the applied load on each. The
+// dynamic forward analysis integrates one cycle (Runge-Kutta-Merson) from the
+// static pose, with the carriage masses and axis dampers below.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+
+#include "driver/rig.h"
+#include "io/periodic_spline.h"
+#include "material/foundation_material.h"
+
+namespace kneewear {
+
+/// The tibial axes, in chain order.
+enum class AmtiAxis { Ap = 0, Ml, Si, Ie, Vv };
+constexpr int kNumAmtiAxes = 5;
+const char* getName(AmtiAxis axis);
+
+enum class AxisControl { Motion, Load, Free };
+
+/// One tibial axis: control mode, waveform (SI: m, rad, N or N m; motion
+/// or load), carriage mass and damping.
+struct AmtiAxisSpec {
+    AxisControl control = AxisControl::Free;
+    std::optional<PeriodicSpline> waveform;   ///< required for Motion and Load
+    double mass = 1.0;                        ///< carriage (and moving fixture) mass (kg), > 0
+    double damping = 0;                       ///< N s/m or N m s/rad; dynamic mode only
+};
+
+struct AmtiStationSpec {
+    SurfaceMesh femoralInF;                   ///< rigid surface, femoral frame F (m)
+    SurfaceMesh insertInI;                    ///< layer surface, insert frame I (m)
+    std::vector<double> thickness;            ///< h_e (m) per insert element
+    SimTK::Transform X_GF0;                   ///< pose of F in G at zero flexion (flexion axis through its origin)
+    SimTK::Transform X_GI0;                   ///< pose of I in G with every tibial axis at zero
+    FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();
+    ContactRegions regions;                   ///< e.g. medial/lateral
+    PeriodicSpline flexion;                   ///< rad, positive = knee flexion
+    std::array<AmtiAxisSpec, kNumAmtiAxes> axes;
+    double femoralMass = 2.0;                 ///< kg
+    double insertMass = 0.5;                  ///< kg
+    bool dynamic = false;                     ///< forward analysis: dynamics (true) or quasi-static
+    double integratorAccuracy = 1e-5;         ///< dynamic mode
+
+    /// Sets the AMTI displacement-control modes: ap and ie motion, si load,
+    /// ml and vv free (waveforms in SI: m, rad, N).
+    void setDisplacementControl(PeriodicSpline ap, PeriodicSpline ie, PeriodicSpline axial);
+};
+
+/// Relative kinematics of the tibial insert with respect to the femoral
+/// component (the six-degree-of-freedom measurement joint), from the zero
+/// pose, SI. Translations: of the insert relative to the femoral origin,
+/// along the insert's axes (x anterior, y, z superior). Rotations: body-fixed
+/// Y-X-Z angles of the insert relative to the femur: flexion (knee flexion
+/// positive), varus-valgus about x, internal-external about z.
+struct KneeKinematics {
+    double flexion = 0, varusValgus = 0, internalExternal = 0;              ///< rad
+    double anteriorPosterior = 0, medialLateral = 0, superiorInferior = 0;  ///< m
+};
+
+class AmtiStation : public Rig {
+public:
+    explicit AmtiStation(AmtiStationSpec spec);
+    ~AmtiStation() override;
+
+    std::string getName() const override { return "amti"; }
+    const ElasticFoundationContact& getContact() const override;
+    DamageField& updDamageField() override { return *m_damage; }
+    double getCycleDuration() const override { return m_spec.flexion.getPeriod(); }
+    SimTK::State findStaticPose() override;
+    std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames) override;
+
+    const AmtiStationSpec& getSpec() const { return m_spec; }
+    const SimTK::MultibodySystem& getSystem() const;
+    /// Insert relative to the femoral component; state realized to Position.
+    KneeKinematics calcKinematics(const SimTK::State& s) const;
+    /// Applied load (N or N m) of a load-controlled axis at the state's time; 0 otherwise.
+    double calcAppliedLoad(const SimTK::State& s, AmtiAxis axis) const;
+    /// Generalized force residual (contact + applied) on each non-motion axis.
+    std::vector<double> calcResiduals(const SimTK::State& s) const;
+
+private:
+    struct Model;
+    void solveEquilibrium(SimTK::State& s) const;
+    void seatOnSi(SimTK::State& s) const;
+
+    AmtiStationSpec m_spec;
+    std::shared_ptr<DamageField> m_damage;
+    std::unique_ptr<Model> m_model;
+};
+
+}  // namespace kneewear
