@@ -38,40 +38,58 @@ void checkOutputFolder(const std::string& dir) {
     out << "ok";
     out.flush();
     if (ec || !out)
-        throw InputError(dir, "output folder cannot be created or written" + (ec ? ": " + ec.message() : std::string()),
-                         "Choose a writable --out folder");
+        throw InputError(
+            dir, "output folder cannot be created or written" + (ec ? ": " + ec.message() : std::string()),
+            "Choose a writable --out folder");
     out.close();
     fs::remove(probe, ec);
 }
 
 nlohmann::json toJson(const DamageMeasures& m) {
-    return {{"wear_volume_mm3", m.wearVolume * 1e9},   {"damage_volume_mm3", m.damageVolume * 1e9},
-            {"wear_depth_mm", m.wearDepth * 1e3},      {"damage_depth_mm", m.damageDepth * 1e3},
-            {"wear_area_mm2", m.wearArea * 1e6},       {"damage_area_mm2", m.damageArea * 1e6}};
+    return {{"wear_volume_mm3", m.wearVolume * 1e9}, {"damage_volume_mm3", m.damageVolume * 1e9},
+            {"wear_depth_mm", m.wearDepth * 1e3},    {"damage_depth_mm", m.damageDepth * 1e3},
+            {"wear_area_mm2", m.wearArea * 1e6},     {"damage_area_mm2", m.damageArea * 1e6}};
 }
 
 // Kinematics, loads and contact forces of one simulation's frames.
 void writeSimulationFrames(const std::string& base, const AmtiStation& station, const SimulationView& view) {
     const double deg = 180 / SimTK::Pi;
-    std::vector<NamedColumn> cols = {{"time", {}},          {"flexion_deg", {}},  {"ap_mm", {}},
-                                     {"ie_deg", {}},        {"vv_deg", {}},       {"ml_mm", {}},
-                                     {"si_mm", {}},         {"axial_load_N", {}}, {"contact_force_total_N", {}},
-                                     {"contact_force_medial_N", {}}, {"contact_force_lateral_N", {}},
-                                     {"contact_area_total_mm2", {}}, {"peak_pressure_MPa", {}}};
+    std::vector<NamedColumn> cols = {{"time", {}},
+                                     {"flexion_deg", {}},
+                                     {"ap_mm", {}},
+                                     {"ie_deg", {}},
+                                     {"vv_deg", {}},
+                                     {"ml_mm", {}},
+                                     {"si_mm", {}},
+                                     {"axial_load_N", {}},
+                                     {"contact_force_total_N", {}},
+                                     {"contact_force_medial_N", {}},
+                                     {"contact_force_lateral_N", {}},
+                                     {"contact_area_total_mm2", {}},
+                                     {"peak_pressure_MPa", {}}};
     const ContactRegions& regions = station.getContact().getParameters().regions;
     auto region = [&](const ContactReport& r, const std::string& name) -> const ContactSummary& {
         for (size_t k = 0; k < regions.names.size(); ++k)
             if (regions.names[k] == name) return r.regions[k];
         return r.total;
     };
-    for (const SimTK::State& s : view.frames) {
+    for (size_t i = 0; i < view.frames.size(); ++i) {
+        const SimTK::State& s = view.frames[i];
         const KneeKinematics k = station.calcKinematics(s);
-        const ContactReport& r = station.getContact().getContactReport(s);
-        const double values[] = {s.getTime(), k.flexion * deg, k.anteriorPosterior * 1e3, k.internalExternal * deg,
-                                 k.varusValgus * deg, k.medialLateral * 1e3, k.superiorInferior * 1e3,
-                                 station.calcAppliedLoad(s, AmtiAxis::Si), -r.total.forceOnLayerInG[2],
-                                 -region(r, "medial").forceOnLayerInG[2], -region(r, "lateral").forceOnLayerInG[2],
-                                 r.total.contactArea * 1e6, r.total.peakPressure * 1e-6};
+        const ContactReport& r = view.reports[i];
+        const double values[] = {s.getTime(),
+                                 k.flexion * deg,
+                                 k.anteriorPosterior * 1e3,
+                                 k.internalExternal * deg,
+                                 k.varusValgus * deg,
+                                 k.medialLateral * 1e3,
+                                 k.superiorInferior * 1e3,
+                                 station.calcAppliedLoad(s, AmtiAxis::Si),
+                                 -r.total.forceOnLayerInG[2],
+                                 -region(r, "medial").forceOnLayerInG[2],
+                                 -region(r, "lateral").forceOnLayerInG[2],
+                                 r.total.contactArea * 1e6,
+                                 r.total.peakPressure * 1e-6};
         for (size_t c = 0; c < cols.size(); ++c) cols[c].second.push_back(values[c]);
     }
     writeStoAndCsv(base, "kneewear simulation frames", cols);
@@ -107,8 +125,8 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
         std::snprintf(name, sizeof name, "simulation_%03d", step.simulation);
         writeSimulationFrames(outDir + "/" + name, station, view);
         std::vector<double> peak(insert.getNumElements(), 0.0);
-        for (const SimTK::State& s : view.frames)
-            for (const ElementContact& c : station.getContact().getContactReport(s).proximity)
+        for (const ContactReport& r : view.reports)
+            for (const ElementContact& c : r.proximity)
                 peak[c.element] = std::max(peak[c.element], c.pressure * 1e-6);
         const DamageState& d = station.updDamageField().getState();
         std::vector<double> wear(d.wearDepth), creep(d.creepDepth), damage(insert.getNumElements());
@@ -118,10 +136,14 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
             creep[e] *= 1e3;
         }
         writeVtp(outDir + "/" + name + "_insert.vtp", insert,
-                 {{"wear_depth_mm", wear}, {"creep_depth_mm", creep}, {"damage_depth_mm", damage},
-                  {"peak_pressure_MPa", peak}, {"thickness_mm", thicknessMm}});
+                 {{"wear_depth_mm", wear},
+                  {"creep_depth_mm", creep},
+                  {"damage_depth_mm", damage},
+                  {"peak_pressure_MPa", peak},
+                  {"thickness_mm", thicknessMm}});
         const double done = step.startCycles + step.cycles;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const double eta = done > 0 ? elapsed * (study.totalCycles - done) / done : 0;
         std::ostringstream line;
         line << std::fixed << std::setprecision(3) << done / 1e6 << " / " << study.totalCycles / 1e6
@@ -129,8 +151,8 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
              << step.measures.back().damageDepth * 1e3 << " mm, ETA " << std::setprecision(0) << eta << " s";
         if (tty) {
             const int width = 30, filled = static_cast<int>(width * done / study.totalCycles);
-            std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << line.str()
-                      << "   " << std::flush;
+            std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
+                      << line.str() << "   " << std::flush;
         } else {
             std::cerr << "kneewear: " << line.str() << '\n';
         }
@@ -147,21 +169,25 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
     writePvd(outDir + "/insert.pvd", series);
 
     const std::vector<std::string>& names = station.getContact().getParameters().regions.names;
-    std::ofstream evolution(outDir + "/evolution.csv");
-    evolution << "simulation,start_cycles,cycles,end_cycles";
     std::vector<std::string> regionNames = names;
     regionNames.push_back("total");
-    for (const std::string& r : regionNames)
-        for (const char* m : {"wear_volume_mm3", "damage_volume_mm3", "wear_depth_mm", "damage_depth_mm",
-                              "wear_area_mm2", "damage_area_mm2"})
-            evolution << ',' << r << '_' << m;
-    evolution << '\n' << std::setprecision(10);
-    for (const StepRecord& s : result.steps) {
-        evolution << s.simulation << ',' << s.startCycles << ',' << s.cycles << ',' << s.startCycles + s.cycles;
-        for (const DamageMeasures& m : s.measures)
-            evolution << ',' << m.wearVolume * 1e9 << ',' << m.damageVolume * 1e9 << ',' << m.wearDepth * 1e3 << ','
-                      << m.damageDepth * 1e3 << ',' << m.wearArea * 1e6 << ',' << m.damageArea * 1e6;
-        evolution << '\n';
+    {  // closed before the plotting script reads it
+        std::ofstream evolution(outDir + "/evolution.csv");
+        evolution << "simulation,start_cycles,cycles,end_cycles";
+        for (const std::string& r : regionNames)
+            for (const char* m : {"wear_volume_mm3", "damage_volume_mm3", "wear_depth_mm", "damage_depth_mm",
+                                  "wear_area_mm2", "damage_area_mm2"})
+                evolution << ',' << r << '_' << m;
+        evolution << '\n' << std::setprecision(10);
+        for (const StepRecord& s : result.steps) {
+            evolution << s.simulation << ',' << s.startCycles << ',' << s.cycles << ','
+                      << s.startCycles + s.cycles;
+            for (const DamageMeasures& m : s.measures)
+                evolution << ',' << m.wearVolume * 1e9 << ',' << m.damageVolume * 1e9 << ','
+                          << m.wearDepth * 1e3 << ',' << m.damageDepth * 1e3 << ',' << m.wearArea * 1e6 << ','
+                          << m.damageArea * 1e6;
+            evolution << '\n';
+        }
     }
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -178,15 +204,17 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
     std::ofstream(outDir + "/summary.json") << summary.dump(2) << '\n';
 
     out << "kneewear run: " << (study.source.empty() ? "(defaults)" : study.source) << "\n"
-        << std::fixed << std::setprecision(3) << result.finalState.cycles / 1e6 << " Mc in " << result.steps.size()
-        << " simulations; wall " << std::setprecision(1) << wall << " s, peak memory " << memory << " MB\n"
+        << std::fixed << std::setprecision(3) << result.finalState.cycles / 1e6 << " Mc in "
+        << result.steps.size() << " simulations; wall " << std::setprecision(1) << wall << " s, peak memory "
+        << memory << " MB\n"
         << std::left << std::setw(9) << "region" << std::right << std::setw(17) << "wear_volume_mm3"
         << std::setw(19) << "damage_volume_mm3" << std::setw(17) << "damage_depth_mm" << std::setw(17)
         << "damage_area_mm2" << '\n';
     for (size_t k = 0; k < regionNames.size(); ++k)
-        out << std::left << std::setw(9) << regionNames[k] << std::right << std::setprecision(3) << std::setw(17)
-            << final[k].wearVolume * 1e9 << std::setw(19) << final[k].damageVolume * 1e9 << std::setw(17)
-            << final[k].damageDepth * 1e3 << std::setw(17) << final[k].damageArea * 1e6 << '\n';
+        out << std::left << std::setw(9) << regionNames[k] << std::right << std::setprecision(3)
+            << std::setw(17) << final[k].wearVolume * 1e9 << std::setw(19) << final[k].damageVolume * 1e9
+            << std::setw(17) << final[k].damageDepth * 1e3 << std::setw(17) << final[k].damageArea * 1e6
+            << '\n';
     out << "results in " << outDir << '\n';
     const std::string cmd = "/usr/bin/python3 '" KNEEWEAR_SCRIPTS_DIR "/plot_knee.py' '" + outDir + "'";
     if (std::system(cmd.c_str()) != 0)

@@ -57,6 +57,9 @@ DriverResult DamageDriver::run(bool resume,
             m_rig.simulateCycle(start, m_settings.framesPerCycle);                       // 2 forward
         const CycleLoading loading =
             calcCycleLoading(contact, frames, m_rig.getCycleDuration());                 // 3 inverse
+        std::vector<ContactReport> reports;  // as the simulation saw them, for the callback
+        if (onStep)
+            for (const SimTK::State& s : frames) reports.push_back(contact.getContactReport(s));
         const double remaining = total - current.cycles;
         double cycles = findEvolutionInterval(m_settings.evolution, current, loading,
                                               m_settings.laws, thickness, remaining);
@@ -79,7 +82,7 @@ DriverResult DamageDriver::run(bool resume,
         if (!m_settings.checkpointPath.empty())
             writeCheckpoint(m_settings.checkpointPath,
                             {m_settings.fingerprint, field.getState(), result.steps, result.probes});
-        if (onStep) onStep(step, SimulationView{frames, loading});
+        if (onStep) onStep(step, SimulationView{frames, reports, loading});
     }
     result.finalState = field.getState();
     return result;

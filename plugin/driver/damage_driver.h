@@ -40,10 +40,13 @@ struct ProbeRecord {
     std::vector<DamageMeasures> measures;
 };
 
-/// What one simulation saw: its frames (states realized to Velocity) and
-/// the inverse analysis of them. Valid only during the callback.
+/// What one simulation saw: its frames (states realized to Velocity), the
+/// contact at each frame as computed before the damage commit (the frames'
+/// own reports would be recomputed with the new damage), and the inverse
+/// analysis. Valid only during the callback.
 struct SimulationView {
     const std::vector<SimTK::State>& frames;
+    const std::vector<ContactReport>& reports;
     const CycleLoading& loading;
 };
 

@@ -120,10 +120,18 @@ KneeKinematics AmtiStation::calcKinematics(const SimTK::State& s) const {
     const SimTK::Transform X_IF = ~m.axes.back().getBodyTransform(s) * m.flexion.getBodyTransform(s);
     const SimTK::Transform X_IF0 = ~m.X_FI0;
     const SimTK::Vec3 a = (~X_IF0.R() * X_IF.R())
-                              .convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence, SimTK::YAxis,
-                                                                     SimTK::XAxis, SimTK::ZAxis);
+                              .convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence, SimTK::ZAxis,
+                                                                     SimTK::XAxis, SimTK::YAxis);
     const SimTK::Vec3 d = X_IF0.p() - X_IF.p();
-    return {-a[0], -a[1], -a[2], d[0], d[1], d[2]};
+    return {-a[2], -a[1], -a[0], d[0], d[1], d[2]};
+}
+
+void AmtiStation::setAxisPosition(SimTK::State& s, AmtiAxis axis, double q) const {
+    m_model->axes[static_cast<int>(axis)].setOneQ(s, 0, q);
+}
+
+double AmtiStation::getAxisPosition(const SimTK::State& s, AmtiAxis axis) const {
+    return m_model->axes[static_cast<int>(axis)].getOneQ(s, 0);
 }
 
 std::vector<double> AmtiStation::calcResiduals(const SimTK::State& s) const {
@@ -137,19 +145,25 @@ std::vector<double> AmtiStation::calcResiduals(const SimTK::State& s) const {
     return r;
 }
 
-void AmtiStation::solveEquilibrium(SimTK::State& s) const {
+bool AmtiStation::solveEquilibrium(SimTK::State& s, bool local) const {
     const Model& m = *m_model;
     const int n = static_cast<int>(m.unknowns.size());
-    if (n == 0) return;
+    if (n == 0) return true;
     auto mobod = [&](int i) -> const SimTK::MobilizedBody& { return m.axes[static_cast<int>(m.unknowns[i])]; };
-    // Residual scales: the applied axial load (>= 10 N), and that times 10 mm for moments.
+    // Residual scales: the applied axial load (>= 10 N), and that times 10 mm
+    // for moments. A local solve stays within a trust region around the start
+    // (1 mm, 3 mm on si, 0.02 rad) so it follows the equilibrium branch it
+    // starts on instead of jumping to another (possibly unstable) one.
     const double forceScale = std::max(10.0, std::abs(calcAppliedLoad(s, AmtiAxis::Si)));
-    std::vector<double> scale(n), q(n), step(n);
+    std::vector<double> scale(n), q(n), step(n), lo(n), hi(n);
     for (int i = 0; i < n; ++i) {
         const bool rot = isRotational(m.unknowns[i]);
         scale[i] = rot ? 0.01 * forceScale : forceScale;
-        step[i] = rot ? 1e-7 : 1e-8;
+        step[i] = rot ? 1e-5 : 1e-6;
         q[i] = mobod(i).getOneQ(s, 0);
+        const double region = !local ? SimTK::Infinity : rot ? 0.02 : m.unknowns[i] == AmtiAxis::Si ? 3e-3 : 1e-3;
+        lo[i] = q[i] - region;
+        hi[i] = q[i] + region;
     }
     auto setQ = [&](const std::vector<double>& x) {
         for (int i = 0; i < n; ++i) mobod(i).setOneQ(s, 0, x[i]);
@@ -159,24 +173,24 @@ void AmtiStation::solveEquilibrium(SimTK::State& s) const {
         for (int i = 0; i < n; ++i) sum += (r[i] / scale[i]) * (r[i] / scale[i]);
         return sum;
     };
-    setQ(q);
-    const int si = static_cast<int>(std::find(m.unknowns.begin(), m.unknowns.end(), AmtiAxis::Si) - m.unknowns.begin());
-    // Re-seat on si when the motion lifted the surfaces apart or Newton stalls.
-    auto reseat = [&] {
-        if (si == n) return false;
-        seatOnSi(s);
-        q[si] = m.axes[static_cast<int>(AmtiAxis::Si)].getOneQ(s, 0);
-        return true;
-    };
-    auto inContact = [&] {
+    // Far from equilibrium (residual above 10 % of the load) steps are accepted
+    // when they lower the potential energy at frozen time: the layer's strain
+    // energy minus the work of the applied loads. Energy descent heads for a
+    // stable equilibrium where a residual-norm descent can stall on the kinks
+    // of a worn surface or climb to an unstable one. Close in, the residual
+    // norm decides: the ray-cast spring force is the energy's gradient only up
+    // to the angle between layer and rigid normals.
+    auto energy = [&] {
         m.system.realize(s, SimTK::Stage::Velocity);
-        return m.contact->getContactReport(s).total.numInContact > 0;
+        double e = m.contact->getContactReport(s).total.strainEnergy;
+        for (int a = 0; a < n; ++a) e -= calcAppliedLoad(s, m.unknowns[a]) * mobod(a).getOneQ(s, 0);
+        return e;
     };
-    if (!inContact()) reseat();
     std::vector<double> r = calcResiduals(s);
-    int reseats = 0;
+    double e = energy();
+    double mu = 1e-6;
     for (int iter = 0; iter < 60; ++iter) {
-        if (merit(r) < 1e-14) return;
+        if (merit(r) < 1e-8) return true;  // 1e-4 of the load
         SimTK::Matrix J(n, n);
         for (int k = 0; k < n; ++k) {
             std::vector<double> qk = q;
@@ -185,45 +199,58 @@ void AmtiStation::solveEquilibrium(SimTK::State& s) const {
             const std::vector<double> rk = calcResiduals(s);
             for (int i = 0; i < n; ++i) J(i, k) = (rk[i] - r[i]) / step[k];
         }
-        SimTK::Vector rhs(n), dx;
-        for (int i = 0; i < n; ++i) rhs[i] = -r[i];
-        SimTK::FactorLU(J).solve(rhs, dx);
-        if (!std::isfinite(dx.normRMS())) {
-            std::ostringstream msg;
-            msg << "AmtiStation: singular equilibrium Jacobian at t = " << s.getTime()
-                << " s (an axis carries no contact stiffness: is the contact lost?)";
-            throw std::runtime_error(msg.str());
-        }
-        // Limit the step (0.5 mm, 0.02 rad), then backtrack on the merit.
-        double limit = 1;
-        for (int i = 0; i < n; ++i)
-            limit = std::min(limit, (isRotational(m.unknowns[i]) ? 0.02 : 5e-4) / std::max(std::abs(dx[i]), 1e-300));
-        double alpha = limit;
-        std::vector<double> trial(n), rt;
+        // Levenberg-Marquardt on the stiffness K = -J: (K + mu diag|K|) dx = r.
+        // Small mu is Newton; large mu steps along the generalized force,
+        // i.e. downhill in potential energy, towards a stable equilibrium.
         bool improved = false;
-        for (int tries = 0; tries < 12 && !improved; ++tries, alpha *= 0.5) {
-            for (int i = 0; i < n; ++i) trial[i] = q[i] + alpha * dx[i];
+        for (int tries = 0; tries < 10 && !improved; ++tries) {
+            SimTK::Matrix A(n, n);
+            SimTK::Vector rhs(n), dx;
+            for (int a = 0; a < n; ++a) {
+                rhs[a] = r[a];
+                for (int b = 0; b < n; ++b) A(a, b) = -J(a, b) + (a == b ? mu * std::abs(J(a, a)) : 0.0);
+            }
+            SimTK::FactorLU(A).solve(rhs, dx);
+            if (!std::isfinite(dx.normRMS())) {
+                mu *= 10;
+                continue;
+            }
+            // At most 0.5 mm or 0.02 rad per axis, and inside the trust region.
+            double limit = 1;
+            for (int a = 0; a < n; ++a)
+                limit = std::min(limit, (isRotational(m.unknowns[a]) ? 0.02 : 5e-4) / std::max(std::abs(dx[a]), 1e-300));
+            std::vector<double> trial(n);
+            for (int a = 0; a < n; ++a) trial[a] = std::clamp(q[a] + limit * dx[a], lo[a], hi[a]);
             setQ(trial);
-            rt = calcResiduals(s);
-            improved = merit(rt) < merit(r);
+            const double et = energy();
+            const std::vector<double> rt = calcResiduals(s);
+            if (merit(r) > 1e-2 ? et < e : merit(rt) < merit(r)) {
+                improved = true;
+                q = trial;
+                r = rt;
+                e = et;
+                mu = std::max(mu / 10, 1e-6);
+            } else {
+                mu *= 10;
+            }
         }
-        if (improved) {
-            q = trial;
-            r = rt;
-        } else {
-            setQ(q);
-            if (++reseats > 3 || !reseat()) break;
-            r = calcResiduals(s);
-        }
+        if (!improved) break;
     }
     setQ(q);
-    if (merit(calcResiduals(s)) > 1e-8) {
-        std::ostringstream msg;
-        msg << "AmtiStation: no static equilibrium at t = " << s.getTime() << " s; residuals";
-        for (int i = 0; i < n; ++i) msg << ' ' << kneewear::getName(m.unknowns[i]) << '=' << r[i];
-        msg << " (N or N m). Check that the implant surfaces touch in the zero pose";
-        throw std::runtime_error(msg.str());
-    }
+    return merit(calcResiduals(s)) < 1e-8;
+}
+
+void AmtiStation::throwNoEquilibrium(const SimTK::State& s) const {
+    const std::vector<double> r = calcResiduals(s);
+    std::ostringstream msg;
+    msg << "AmtiStation: no quasi-static equilibrium at t = " << s.getTime() << " s; residuals";
+    for (size_t i = 0; i < r.size(); ++i) msg << ' ' << kneewear::getName(m_model->unknowns[i]) << '=' << r[i];
+    m_model->system.realize(s, SimTK::Stage::Velocity);
+    const ContactReport& report = m_model->contact->getContactReport(s);
+    msg << " (N or N m), " << report.total.numInContact << " elements in contact carrying "
+        << -report.total.forceOnLayerInG[2] << " N of " << calcAppliedLoad(s, AmtiAxis::Si)
+        << " N. The contact may be lost or the free axes unstable at this point of the cycle";
+    throw std::runtime_error(msg.str());
 }
 
 void AmtiStation::seatOnSi(SimTK::State& s) const {
@@ -257,9 +284,23 @@ SimTK::State AmtiStation::findStaticPose() {
     m.system.realize(s, SimTK::Stage::Time);
     m.system.prescribe(s);
     seatOnSi(s);
-    solveEquilibrium(s);
+    if (!solveEquilibrium(s, false)) throwNoEquilibrium(s);
     m.system.realize(s, SimTK::Stage::Velocity);
     return s;
+}
+
+void AmtiStation::advanceQuasiStatic(SimTK::State& s, double t, int depth) const {
+    const Model& m = *m_model;
+    const SimTK::State before = s;
+    s.updTime() = t;
+    m.system.realize(s, SimTK::Stage::Time);
+    m.system.prescribe(s);
+    if (solveEquilibrium(s, true)) return;
+    // Too far for a local solve: halve the time step (the branch moved fast).
+    if (depth >= 8) throwNoEquilibrium(s);
+    s = before;
+    advanceQuasiStatic(s, 0.5 * (before.getTime() + t), depth + 1);
+    advanceQuasiStatic(s, t, depth + 1);
 }
 
 std::vector<SimTK::State> AmtiStation::simulateCycle(const SimTK::State& start, int numFrames) {
@@ -270,10 +311,7 @@ std::vector<SimTK::State> AmtiStation::simulateCycle(const SimTK::State& start, 
     if (!m_spec.dynamic) {
         SimTK::State s = start;
         for (int i = 0; i < numFrames; ++i) {
-            s.updTime() = start.getTime() + i * T / numFrames;
-            m.system.realize(s, SimTK::Stage::Time);
-            m.system.prescribe(s);
-            solveEquilibrium(s);  // from the previous frame's pose
+            if (i > 0) advanceQuasiStatic(s, start.getTime() + i * T / numFrames, 0);
             m.system.realize(s, SimTK::Stage::Velocity);
             frames.push_back(s);
             m.system.realize(frames.back(), SimTK::Stage::Velocity);  // a copied State must be re-realized

@@ -67,9 +67,11 @@ struct AmtiStationSpec {
 /// Relative kinematics of the tibial insert with respect to the femoral
 /// component (the six-degree-of-freedom measurement joint), from the zero
 /// pose, SI. Translations: of the insert relative to the femoral origin,
-/// along the insert's axes (x anterior, y, z superior). Rotations: body-fixed
-/// Y-X-Z angles of the insert relative to the femur: flexion (knee flexion
-/// positive), varus-valgus about x, internal-external about z.
+/// along the insert's axes (x anterior, y, z superior). Rotations: of the
+/// insert relative to the femur, body-fixed Z-X-Y angles of the femur in the
+/// insert frame, negated: internal-external about the tibial z axis first,
+/// then varus-valgus about x, then flexion (knee flexion positive) - a
+/// Grood-Suntay-like sequence.
 struct KneeKinematics {
     double flexion = 0, varusValgus = 0, internalExternal = 0;              ///< rad
     double anteriorPosterior = 0, medialLateral = 0, superiorInferior = 0;  ///< m
@@ -93,13 +95,20 @@ public:
     KneeKinematics calcKinematics(const SimTK::State& s) const;
     /// Applied load (N or N m) of a load-controlled axis at the state's time; 0 otherwise.
     double calcAppliedLoad(const SimTK::State& s, AmtiAxis axis) const;
+    /// Sets the position (m or rad) of a tibial axis in `s` (invalidates Position).
+    void setAxisPosition(SimTK::State& s, AmtiAxis axis, double q) const;
+    double getAxisPosition(const SimTK::State& s, AmtiAxis axis) const;
     /// Generalized force residual (contact + applied) on each non-motion axis.
     std::vector<double> calcResiduals(const SimTK::State& s) const;
 
 private:
     struct Model;
-    void solveEquilibrium(SimTK::State& s) const;
+    // Newton on the non-motion axes; `local` keeps it near the start. Returns convergence.
+    bool solveEquilibrium(SimTK::State& s, bool local) const;
+    // Moves s to time t along its equilibrium branch, halving steps as needed.
+    void advanceQuasiStatic(SimTK::State& s, double t, int depth) const;
     void seatOnSi(SimTK::State& s) const;
+    [[noreturn]] void throwNoEquilibrium(const SimTK::State& s) const;
 
     AmtiStationSpec m_spec;
     std::shared_ptr<DamageField> m_damage;

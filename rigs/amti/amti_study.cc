@@ -1,5 +1,6 @@
 #include "amti/amti_study.h"
 
+#include "common/input_error.h"
 #include "io/waveforms.h"
 #include "mesh/layer_thickness.h"
 
@@ -31,6 +32,16 @@ AmtiStationSpec makeAmtiStationSpec(const Study& study, std::vector<std::string>
                        {"ie", study.ieColumn, deg},
                        {"axial", study.axialColumn, 1.0}},
                       study.cyclePeriod);
+    // The contact cannot pull: an axial force that turns tensile anywhere in
+    // the cycle (spline overshoot of a too-coarse table included) is an error.
+    for (int i = 0; i < 2000; ++i) {
+        const double t = study.cyclePeriod * i / 2000, f = w.get("axial").calcValue(t);
+        if (f <= 0)
+            throw InputError(study.waveformsFile,
+                             "column '" + study.axialColumn + "' interpolates to " + std::to_string(f) + " N at t = " +
+                                 std::to_string(t) + " s; the axial force must stay compressive (> 0)",
+                             "Sample steep changes more densely (1 % steps) or raise the minimum force");
+    }
     spec.flexion = w.get("flexion");
     spec.setDisplacementControl(w.get("ap"), w.get("ie"), w.get("axial"));
     spec.dynamic = study.dynamic;

@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""Figures of a knee prediction written by `kneewear run --out DIR`.
+
+Reads DIR/evolution.csv, DIR/summary.json and the last DIR/simulation_*_insert.vtp;
+writes DIR/wear_volume.png (wear volume against cycles with the +-1 SD band of
+the wear factor), DIR/depth_area.png (damage depth and area per condyle) and
+DIR/damage_map.png (top view of the insert's damage depth per condyle, maximum
+marked). Runs with Debian's /usr/bin/python3 (python3-matplotlib, numpy).
+"""
+import csv
+import glob
+import json
+import sys
+import xml.etree.ElementTree as ET
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.tri as mtri  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def read_evolution(out):
+    with open(f"{out}/evolution.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    col = lambda name: np.array([0.0] + [float(r[name]) for r in rows])
+    return col, np.array([0.0] + [float(r["end_cycles"]) / 1e6 for r in rows])
+
+
+def read_vtp(path):
+    root = ET.parse(path).getroot()
+    arrays = {a.get("Name"): np.array(a.text.split(), dtype=float) for a in root.iter("DataArray")}
+    points = arrays["position_mm"].reshape(-1, 3)
+    triangles = arrays["connectivity"].astype(int).reshape(-1, 3)
+    return points, triangles, arrays
+
+
+def main(out):
+    col, mc = read_evolution(out)
+    summary = json.load(open(f"{out}/summary.json"))
+    k, sd = summary["wear_factor_mm3_per_Nm"], summary["wear_factor_sd_mm3_per_Nm"]
+
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    volume = col("total_wear_volume_mm3")
+    ax.plot(mc, volume, "o-", color="C0", label=f"predicted, k = {k:.3g}")
+    # Archard wear volume is proportional to k, so +-1 SD of k scales it.
+    ax.fill_between(mc, volume * (k - sd) / k, volume * (k + sd) / k, color="C0", alpha=0.2,
+                    label=f"k +- 1 SD ({sd:.2g} mm$^3$/(N m))")
+    ax.plot(mc, col("total_damage_volume_mm3"), "s--", color="C3", label="damage (wear + creep)")
+    ax.set(xlabel="cycles (Mc)", ylabel="volume (mm$^3$)", title="Insert wear volume")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(f"{out}/wear_volume.png", dpi=120)
+
+    fig, (ax_d, ax_a) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for region, color in (("medial", "C0"), ("lateral", "C1")):
+        ax_d.plot(mc, col(f"{region}_damage_depth_mm"), "o-", color=color, label=f"{region} damage")
+        ax_d.plot(mc, col(f"{region}_wear_depth_mm"), ":", color=color, label=f"{region} wear")
+        ax_a.plot(mc, col(f"{region}_damage_area_mm2"), "o-", color=color, label=region)
+    ax_d.set(xlabel="cycles (Mc)", ylabel="depth (mm)", title="Maximum depth per condyle")
+    ax_a.set(xlabel="cycles (Mc)", ylabel="area (mm$^2$)", title="Damage area per condyle")
+    ax_d.legend()
+    ax_a.legend()
+    fig.tight_layout()
+    fig.savefig(f"{out}/depth_area.png", dpi=120)
+
+    last = sorted(glob.glob(f"{out}/simulation_*_insert.vtp"))[-1]
+    points, triangles, arrays = read_vtp(last)
+    damage = arrays["damage_depth_mm"]
+    tri = mtri.Triangulation(points[:, 1], points[:, 0], triangles)  # ML across, AP up
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    shade = ax.tripcolor(tri, facecolors=damage, cmap="viridis", shading="flat")
+    fig.colorbar(shade, ax=ax, label="damage depth (mm)")
+    centroids = points[triangles].mean(axis=1)
+    for side, name in ((centroids[:, 1] < 0, "y < 0"), (centroids[:, 1] >= 0, "y >= 0")):
+        i = np.flatnonzero(side)[np.argmax(damage[side])]
+        ax.plot(centroids[i, 1], centroids[i, 0], "r+", markersize=14, mew=2)
+        ax.annotate(f"max {damage[i]:.3f} mm", (centroids[i, 1], centroids[i, 0]), color="white",
+                    xytext=(6, 6), textcoords="offset points")
+    ax.set(xlabel="medial-lateral y (mm)", ylabel="anterior-posterior x (mm)", aspect="equal",
+           title=f"Damage depth after {summary['cycles'] / 1e6:.2f} Mc (top view)")
+    fig.tight_layout()
+    fig.savefig(f"{out}/damage_map.png", dpi=120)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_knee.py DIR")
+    main(sys.argv[1])
