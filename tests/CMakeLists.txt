@@ -2,13 +2,16 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test executable per component, mirroring plugin/.
+# Tests labelled `slow` run in the default suite but not under the sanitizers.
 function(kneewear_add_test name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE kneewear kneewear_rig_indenter kneewear_rig_cylinder GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE kneewear kneewear_rig_indenter kneewear_rig_cylinder kneewear_rig_amti GTest::gtest_main)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE
-    KNEEWEAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+    KNEEWEAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    KNEEWEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set(labels unit ${ARGN})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${labels}")
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
@@ -30,6 +33,19 @@ kneewear_add_test(checkpoint_test io/checkpoint_test.cc)
 kneewear_add_test(damage_driver_test driver/damage_driver_test.cc)
 kneewear_add_test(cylinder_on_plate_closed_form_test rigs/cylinder/cylinder_on_plate_closed_form_test.cc)
 kneewear_add_test(cylinder_validation_test rigs/cylinder/cylinder_validation_test.cc)
+kneewear_add_test(periodic_spline_test io/periodic_spline_test.cc)
+kneewear_add_test(waveforms_test io/waveforms_test.cc)
+kneewear_add_test(study_test io/study_test.cc)
+kneewear_add_test(result_files_test io/result_files_test.cc)
+kneewear_add_test(implant_geometry_test mesh/implant_geometry_test.cc)
+kneewear_add_test(amti_station_test rigs/amti/amti_station_test.cc slow)
+
+# The .vtp files must open in a real VTK reader (python3-vtk9).
+# result_files_test writes the file first (in this same test, so -j cannot reorder them).
+add_test(NAME vtp_reads_back_in_vtk
+  COMMAND sh -c "$<TARGET_FILE:result_files_test> --gtest_filter=ResultFiles.* > /dev/null && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/read_vtp.py ${CMAKE_CURRENT_BINARY_DIR}/tmp/vtp_reads_back_in_vtk.vtp"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(vtp_reads_back_in_vtk PROPERTIES LABELS unit ENVIRONMENT "KNEEWEAR_VTP_COPY=${CMAKE_CURRENT_BINARY_DIR}/tmp/vtp_reads_back_in_vtk.vtp")
 kneewear_add_test(elastic_foundation_contact_test contact/elastic_foundation_contact_test.cc)
 
 # The NDEBUG guard itself: a translation unit that includes kneewear's

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/simbody.h"
+
 namespace kneewear {
 
 TEST(PeriodicSpline, InterpolatesAndIsPeriodicWithDerivatives) {

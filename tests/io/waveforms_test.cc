@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "common/input_error.h"
+#include "common/simbody.h"
 
 namespace kneewear {
 namespace {
@@ -31,19 +33,27 @@ void expectInputError(F f, std::initializer_list<std::string> parts) {
 
 const std::vector<WaveformChannel> kChannels = {{"flexion", "flexion_deg", SimTK::Pi / 180}, {"axial", "axial_N", 1}};
 
+// Rows t = 0, 0.05, ..., `last` of (t, 20 sin(pi t), 100 + 300 t (1 - t)) joined by `sep`.
+std::string makeRows(double last, const char* sep, bool close = true) {
+    std::ostringstream rows;
+    for (int i = 0; i * 0.05 <= last + 1e-9; ++i) {
+        const double t = i * 0.05, u = close ? t : 0.3 * t;
+        rows << t << sep << 20 * std::sin(SimTK::Pi * u) << sep << 100 + 300 * u * (1 - u) << '\n';
+    }
+    return rows.str();
+}
+
 }  // namespace
 
 TEST(Waveforms, CsvAndStoGiveTheSameSplinesInSi) {
-    const std::string csv = writeFile("w.csv",
-                                      "# comment\ntime_s,flexion_deg,axial_N\n0,0,100\n0.25,10,400\n0.5,20,100\n"
-                                      "0.75,10,50\n1.0,0,100\n");
-    const std::string sto = writeFile("w.sto",
-                                      "waveforms\nversion=1\ninDegrees=yes\nendheader\ntime_s\tflexion_deg\taxial_N\n"
-                                      "0\t0\t100\n0.25\t10\t400\n0.5\t20\t100\n0.75\t10\t50\n");
+    // The CSV closes the cycle with a row at t = 1 s; the .sto stops at 0.95 s.
+    const std::string csv = writeFile("w.csv", "# comment\ntime_s,flexion_deg,axial_N\n" + makeRows(1.0, ","));
+    const std::string sto = writeFile("w.sto", "waveforms\nversion=1\ninDegrees=yes\nendheader\ntime_s\tflexion_deg\taxial_N\n" +
+                                                   makeRows(0.95, "\t"));
     const Waveforms a(readWaveformTable(csv), "time_s", kChannels, 1.0);
     const Waveforms b(readWaveformTable(sto), "time_s", kChannels, 1.0);
-    EXPECT_NEAR(a.get("flexion").calcValue(0.5), 20 * SimTK::Pi / 180, 1e-15);
-    EXPECT_NEAR(a.get("axial").calcValue(0.25), 400, 1e-12);
+    EXPECT_NEAR(a.get("flexion").calcValue(0.5), 20 * SimTK::Pi / 180, 1e-12);  // degrees to radians
+    EXPECT_NEAR(a.get("axial").calcValue(0.3), 100 + 300 * 0.3 * 0.7, 1e-9);
     for (double t : {0.1, 0.6, 0.95})
         EXPECT_NEAR(a.get("flexion").calcValue(t), b.get("flexion").calcValue(t), 1e-15);
 }
@@ -60,11 +70,11 @@ TEST(Waveforms, BadFilesAreClearErrors) {
     const std::string sparse = writeFile("sparse.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.5,1,2\n0.6,1,2\n");
     expectInputError([&] { Waveforms(readWaveformTable(sparse), "time_s", kChannels, 1.0); },
                      {"sparse.csv", "gap of"});
-    const std::string cols = writeFile("cols.csv", "time_s,knee_angle,axial_N\n0,0,1\n0.05,1,2\n0.1,1,2\n");
-    expectInputError([&] { Waveforms(readWaveformTable(cols), "time_s", kChannels, 0.15); },
+    const std::string cols = writeFile("cols.csv", "time_s,knee_angle,axial_N\n" + makeRows(0.95, ","));
+    expectInputError([&] { Waveforms(readWaveformTable(cols), "time_s", kChannels, 1.0); },
                      {"cols.csv", "no column 'flexion_deg'", "knee_angle"});
-    const std::string open = writeFile("open.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.05,1,2\n0.1,1,2\n0.15,5,3\n");
-    expectInputError([&] { Waveforms(readWaveformTable(open), "time_s", kChannels, 0.15); },
+    const std::string open = writeFile("open.csv", "time_s,flexion_deg,axial_N\n" + makeRows(1.0, ",", false));
+    expectInputError([&] { Waveforms(readWaveformTable(open), "time_s", kChannels, 1.0); },
                      {"open.csv", "ends the cycle"});
 }
 

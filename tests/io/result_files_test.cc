@@ -1,0 +1,38 @@
+#include "io/result_files.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "io/waveforms.h"
+#include "mesh/mesh_generators.h"
+
+namespace kneewear {
+
+TEST(ResultFiles, VtpPvdAndStoAreWellFormed) {
+    const std::string dir = KNEEWEAR_TEST_TMP;
+    const SurfaceMesh m = makeRectangleMesh(0.02, 0.01, 4, 2);  // 16 triangles
+    std::vector<double> depth(16);
+    for (int e = 0; e < 16; ++e) depth[e] = 0.01 * e;
+    // read_vtp.py (ctest vtp_reads_back_in_vtk) opens this file with VTK's
+    // XML reader and checks 16 cells, 15 points and these values.
+    writeVtp(dir + "/result_files_test.vtp", m, {{"damage_depth_mm", depth}});
+    // The ctest vtp_reads_back_in_vtk names its own copy, so parallel runs of
+    // this test never hand VTK a half-written file.
+    if (const char* copy = std::getenv("KNEEWEAR_VTP_COPY")) writeVtp(copy, m, {{"damage_depth_mm", depth}});
+    writePvd(dir + "/result_files_test.pvd", {{0.25, "result_files_test.vtp"}});
+    std::stringstream pvd;
+    pvd << std::ifstream(dir + "/result_files_test.pvd").rdbuf();
+    EXPECT_NE(pvd.str().find("timestep=\"0.25\""), std::string::npos);
+    // The .sto reads back through kneewear's own OpenSim reader.
+    writeStoAndCsv(dir + "/result_files_test", "frames", {{"time", {0, 0.5}}, {"flexion_deg", {1, 2}}});
+    const WaveformTable sto = readWaveformTable(dir + "/result_files_test.sto");
+    const WaveformTable csv = readWaveformTable(dir + "/result_files_test.csv");
+    ASSERT_EQ(sto.columns, csv.columns);
+    EXPECT_EQ(sto.data[1], (std::vector<double>{1, 2}));
+    EXPECT_EQ(csv.data[0], (std::vector<double>{0, 0.5}));
+}
+
+}  // namespace kneewear

@@ -1,0 +1,134 @@
+// AMTI station acceptance (issue 4) on a coarse version of the default
+// implant (same geometry, fewer triangles) and the default waveforms.
+#include "amti/amti_station.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "damage/damage_analysis.h"
+#include "driver/damage_driver.h"
+#include "io/waveforms.h"
+#include "mesh/implant_geometry.h"
+#include "mesh/layer_thickness.h"
+#include "units/units.h"
+
+namespace kneewear {
+namespace {
+
+// The default implant, or a coarser one (fewer triangles, same geometry).
+AmtiStationSpec makeCoarseSpec(int insertCellsMl = 50) {
+    CruciateRetainingImplantSpec implant;
+    implant.insertCellsMl = insertCellsMl;
+    implant.insertCellsAp = insertCellsMl * 2 / 3;
+    const ImplantMeshes m = makeCruciateRetainingImplant(implant);
+    AmtiStationSpec spec;
+    spec.femoralInF = m.femoral;
+    spec.insertInI = m.insertSurface;
+    spec.thickness = calcThicknessToBacking(m.insertSurface, m.insertBacking);
+    spec.X_GF0 = SimTK::Transform(SimTK::Vec3(0, 0, implant.calcFlexionAxisHeight()));
+    spec.regions = ContactRegions::splitByPlane(m.insertSurface, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0), "medial",
+                                                "lateral");
+    const double deg = SimTK::Pi / 180;
+    const Waveforms w(readWaveformTable(KNEEWEAR_SOURCE_DIR "/rigs/amti/default_waveforms.csv"), "time_s",
+                      {{"flexion", "flexion_deg", deg}, {"ap", "ap_mm", 1e-3}, {"ie", "ie_deg", deg}, {"axial", "axial_N", 1}},
+                      1.0);
+    spec.flexion = w.get("flexion");
+    spec.setDisplacementControl(w.get("ap"), w.get("ie"), w.get("axial"));
+    return spec;
+}
+
+DriverSettings makeSettings(EvolutionRule::Method method, double cycles = 1e6) {
+    DriverSettings s;
+    s.laws.wearFactor = wearFactorSiFromMm3PerNm(2.59e-7);
+    s.evolution.method = method;
+    s.evolution.interval = 2.5e5;
+    s.evolution.threshold = 0.01;
+    s.totalCycles = cycles;
+    s.framesPerCycle = 16;
+    s.detectionThreshold = 1e-5;
+    return s;
+}
+
+}  // namespace
+
+TEST(AmtiStation, QuasiStaticContactCarriesTheAxialLoadAtEveryFrame) {
+    AmtiStation station(makeCoarseSpec());
+    const std::vector<SimTK::State> frames = station.simulateCycle(station.findStaticPose(), 25);
+    const AmtiStationSpec& spec = station.getSpec();
+    for (const SimTK::State& s : frames) {
+        const double load = station.calcAppliedLoad(s, AmtiAxis::Si);
+        const ContactReport& r = station.getContact().getContactReport(s);
+        EXPECT_NEAR(-r.total.forceOnLayerInG[2] / load, 1, 0.01) << "t = " << s.getTime();
+        // The measurement joint reports the prescribed axes, up to the small
+        // free varus-valgus tilt that enters the relative rotation.
+        const KneeKinematics k = station.calcKinematics(s);
+        EXPECT_NEAR(k.flexion, spec.flexion.calcValue(s.getTime()), 5e-3);
+        EXPECT_NEAR(k.internalExternal, spec.axes[int(AmtiAxis::Ie)].waveform->calcValue(s.getTime()), 5e-3);
+        EXPECT_LT(std::abs(k.varusValgus), 0.05);
+        EXPECT_GT(r.regions[0].numInContact, 0);  // both condyles carry load
+        EXPECT_GT(r.regions[1].numInContact, 0);
+    }
+}
+
+TEST(AmtiStation, WearVolumeEqualsAnIndependentArchardSum) {
+    // k N sum_frames sum_elements |F_e| |v_e| dt, from the per-element outputs.
+    AmtiStation station(makeCoarseSpec());
+    const DriverSettings settings = makeSettings(EvolutionRule::Method::None);
+    double archard = 0;
+    const DriverResult result = DamageDriver(station, settings).run(false, [&](const StepRecord&, const SimulationView& v) {
+        const double dt = station.getCycleDuration() / v.reports.size();
+        for (const ContactReport& r : v.reports)
+            for (const ElementContact& c : r.proximity)
+                archard += c.forceOnLayerInG.norm() * c.slipVelocityInB.norm() * dt;
+    });
+    const double expected = settings.laws.wearFactor * settings.totalCycles * archard;
+    EXPECT_GT(expected, 1e-9);  // mm^3 of wear, not nothing
+    EXPECT_NEAR(result.steps.back().measures.back().wearVolume / expected, 1, 1e-9);
+}
+
+TEST(AmtiStation, EvolutionWearFactorCreepAndMaterialTrends) {
+    auto run = [](const DriverSettings& s, FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe()) {
+        AmtiStationSpec spec = makeCoarseSpec();
+        spec.material = material;
+        AmtiStation station(spec);
+        return DamageDriver(station, s).run().steps.back().measures.back();
+    };
+    const DamageMeasures none = run(makeSettings(EvolutionRule::Method::None));
+    const DamageMeasures fixed = run(makeSettings(EvolutionRule::Method::Fixed));
+    const DamageMeasures variable = run(makeSettings(EvolutionRule::Method::Variable));
+    // Wear volume barely depends on the evolution method (motion-controlled, flat insert).
+    EXPECT_NEAR(fixed.wearVolume / none.wearVolume, 1, 0.02);
+    EXPECT_NEAR(variable.wearVolume / none.wearVolume, 1, 0.02);
+    // Without evolution depth is over- and area under-predicted.
+    EXPECT_LT(fixed.damageDepth, none.damageDepth);
+    EXPECT_LT(variable.damageDepth, none.damageDepth);
+    EXPECT_GT(fixed.damageArea, none.damageArea);
+    EXPECT_GT(variable.damageArea, none.damageArea);
+    // Halving k halves the wear volume.
+    DriverSettings half = makeSettings(EvolutionRule::Method::Fixed);
+    half.laws.wearFactor /= 2;
+    EXPECT_NEAR(run(half).wearVolume / fixed.wearVolume, 0.5, 0.01);
+    // Without creep the damage depth drops.
+    DriverSettings noCreep = makeSettings(EvolutionRule::Method::Fixed);
+    noCreep.laws.creepEnabled = false;
+    EXPECT_LT(run(noCreep).damageDepth, 0.8 * fixed.damageDepth);
+    // The linear material runs too (and is stiffer: smaller contact, deeper wear).
+    const DamageMeasures linear = run(makeSettings(EvolutionRule::Method::Fixed), FoundationMaterial::linearUhmwpe());
+    EXPECT_GT(linear.wearVolume, 0);
+    EXPECT_NEAR(linear.wearVolume / fixed.wearVolume, 1, 0.1);
+}
+
+TEST(AmtiStation, SurfacesThatDoNotTouchAreAClearError) {
+    AmtiStationSpec spec = makeCoarseSpec();
+    spec.X_GF0 = SimTK::Transform(SimTK::Vec3(0, 0, 0.045 + 0.01));  // 10 mm gap
+    AmtiStation station(spec);
+    try {
+        station.findStaticPose();
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("femoral_pose"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace kneewear
