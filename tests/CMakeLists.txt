@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test executable per component, mirroring plugin/.
-# Tests labelled `slow` run in the default suite but not under the sanitizers.
+# Every test runs in the default suite; those labelled `slow` (not `unit`)
+# are left out of the sanitizer run.
 function(kneewear_add_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE kneewear kneewear_rig_indenter kneewear_rig_cylinder kneewear_rig_amti GTest::gtest_main)
@@ -10,8 +11,11 @@ function(kneewear_add_test name source)
   target_compile_definitions(${name} PRIVATE
     KNEEWEAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
     KNEEWEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  set(labels unit ${ARGN})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${labels}")
+  set(label unit)
+  if(ARGN)
+    set(label ${ARGN})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${label})
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
