@@ -145,24 +145,11 @@ std::vector<double> AmtiStation::calcResiduals(const SimTK::State& s) const {
     return r;
 }
 
-bool AmtiStation::solveEquilibrium(SimTK::State& s, bool local, std::optional<AmtiAxis> held) const {
+bool AmtiStation::solveEquilibrium(SimTK::State& s, bool local) const {
     const Model& m = *m_model;
-    std::vector<AmtiAxis> axes;  // solved for: the non-motion axes but `held`
-    std::vector<int> rows;       // their rows in calcResiduals()
-    for (size_t i = 0; i < m.unknowns.size(); ++i)
-        if (m.unknowns[i] != held) {
-            axes.push_back(m.unknowns[i]);
-            rows.push_back(static_cast<int>(i));
-        }
-    const int n = static_cast<int>(axes.size());
+    const int n = static_cast<int>(m.unknowns.size());
     if (n == 0) return true;
-    auto mobod = [&](int i) -> const SimTK::MobilizedBody& { return m.axes[static_cast<int>(axes[i])]; };
-    auto residuals = [&] {
-        const std::vector<double> all = calcResiduals(s);
-        std::vector<double> r(n);
-        for (int i = 0; i < n; ++i) r[i] = all[rows[i]];
-        return r;
-    };
+    auto mobod = [&](int i) -> const SimTK::MobilizedBody& { return m.axes[static_cast<int>(m.unknowns[i])]; };
     // Residual scales: the applied axial load (>= 10 N), and that times 10 mm
     // for moments. A local solve stays within a trust region around the start
     // (1 mm, 3 mm on si, 0.02 rad) so it follows the equilibrium branch it
@@ -170,11 +157,11 @@ bool AmtiStation::solveEquilibrium(SimTK::State& s, bool local, std::optional<Am
     const double forceScale = std::max(10.0, std::abs(calcAppliedLoad(s, AmtiAxis::Si)));
     std::vector<double> scale(n), q(n), step(n), lo(n), hi(n);
     for (int i = 0; i < n; ++i) {
-        const bool rot = isRotational(axes[i]);
+        const bool rot = isRotational(m.unknowns[i]);
         scale[i] = rot ? 0.01 * forceScale : forceScale;
         step[i] = rot ? 1e-5 : 1e-6;
         q[i] = mobod(i).getOneQ(s, 0);
-        const double region = !local ? SimTK::Infinity : rot ? 0.02 : axes[i] == AmtiAxis::Si ? 3e-3 : 1e-3;
+        const double region = !local ? SimTK::Infinity : rot ? 0.02 : m.unknowns[i] == AmtiAxis::Si ? 3e-3 : 1e-3;
         lo[i] = q[i] - region;
         hi[i] = q[i] + region;
     }
@@ -186,21 +173,20 @@ bool AmtiStation::solveEquilibrium(SimTK::State& s, bool local, std::optional<Am
         for (int i = 0; i < n; ++i) sum += (r[i] / scale[i]) * (r[i] / scale[i]);
         return sum;
     };
-    // A step is accepted when it lowers the residual norm or, far from
-    // equilibrium (residual above 10 % of the load), the potential energy at
-    // frozen time: the layer's strain energy minus the work of the applied
-    // loads. Energy descent heads for a stable equilibrium where a residual
-    // descent alone can stall on the kinks of a worn surface or climb to an
-    // unstable one; it is not used close in, because the ray-cast spring
-    // force is the energy's gradient only up to the angle between layer and
-    // rigid normals.
+    // Far from equilibrium (residual above 10 % of the load) steps are accepted
+    // when they lower the potential energy at frozen time: the layer's strain
+    // energy minus the work of the applied loads. Energy descent heads for a
+    // stable equilibrium where a residual-norm descent can stall on the kinks
+    // of a worn surface or climb to an unstable one. Close in, the residual
+    // norm decides: the ray-cast spring force is the energy's gradient only up
+    // to the angle between layer and rigid normals.
     auto energy = [&] {
         m.system.realize(s, SimTK::Stage::Velocity);
         double e = m.contact->getContactReport(s).total.strainEnergy;
-        for (int a = 0; a < n; ++a) e -= calcAppliedLoad(s, axes[a]) * mobod(a).getOneQ(s, 0);
+        for (int a = 0; a < n; ++a) e -= calcAppliedLoad(s, m.unknowns[a]) * mobod(a).getOneQ(s, 0);
         return e;
     };
-    std::vector<double> r = residuals();
+    std::vector<double> r = calcResiduals(s);
     double e = energy();
     double mu = 1e-6;
     for (int iter = 0; iter < 60; ++iter) {
@@ -210,29 +196,19 @@ bool AmtiStation::solveEquilibrium(SimTK::State& s, bool local, std::optional<Am
             std::vector<double> qk = q;
             qk[k] += step[k];
             setQ(qk);
-            const std::vector<double> rk = residuals();
+            const std::vector<double> rk = calcResiduals(s);
             for (int i = 0; i < n; ++i) J(i, k) = (rk[i] - r[i]) / step[k];
         }
-        // Levenberg-Marquardt on the scaled residuals: (J'WJ + mu diag J'WJ) dx
-        // = -J'W r, W = diag(1 / scale^2). Small mu is Newton; large mu is a
-        // short step down the merit's gradient, so some mu always improves.
-        SimTK::Matrix JtWJ(n, n);
-        SimTK::Vector JtWr(n);
-        for (int a = 0; a < n; ++a) {
-            JtWr[a] = 0;
-            for (int i = 0; i < n; ++i) JtWr[a] += J(i, a) * r[i] / (scale[i] * scale[i]);
-            for (int b = 0; b < n; ++b) {
-                JtWJ(a, b) = 0;
-                for (int i = 0; i < n; ++i) JtWJ(a, b) += J(i, a) * J(i, b) / (scale[i] * scale[i]);
-            }
-        }
+        // Levenberg-Marquardt on the stiffness K = -J: (K + mu diag|K|) dx = r.
+        // Small mu is Newton; large mu steps along the generalized force,
+        // i.e. downhill in potential energy, towards a stable equilibrium.
         bool improved = false;
-        for (int tries = 0; tries < 16 && !improved; ++tries) {
-            SimTK::Matrix A = JtWJ;
+        for (int tries = 0; tries < 10 && !improved; ++tries) {
+            SimTK::Matrix A(n, n);
             SimTK::Vector rhs(n), dx;
             for (int a = 0; a < n; ++a) {
-                rhs[a] = -JtWr[a];
-                A(a, a) += mu * std::max(JtWJ(a, a), 1e-300);
+                rhs[a] = r[a];
+                for (int b = 0; b < n; ++b) A(a, b) = -J(a, b) + (a == b ? mu * std::abs(J(a, a)) : 0.0);
             }
             SimTK::FactorLU(A).solve(rhs, dx);
             if (!std::isfinite(dx.normRMS())) {
@@ -242,13 +218,13 @@ bool AmtiStation::solveEquilibrium(SimTK::State& s, bool local, std::optional<Am
             // At most 0.5 mm or 0.02 rad per axis, and inside the trust region.
             double limit = 1;
             for (int a = 0; a < n; ++a)
-                limit = std::min(limit, (isRotational(axes[a]) ? 0.02 : 5e-4) / std::max(std::abs(dx[a]), 1e-300));
+                limit = std::min(limit, (isRotational(m.unknowns[a]) ? 0.02 : 5e-4) / std::max(std::abs(dx[a]), 1e-300));
             std::vector<double> trial(n);
             for (int a = 0; a < n; ++a) trial[a] = std::clamp(q[a] + limit * dx[a], lo[a], hi[a]);
             setQ(trial);
             const double et = energy();
-            const std::vector<double> rt = residuals();
-            if (merit(rt) < merit(r) || (merit(r) > 1e-2 && et < e)) {
+            const std::vector<double> rt = calcResiduals(s);
+            if (merit(r) > 1e-2 ? et < e : merit(rt) < merit(r)) {
                 improved = true;
                 q = trial;
                 r = rt;
@@ -261,35 +237,7 @@ bool AmtiStation::solveEquilibrium(SimTK::State& s, bool local, std::optional<Am
         if (!improved) break;
     }
     setQ(q);
-    return merit(residuals()) < 1e-8;
-}
-
-// Worn surfaces can leave the medial-lateral force nearly flat with kinks,
-// where a joint solve stalls. Then: a 1-D bracketing root on ml, each
-// evaluation solving the other axes with ml held.
-bool AmtiStation::solveEquilibriumNestedInMl(SimTK::State& s) const {
-    const Model& m = *m_model;
-    const auto it = std::find(m.unknowns.begin(), m.unknowns.end(), AmtiAxis::Ml);
-    if (it == m.unknowns.end()) return false;
-    const int row = static_cast<int>(it - m.unknowns.begin());
-    const auto force = [&](double ml) {
-        setAxisPosition(s, AmtiAxis::Ml, ml);
-        if (!solveEquilibrium(s, false, AmtiAxis::Ml)) throwNoEquilibrium(s);
-        return calcResiduals(s)[row];
-    };
-    // March along the force (it pushes towards equilibrium) until it reverses.
-    double a = getAxisPosition(s, AmtiAxis::Ml), fa = force(a), b = a, fb = fa;
-    for (double h = 2e-4; std::signbit(fb) == std::signbit(fa) && h < 2e-2; h *= 2) {
-        a = b;
-        fa = fb;
-        b = a + (fa > 0 ? h : -h);
-        fb = force(b);
-    }
-    if (std::signbit(fb) == std::signbit(fa)) return false;
-    RootOptions options;
-    options.absTolerance = 1e-8;  // m
-    force(findRoot(force, std::min(a, b), std::max(a, b), "AmtiStation static pose (ml)", options));
-    return solveEquilibrium(s, true);
+    return merit(calcResiduals(s)) < 1e-8;
 }
 
 void AmtiStation::throwNoEquilibrium(const SimTK::State& s) const {
@@ -336,7 +284,7 @@ SimTK::State AmtiStation::findStaticPose() {
     m.system.realize(s, SimTK::Stage::Time);
     m.system.prescribe(s);
     seatOnSi(s);
-    if (!solveEquilibrium(s, false) && !solveEquilibriumNestedInMl(s)) throwNoEquilibrium(s);
+    if (!solveEquilibrium(s, false)) throwNoEquilibrium(s);
     m.system.realize(s, SimTK::Stage::Velocity);
     return s;
 }

@@ -103,9 +103,8 @@ public:
 
 private:
     struct Model;
-    // Newton on the non-motion axes (but `held`); `local` keeps it near the start. Returns convergence.
-    bool solveEquilibrium(SimTK::State& s, bool local, std::optional<AmtiAxis> held = std::nullopt) const;
-    bool solveEquilibriumNestedInMl(SimTK::State& s) const;
+    // Newton on the non-motion axes; `local` keeps it near the start. Returns convergence.
+    bool solveEquilibrium(SimTK::State& s, bool local) const;
     // Moves s to time t along its equilibrium branch, halving steps as needed.
     void advanceQuasiStatic(SimTK::State& s, double t, int depth) const;
     void seatOnSi(SimTK::State& s) const;

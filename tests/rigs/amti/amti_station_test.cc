@@ -88,8 +88,10 @@ TEST(AmtiStation, WearVolumeEqualsAnIndependentArchardSum) {
 }
 
 TEST(AmtiStation, EvolutionWearFactorCreepAndMaterialTrends) {
+    // On the default mesh: on the coarse one only ~20 elements carry the
+    // 167.6 N swing load, and the worn static pose is then too kinked to solve.
     auto run = [](const DriverSettings& s, FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe()) {
-        AmtiStationSpec spec = makeCoarseSpec();
+        AmtiStationSpec spec = makeCoarseSpec(CruciateRetainingImplantSpec{}.insertCellsMl);
         spec.material = material;
         AmtiStation station(spec);
         return DamageDriver(station, s).run().steps.back().measures.back();
