@@ -6,6 +6,7 @@ include(GoogleTest)
 # are left out of the sanitizer run.
 function(kneewear_add_test name source)
   add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE kneewear kneewear_rig_indenter kneewear_rig_cylinder kneewear_rig_amti GTest::gtest_main)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE

@@ -5,30 +5,18 @@
 #include <fstream>
 
 #include "common/input_error.h"
+#include "common/test_helpers.h"
 
 namespace kneewear {
+
+using testing::expectInputError;
+using testing::kTmp;
+using testing::writeTestFile;
 namespace {
 
-const std::string kTmp = KNEEWEAR_TEST_TMP;
-
-std::string writeStudy(const std::string& name, const std::string& text) {
-    const std::string path = kTmp + "/" + name;
-    std::ofstream(path) << text;
-    return path;
-}
 
 const char* kMinimal = "[implant]\nfemoral = \"f.stl\"\ninsert = \"i.stl\"\nbacking = \"b.stl\"\n[waveforms]\nfile = \"w.csv\"\n";
 
-template <class F>
-void expectInputError(F f, std::initializer_list<std::string> parts) {
-    try {
-        f();
-        FAIL() << "expected InputError";
-    } catch (const InputError& e) {
-        for (const std::string& p : parts)
-            EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << "missing '" << p << "' in " << e.what();
-    }
-}
 
 }  // namespace
 
@@ -36,7 +24,7 @@ TEST(Study, TheDefaultStudyFileEqualsTheBuiltInDefaults) {
     // Every field of rigs/amti/default.toml is a default: a minimal study
     // naming only the files reads the same settings.
     const Study full = readStudy(KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml");
-    const Study minimal = readStudy(writeStudy("minimal.toml", kMinimal));
+    const Study minimal = readStudy(writeTestFile("minimal.toml", kMinimal));
     EXPECT_EQ(full.material.law, minimal.material.law);
     EXPECT_EQ(full.laws.wearFactor, minimal.laws.wearFactor);
     EXPECT_EQ(full.wearFactorSd, minimal.wearFactorSd);
@@ -55,8 +43,8 @@ TEST(Study, TheDefaultStudyFileEqualsTheBuiltInDefaults) {
 }
 
 TEST(Study, JsonReadsLikeToml) {
-    const Study t = readStudy(writeStudy("a.toml", std::string(kMinimal) + "[wear]\nfactor_mm3_per_Nm = 1.3e-7\ncreep = false\n"));
-    const Study j = readStudy(writeStudy("a.json",
+    const Study t = readStudy(writeTestFile("a.toml", std::string(kMinimal) + "[wear]\nfactor_mm3_per_Nm = 1.3e-7\ncreep = false\n"));
+    const Study j = readStudy(writeTestFile("a.json",
                                          R"({"implant": {"femoral": "f.stl", "insert": "i.stl", "backing": "b.stl"},
                                              "waveforms": {"file": "w.csv"},
                                              "wear": {"factor_mm3_per_Nm": 1.3e-7, "creep": false}})"));
@@ -66,19 +54,19 @@ TEST(Study, JsonReadsLikeToml) {
 }
 
 TEST(Study, BadFieldsNameTheFieldAndTheFile) {
-    const std::string typo = writeStudy("typo.toml", std::string(kMinimal) + "[wear]\nfactor_mm3_per_N = 1e-7\n");
+    const std::string typo = writeTestFile("typo.toml", std::string(kMinimal) + "[wear]\nfactor_mm3_per_N = 1e-7\n");
     expectInputError([&] { readStudy(typo); }, {"typo.toml", "unknown field 'wear.factor_mm3_per_N'", "factor_mm3_per_Nm"});
-    const std::string type = writeStudy("type.toml", std::string(kMinimal) + "[run]\ncycles_Mc = \"five\"\n");
+    const std::string type = writeTestFile("type.toml", std::string(kMinimal) + "[run]\ncycles_Mc = \"five\"\n");
     expectInputError([&] { readStudy(type); }, {"type.toml", "run.cycles_Mc", "number"});
-    const std::string range = writeStudy("range.toml", std::string(kMinimal) + "[material]\npoissons_ratio = 0.5\n");
+    const std::string range = writeTestFile("range.toml", std::string(kMinimal) + "[material]\npoissons_ratio = 0.5\n");
     expectInputError([&] { readStudy(range); }, {"range.toml", "material.poissons_ratio", "outside"});
-    const std::string choice = writeStudy("choice.toml", std::string(kMinimal) + "[evolution]\nmethod = \"adaptive\"\n");
+    const std::string choice = writeTestFile("choice.toml", std::string(kMinimal) + "[evolution]\nmethod = \"adaptive\"\n");
     expectInputError([&] { readStudy(choice); }, {"choice.toml", "evolution.method", "\"variable\""});
-    const std::string syntax = writeStudy("syntax.toml", "[implant\n");
+    const std::string syntax = writeTestFile("syntax.toml", "[implant\n");
     expectInputError([&] { readStudy(syntax); }, {"syntax.toml", "TOML"});
-    const std::string missing = writeStudy("missing.toml", "[waveforms]\nfile = \"w.csv\"\n");
+    const std::string missing = writeTestFile("missing.toml", "[waveforms]\nfile = \"w.csv\"\n");
     expectInputError([&] { readStudy(missing); }, {"missing.toml", "implant.femoral"});
-    const std::string top = writeStudy("top.toml", std::string("rgi = \"amti\"\n") + kMinimal);
+    const std::string top = writeTestFile("top.toml", std::string("rgi = \"amti\"\n") + kMinimal);
     expectInputError([&] { readStudy(top); }, {"top.toml", "unknown field 'rgi'"});
 }
 

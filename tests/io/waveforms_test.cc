@@ -7,29 +7,17 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/test_helpers.h"
 #include "common/simbody.h"
 
 namespace kneewear {
+
+using testing::expectInputError;
+using testing::kTmp;
+using testing::writeTestFile;
 namespace {
 
-const std::string kTmp = KNEEWEAR_TEST_TMP;
 
-std::string writeFile(const std::string& name, const std::string& text) {
-    const std::string path = kTmp + "/" + name;
-    std::ofstream(path) << text;
-    return path;
-}
-
-template <class F>
-void expectInputError(F f, std::initializer_list<std::string> parts) {
-    try {
-        f();
-        FAIL() << "expected InputError";
-    } catch (const InputError& e) {
-        for (const std::string& p : parts)
-            EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << "missing '" << p << "' in " << e.what();
-    }
-}
 
 const std::vector<WaveformChannel> kChannels = {{"flexion", "flexion_deg", SimTK::Pi / 180}, {"axial", "axial_N", 1}};
 
@@ -47,8 +35,8 @@ std::string makeRows(double last, const char* sep, bool close = true) {
 
 TEST(Waveforms, CsvAndStoGiveTheSameSplinesInSi) {
     // The CSV closes the cycle with a row at t = 1 s; the .sto stops at 0.95 s.
-    const std::string csv = writeFile("w.csv", "# comment\ntime_s,flexion_deg,axial_N\n" + makeRows(1.0, ","));
-    const std::string sto = writeFile("w.sto", "waveforms\nversion=1\ninDegrees=yes\nendheader\ntime_s\tflexion_deg\taxial_N\n" +
+    const std::string csv = writeTestFile("w.csv", "# comment\ntime_s,flexion_deg,axial_N\n" + makeRows(1.0, ","));
+    const std::string sto = writeTestFile("w.sto", "waveforms\nversion=1\ninDegrees=yes\nendheader\ntime_s\tflexion_deg\taxial_N\n" +
                                                    makeRows(0.95, "\t"));
     const Waveforms a(readWaveformTable(csv), "time_s", kChannels, 1.0);
     const Waveforms b(readWaveformTable(sto), "time_s", kChannels, 1.0);
@@ -60,20 +48,20 @@ TEST(Waveforms, CsvAndStoGiveTheSameSplinesInSi) {
 
 TEST(Waveforms, BadFilesAreClearErrors) {
     expectInputError([] { readWaveformTable(kTmp + "/missing.csv"); }, {"missing.csv", "cannot be opened"});
-    const std::string nan = writeFile("nan.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.5,nan,2\n");
+    const std::string nan = writeTestFile("nan.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.5,nan,2\n");
     expectInputError([&] { readWaveformTable(nan); }, {"nan.csv:3", "flexion_deg", "nan"});
-    const std::string gap = writeFile("gap.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.5,,2\n");
+    const std::string gap = writeTestFile("gap.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.5,,2\n");
     expectInputError([&] { readWaveformTable(gap); }, {"gap.csv:3", "flexion_deg", "not a number"});
-    const std::string back = writeFile("back.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.05,1,2\n0.04,1,2\n0.1,3,3\n");
+    const std::string back = writeTestFile("back.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.05,1,2\n0.04,1,2\n0.1,3,3\n");
     expectInputError([&] { Waveforms(readWaveformTable(back), "time_s", kChannels, 1.0); },
                      {"back.csv", "time does not increase"});
-    const std::string sparse = writeFile("sparse.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.5,1,2\n0.6,1,2\n");
+    const std::string sparse = writeTestFile("sparse.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.5,1,2\n0.6,1,2\n");
     expectInputError([&] { Waveforms(readWaveformTable(sparse), "time_s", kChannels, 1.0); },
                      {"sparse.csv", "gap of"});
-    const std::string cols = writeFile("cols.csv", "time_s,knee_angle,axial_N\n" + makeRows(0.95, ","));
+    const std::string cols = writeTestFile("cols.csv", "time_s,knee_angle,axial_N\n" + makeRows(0.95, ","));
     expectInputError([&] { Waveforms(readWaveformTable(cols), "time_s", kChannels, 1.0); },
                      {"cols.csv", "no column 'flexion_deg'", "knee_angle"});
-    const std::string open = writeFile("open.csv", "time_s,flexion_deg,axial_N\n" + makeRows(1.0, ",", false));
+    const std::string open = writeTestFile("open.csv", "time_s,flexion_deg,axial_N\n" + makeRows(1.0, ",", false));
     expectInputError([&] { Waveforms(readWaveformTable(open), "time_s", kChannels, 1.0); },
                      {"open.csv", "ends the cycle"});
 }

@@ -6,26 +6,17 @@
 #include <fstream>
 
 #include "common/input_error.h"
+#include "common/test_helpers.h"
 #include "mesh/mesh_generators.h"
 #include "mesh/mesh_writer.h"
 
 namespace kneewear {
+
+using testing::expectInputError;
+using testing::kTmp;
+using testing::writeTestFile;
 namespace {
 
-const std::string kTmp = KNEEWEAR_TEST_TMP;
-
-// Expects `f` to throw InputError whose message contains every one of `parts`.
-template <class F>
-void expectInputError(F f, std::initializer_list<std::string> parts) {
-    try {
-        f();
-        FAIL() << "expected InputError";
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        for (const std::string& p : parts)
-            EXPECT_NE(what.find(p), std::string::npos) << "missing '" << p << "' in: " << what;
-    }
-}
 
 // A 60 mm x 40 mm curved patch, like an insert's articular surface.
 SurfaceMesh makePatch() {
