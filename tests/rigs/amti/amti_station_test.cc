@@ -71,6 +71,25 @@ TEST(AmtiStation, QuasiStaticContactCarriesTheAxialLoadAtEveryFrame) {
     }
 }
 
+TEST(AmtiStation, DynamicCycleMeanContactForceEqualsTheMeanLoad) {
+    // Forward dynamics (carriage masses, dampers on the free axes): the
+    // contact's vertical force averaged over the cycle equals the applied one.
+    AmtiStationSpec spec = makeCoarseSpec();
+    spec.dynamic = true;
+    spec.integratorAccuracy = 1e-4;
+    spec.axes[int(AmtiAxis::Ml)].damping = 2000;
+    spec.axes[int(AmtiAxis::Si)].damping = 2000;
+    spec.axes[int(AmtiAxis::Vv)].damping = 50;
+    AmtiStation station(spec);
+    const std::vector<SimTK::State> frames = station.simulateCycle(station.findStaticPose(), 20);
+    double contact = 0, load = 0;
+    for (const SimTK::State& s : frames) {
+        contact += -station.getContact().getContactReport(s).total.forceOnLayerInG[2];
+        load += station.calcAppliedLoad(s, AmtiAxis::Si);
+    }
+    EXPECT_NEAR(contact / load, 1, 0.01);
+}
+
 TEST(AmtiStation, WearVolumeEqualsAnIndependentArchardSum) {
     // k N sum_frames sum_elements |F_e| |v_e| dt, from the per-element outputs.
     AmtiStation station(makeCoarseSpec());
