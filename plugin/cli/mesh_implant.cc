@@ -12,15 +12,9 @@ int runMeshImplant(const std::string& outDir, std::ostream& out) {
     std::filesystem::create_directories(outDir);
     const CruciateRetainingImplantSpec spec;
     const ImplantMeshes m = makeCruciateRetainingImplant(spec);
-    const struct {
-        const SurfaceMesh& mesh;
-        const char* file;
-    } files[] = {{m.femoral, "femoral_component.stl"},
-                 {m.insertSurface, "insert_articular.stl"},
-                 {m.insertBacking, "insert_backing.stl"}};
-    for (const auto& f : files) {
-        writeSurfaceMesh(f.mesh, outDir + "/" + f.file, MeshFormat::StlBinary, LengthUnit::Millimetre);
-        out << outDir << "/" << f.file << ": " << f.mesh.getNumElements() << " triangles\n";
+    for (const ImplantFile& f : getImplantFiles(m)) {
+        writeSurfaceMesh(f.mesh, outDir + "/" + f.name, MeshFormat::StlBinary, LengthUnit::Millimetre);
+        out << outDir << "/" << f.name << ": " << f.mesh.getNumElements() << " triangles\n";
     }
     out << "flexion axis " << spec.calcFlexionAxisHeight() * 1e3 << " mm above the insert underside\n";
     return 0;

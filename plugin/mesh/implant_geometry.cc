@@ -51,4 +51,9 @@ ImplantMeshes makeCruciateRetainingImplant(const CruciateRetainingImplantSpec& s
     return out;
 }
 
+std::array<ImplantFile, 3> getImplantFiles(const ImplantMeshes& m) {
+    return {ImplantFile{m.femoral, "femoral_component.stl"}, ImplantFile{m.insertSurface, "insert_articular.stl"},
+            ImplantFile{m.insertBacking, "insert_backing.stl"}};
+}
+
 }  // namespace kneewear

@@ -15,6 +15,8 @@
 // dishes meet at a ridge on y = 0. Backing: the plane z = 0.
 #pragma once
 
+#include <array>
+
 #include "mesh/surface_mesh.h"
 
 namespace kneewear {
@@ -51,5 +53,14 @@ struct ImplantMeshes {
 };
 
 ImplantMeshes makeCruciateRetainingImplant(const CruciateRetainingImplantSpec& spec);
+
+/// A mesh of the implant and its file name in meshes/default/.
+struct ImplantFile {
+    const SurfaceMesh& mesh;
+    const char* name;
+};
+
+/// The three meshes with the file names `kneewear mesh implant` writes.
+std::array<ImplantFile, 3> getImplantFiles(const ImplantMeshes& meshes);
 
 }  // namespace kneewear

@@ -31,17 +31,11 @@ TEST(ImplantGeometry, CommittedMeshesMatchTheGenerator) {
     // meshes/default/ was written by `kneewear mesh implant`; it must be what
     // the generator makes now (binary STL: float32).
     const ImplantMeshes m = makeCruciateRetainingImplant({});
-    const struct {
-        const SurfaceMesh& mesh;
-        const char* file;
-    } files[] = {{m.femoral, "femoral_component.stl"},
-                 {m.insertSurface, "insert_articular.stl"},
-                 {m.insertBacking, "insert_backing.stl"}};
-    for (const auto& f : files) {
-        const SurfaceMesh read = loadSurfaceMesh(std::string(KNEEWEAR_SOURCE_DIR "/meshes/default/") + f.file, {});
-        ASSERT_EQ(read.getNumElements(), f.mesh.getNumElements()) << f.file;
+    for (const ImplantFile& f : getImplantFiles(m)) {
+        const SurfaceMesh read = loadSurfaceMesh(std::string(KNEEWEAR_SOURCE_DIR "/meshes/default/") + f.name, {});
+        ASSERT_EQ(read.getNumElements(), f.mesh.getNumElements()) << f.name;
         for (int e = 0; e < read.getNumElements(); e += 97)
-            EXPECT_NEAR((read.centroids[e] - f.mesh.centroids[e]).norm(), 0, 1e-7) << f.file;
+            EXPECT_NEAR((read.centroids[e] - f.mesh.centroids[e]).norm(), 0, 1e-7) << f.name;
     }
 }
 
