@@ -45,6 +45,7 @@ struct ProximityWorkspace {
     std::vector<Ray> rays;
     std::vector<int> touched;
     std::vector<std::pair<int, int>> stack;
+    std::vector<std::pair<int, RayHit>> hits;  // (element, hit), reused between evaluations
     // Rigid tree boxes re-bounded in B, computed once per evaluation on first use.
     std::vector<Aabb> rigidBoxInB;
     std::vector<std::uint32_t> rigidBoxStamp;
@@ -326,7 +327,9 @@ void ElasticFoundationContact::Impl::calcReport(const SimTK::State& s,
         m_params.damage ? &m_params.damage->getDamageDepths() : nullptr;
     const FoundationMaterial& mat = m_params.material;
 
-    std::vector<std::pair<int, RayHit>> hits;
+    std::vector<std::pair<int, RayHit>> ownHits;
+    std::vector<std::pair<int, RayHit>>& hits = workspace ? workspace->hits : ownHits;
+    hits.clear();
     if (workspace) findHitsBroadPhase(X_AB, *workspace, hits);
     else findHitsBruteForce(X_AB, hits);
 
