@@ -126,14 +126,6 @@ KneeKinematics AmtiStation::calcKinematics(const SimTK::State& s) const {
     return {-a[2], -a[1], -a[0], d[0], d[1], d[2]};
 }
 
-void AmtiStation::setAxisPosition(SimTK::State& s, AmtiAxis axis, double q) const {
-    m_model->axes[static_cast<int>(axis)].setOneQ(s, 0, q);
-}
-
-double AmtiStation::getAxisPosition(const SimTK::State& s, AmtiAxis axis) const {
-    return m_model->axes[static_cast<int>(axis)].getOneQ(s, 0);
-}
-
 std::vector<double> AmtiStation::calcResiduals(const SimTK::State& s) const {
     const Model& m = *m_model;
     m.system.realize(s, SimTK::Stage::Dynamics);

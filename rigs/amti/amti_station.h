@@ -95,9 +95,6 @@ public:
     KneeKinematics calcKinematics(const SimTK::State& s) const;
     /// Applied load (N or N m) of a load-controlled axis at the state's time; 0 otherwise.
     double calcAppliedLoad(const SimTK::State& s, AmtiAxis axis) const;
-    /// Sets the position (m or rad) of a tibial axis in `s` (invalidates Position).
-    void setAxisPosition(SimTK::State& s, AmtiAxis axis, double q) const;
-    double getAxisPosition(const SimTK::State& s, AmtiAxis axis) const;
     /// Generalized force residual (contact + applied) on each non-motion axis.
     std::vector<double> calcResiduals(const SimTK::State& s) const;
 
