@@ -113,7 +113,6 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
     settings.detectionThreshold = study.detectionThreshold;
     settings.checkpointPath = outDir + "/checkpoint.json";
     settings.fingerprint = describeStudy(study);
-    for (int i = 1; i <= 5; ++i) settings.probeCycles.push_back(study.totalCycles * i / 5);
 
     const SurfaceMesh& insert = station.getContact().getLayerSurface();
     const bool tty = isatty(fileno(stderr));
