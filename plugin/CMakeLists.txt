@@ -16,8 +16,13 @@ add_library(kneewear
   io/periodic_spline.cc
   io/waveforms.cc
   io/study.cc
+  io/study_section.cc
+  io/study_inputs.cc
   io/result_files.cc
   machine/waveform_axis.cc
+  machine/quasi_static_equilibrium.cc
+  machine/knee_kinematics.cc
+  machine/restraint_spring.cc
   mesh/implant_geometry.cc
   contact/elastic_foundation_contact.cc
 )
@@ -25,7 +30,7 @@ add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kneewear>)
-target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon PRIVATE assimp::assimp nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Boost::headers)
+target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json PRIVATE assimp::assimp tomlplusplus::tomlplusplus Boost::headers)
 # Every consumer of kneewear includes Simbody: undo any -DNDEBUG its build
 # type adds (the option follows the flags on the command line, so it wins).
 target_compile_options(kneewear PUBLIC -UNDEBUG)

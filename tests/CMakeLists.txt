@@ -7,7 +7,7 @@ include(GoogleTest)
 function(kneewear_add_test name source)
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE kneewear kneewear_rig_indenter kneewear_rig_cylinder kneewear_rig_amti GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE kneewear kneewear_rig_indenter kneewear_rig_cylinder kneewear_rigs GTest::gtest_main)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE
     KNEEWEAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"

@@ -16,6 +16,9 @@ int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 /// Full damage prediction of a study into `outDir` (resuming from its checkpoint).
 int runStudy(const std::string& studyPath, const std::string& outDir, bool resume, std::ostream& out);
 
+/// Lists the registered rigs, one line each, with their example studies.
+int runListRigs(std::ostream& out);
+
 /// Writes the default parametric implant's meshes (binary STL, mm) to `outDir`.
 int runMeshImplant(const std::string& outDir, std::ostream& out);
 

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
     run->add_option("--out", runOut, "Output folder (created)");
     run->add_flag("--resume", resume, "Continue from the folder's checkpoint");
 
+    CLI::App* rigs = app.add_subcommand("rigs", "Lists the simulator machines a study can name (its `rig` field)");
+
     CLI::App* mesh = app.add_subcommand("mesh", "Writes generated meshes");
     mesh->require_subcommand(1);
     CLI::App* meshImplant = mesh->add_subcommand("implant", "The default parametric cruciate-retaining implant");
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     try {
         if (run->parsed()) return kneewear::cli::runStudy(study, runOut, resume, std::cout);
+        if (rigs->parsed()) return kneewear::cli::runListRigs(std::cout);
         if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
         if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);

@@ -13,11 +13,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "amti/amti_study.h"
 #include "cli/commands.h"
 #include "common/input_error.h"
 #include "driver/damage_driver.h"
 #include "io/result_files.h"
+#include "registry.h"
 
 namespace kneewear::cli {
 namespace {
@@ -51,46 +51,25 @@ nlohmann::json toJson(const DamageMeasures& m) {
             {"wear_area_mm2", m.wearArea * 1e6},     {"damage_area_mm2", m.damageArea * 1e6}};
 }
 
-// Kinematics, loads and contact forces of one simulation's frames.
-void writeSimulationFrames(const std::string& base, const AmtiStation& station, const SimulationView& view) {
-    const double deg = 180 / SimTK::Pi;
-    std::vector<NamedColumn> cols = {{"time", {}},
-                                     {"flexion_deg", {}},
-                                     {"ap_mm", {}},
-                                     {"ie_deg", {}},
-                                     {"vv_deg", {}},
-                                     {"ml_mm", {}},
-                                     {"si_mm", {}},
-                                     {"axial_load_N", {}},
-                                     {"contact_force_total_N", {}},
-                                     {"contact_force_medial_N", {}},
-                                     {"contact_force_lateral_N", {}},
-                                     {"contact_area_total_mm2", {}},
-                                     {"peak_pressure_MPa", {}}};
-    const ContactRegions& regions = station.getContact().getParameters().regions;
-    auto region = [&](const ContactReport& r, const std::string& name) -> const ContactSummary& {
-        for (size_t k = 0; k < regions.names.size(); ++k)
-            if (regions.names[k] == name) return r.regions[k];
-        return r.total;
-    };
+// The rig's frame outputs, then the contact force, area and peak pressure
+// per region and in total, at each of one simulation's frames.
+void writeSimulationFrames(const std::string& base, const Rig& rig, const SimulationView& view) {
+    const std::vector<std::string>& names = rig.getContact().getParameters().regions.names;
+    std::vector<NamedColumn> cols = {{"time", {}}};
     for (size_t i = 0; i < view.frames.size(); ++i) {
-        const SimTK::State& s = view.frames[i];
-        const KneeKinematics k = station.calcKinematics(s);
+        const std::vector<FrameOutput> outputs = rig.calcFrameOutputs(view.frames[i]);
         const ContactReport& r = view.reports[i];
-        const double values[] = {s.getTime(),
-                                 k.flexion * deg,
-                                 k.anteriorPosterior * 1e3,
-                                 k.internalExternal * deg,
-                                 k.varusValgus * deg,
-                                 k.medialLateral * 1e3,
-                                 k.superiorInferior * 1e3,
-                                 station.calcAppliedLoad(s, AmtiAxis::Si),
-                                 -r.total.forceOnLayerInG[2],
-                                 -region(r, "medial").forceOnLayerInG[2],
-                                 -region(r, "lateral").forceOnLayerInG[2],
-                                 r.total.contactArea * 1e6,
-                                 r.total.peakPressure * 1e-6};
-        for (size_t c = 0; c < cols.size(); ++c) cols[c].second.push_back(values[c]);
+        std::vector<std::pair<std::string, double>> row = {{"time", view.frames[i].getTime()}};
+        for (const FrameOutput& o : outputs) row.emplace_back(o.name, o.value);
+        // Force along the layer body's (insert's) z axis as the load cell measures it.
+        row.emplace_back("contact_force_total_N", -r.total.forceOnLayerInG[2]);
+        for (size_t k = 0; k < names.size(); ++k)
+            row.emplace_back("contact_force_" + names[k] + "_N", -r.regions[k].forceOnLayerInG[2]);
+        row.emplace_back("contact_area_total_mm2", r.total.contactArea * 1e6);
+        row.emplace_back("peak_pressure_MPa", r.total.peakPressure * 1e-6);
+        if (i == 0)
+            for (size_t c = 1; c < row.size(); ++c) cols.push_back({row[c].first, {}});
+        for (size_t c = 0; c < row.size(); ++c) cols[c].second.push_back(row[c].second);
     }
     writeStoAndCsv(base, "kneewear simulation frames", cols);
 }
@@ -102,7 +81,8 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
     const Study study = readStudy(studyPath);
     checkOutputFolder(outDir);
     std::vector<std::string> warnings;
-    AmtiStation station(makeAmtiStationSpec(study, &warnings));
+    const std::unique_ptr<Rig> owner = makeRig(study, &warnings);
+    Rig& rig = *owner;
     for (const std::string& w : warnings) std::cerr << "kneewear: warning: " << w << '\n';
 
     DriverSettings settings;
@@ -114,20 +94,20 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
     settings.checkpointPath = outDir + "/checkpoint.json";
     settings.fingerprint = describeStudy(study);
 
-    const SurfaceMesh& insert = station.getContact().getLayerSurface();
+    const SurfaceMesh& insert = rig.getContact().getLayerSurface();
     const bool tty = isatty(fileno(stderr));
     std::vector<std::pair<double, std::string>> series;
-    std::vector<double> thicknessMm = station.getContact().getParameters().thickness;
+    std::vector<double> thicknessMm = rig.getContact().getParameters().thickness;
     for (double& h : thicknessMm) h *= 1e3;
     auto onStep = [&](const StepRecord& step, const SimulationView& view) {
         char name[32];
         std::snprintf(name, sizeof name, "simulation_%03d", step.simulation);
-        writeSimulationFrames(outDir + "/" + name, station, view);
+        writeSimulationFrames(outDir + "/" + name, rig, view);
         std::vector<double> peak(insert.getNumElements(), 0.0);
         for (const ContactReport& r : view.reports)
             for (const ElementContact& c : r.proximity)
                 peak[c.element] = std::max(peak[c.element], c.pressure * 1e-6);
-        const DamageState& d = station.updDamageField().getState();
+        const DamageState& d = rig.updDamageField().getState();
         std::vector<double> wear(d.wearDepth), creep(d.creepDepth), damage(insert.getNumElements());
         for (int e = 0; e < insert.getNumElements(); ++e) {
             damage[e] = d.getDamageDepth(e) * 1e3;
@@ -156,7 +136,7 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
             std::cerr << "kneewear: " << line.str() << '\n';
         }
     };
-    DamageDriver driver(station, settings);
+    DamageDriver driver(rig, settings);
     const DriverResult result = driver.run(resume, onStep);
     if (tty) std::cerr << '\n';
 
@@ -167,7 +147,7 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
     }
     writePvd(outDir + "/insert.pvd", series);
 
-    const std::vector<std::string>& names = station.getContact().getParameters().regions.names;
+    const std::vector<std::string>& names = rig.getContact().getParameters().regions.names;
     std::vector<std::string> regionNames = names;
     regionNames.push_back("total");
     {  // closed before the plotting script reads it

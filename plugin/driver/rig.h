@@ -14,6 +14,12 @@
 
 namespace kneewear {
 
+/// One per-frame output of a rig; the name carries the unit ("ap_mm").
+struct FrameOutput {
+    std::string name;
+    double value = 0;
+};
+
 class Rig {
 public:
     virtual ~Rig() = default;
@@ -36,6 +42,14 @@ public:
     /// realized to Velocity at t_i = t_start + i T / n, i = 0..n-1. (A copy
     /// of a State must be realized again before its cache is read.)
     virtual std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames) = 0;
+
+    /// What the rig reports at a frame besides the contact (kinematics,
+    /// applied loads), in SI or the unit its name states; the same names in
+    /// the same order at every frame. `s` is realized to Velocity.
+    virtual std::vector<FrameOutput> calcFrameOutputs(const SimTK::State& s) const {
+        (void)s;
+        return {};
+    }
 };
 
 }  // namespace kneewear

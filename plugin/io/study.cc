@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "common/input_error.h"
+#include "io/study_section.h"
 
 namespace kneewear {
 namespace {
@@ -32,91 +33,10 @@ json toJson(const toml::node& node) {
     return nullptr;
 }
 
-// Reads fields of one section, remembering which were read so the rest can
-// be reported as unknown.
-class Section {
-public:
-    Section(const json& j, std::string name, std::string file) : m_j(j), m_name(std::move(name)), m_file(std::move(file)) {
-        if (!m_j.is_null() && !m_j.is_object()) fail("", "is not a table");
-    }
-    double number(const std::string& key, double fallback, double min, double max) {
-        const json* v = find(key);
-        if (!v) return fallback;
-        if (!v->is_number()) fail(key, "must be a number, not " + std::string(v->type_name()));
-        const double x = v->get<double>();
-        if (!(x >= min && x <= max))
-            fail(key, "= " + v->dump() + " is outside [" + fmt(min) + ", " + fmt(max) + "]");
-        return x;
-    }
-    std::string text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed = {}) {
-        const json* v = find(key);
-        if (!v) return fallback;
-        if (!v->is_string()) fail(key, "must be a string, not " + std::string(v->type_name()));
-        const std::string s = v->get<std::string>();
-        if (!allowed.empty() && !allowed.count(s)) {
-            std::string list;
-            for (const std::string& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
-            fail(key, "= \"" + s + "\" is not one of " + list);
-        }
-        return s;
-    }
-    bool flag(const std::string& key, bool fallback) {
-        const json* v = find(key);
-        if (!v) return fallback;
-        if (!v->is_boolean()) fail(key, "must be true or false");
-        return v->get<bool>();
-    }
-    SimTK::Vec3 vec3(const std::string& key, const SimTK::Vec3& fallback) {
-        const json* v = find(key);
-        if (!v) return fallback;
-        if (!v->is_array() || v->size() != 3 || !(*v)[0].is_number() || !(*v)[1].is_number() || !(*v)[2].is_number())
-            fail(key, "must be an array of three numbers");
-        return {(*v)[0].get<double>(), (*v)[1].get<double>(), (*v)[2].get<double>()};
-    }
-    json sub(const std::string& key) {
-        const json* v = find(key);
-        return v ? *v : json();
-    }
-    std::string path(const std::string& sub) const { return m_name.empty() ? sub : m_name + "." + sub; }
-    void rejectUnknown() const {
-        if (!m_j.is_object()) return;
-        for (const auto& [k, v] : m_j.items())
-            if (!m_used.count(k)) {
-                std::string known;
-                for (const std::string& u : m_known) known += (known.empty() ? "" : ", ") + u;
-                throw InputError(m_file, "unknown field '" + path(k) + "'",
-                                 "Known fields here: " + (known.empty() ? std::string("none") : known));
-            }
-    }
-    void declare(std::initializer_list<const char*> keys) {
-        for (const char* k : keys) m_known.insert(k);
-    }
-
-private:
-    const json* find(const std::string& key) {
-        m_used.insert(key);
-        m_known.insert(key);
-        if (!m_j.is_object()) return nullptr;
-        auto it = m_j.find(key);
-        return it == m_j.end() ? nullptr : &*it;
-    }
-    [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-        throw InputError(m_file, "field '" + path(key) + "' " + what, "See rigs/amti/default.toml for every field");
-    }
-    static std::string fmt(double x) {
-        std::ostringstream s;
-        s << x;
-        return s.str();
-    }
-    const json& m_j;
-    std::string m_name, m_file;
-    std::set<std::string> m_used, m_known;
-};
-
-SimTK::Transform readPose(Section& parent, const std::string& key, const SimTK::Transform& fallback) {
+SimTK::Transform readPose(StudySection& parent, const std::string& key, const SimTK::Transform& fallback) {
     const json j = parent.sub(key);
     if (j.is_null()) return fallback;
-    Section s(j, parent.path(key), "");
+    StudySection s(j, parent.path(key), parent.getFile());
     const SimTK::Vec3 p = s.vec3("translation_mm", fallback.p() * 1e3) * 1e-3;
     const SimTK::Vec3 a = s.vec3("rotation_deg", SimTK::Vec3(0)) * (SimTK::Pi / 180);
     s.rejectUnknown();
@@ -150,12 +70,15 @@ Study readStudy(const std::string& file) {
 
     Study s;
     s.source = file;
-    Section top(root, "", file);
-    s.rig = top.text("rig", s.rig, {"amti"});
+    StudySection top(root, "", file);
+    s.rig = top.text("rig", s.rig);
+    s.station = top.sub("station");
+    if (!s.station.is_null() && !s.station.is_object())
+        throw InputError(file, "field 'station' is not a table", "Write the rig's parameters as [station]");
     top.declare({"implant", "waveforms", "material", "wear", "evolution", "run"});
 
     const json implantJ = top.sub("implant");
-    Section implant(implantJ, "implant", file);
+    StudySection implant(implantJ, "implant", file);
     s.femoralMesh = resolve(implant.text("femoral", ""));
     s.insertMesh = resolve(implant.text("insert", ""));
     s.backingMesh = resolve(implant.text("backing", ""));
@@ -173,22 +96,20 @@ Study readStudy(const std::string& file) {
                          "Name the insert's underside mesh, or give a constant thickness");
 
     const json wavesJ = top.sub("waveforms");
-    Section waves(wavesJ, "waveforms", file);
+    StudySection waves(wavesJ, "waveforms", file);
     s.waveformsFile = resolve(waves.text("file", ""));
     s.cyclePeriod = waves.number("cycle_s", s.cyclePeriod, 1e-3, 1e3);
     const json colsJ = waves.sub("columns");
-    Section cols(colsJ, "waveforms.columns", file);
+    StudySection cols(colsJ, "waveforms.columns", file);
     s.timeColumn = cols.text("time", s.timeColumn);
-    s.flexionColumn = cols.text("flexion", s.flexionColumn);
-    s.apColumn = cols.text("ap", s.apColumn);
-    s.ieColumn = cols.text("ie", s.ieColumn);
-    s.axialColumn = cols.text("axial", s.axialColumn);
-    cols.rejectUnknown();
+    if (colsJ.is_object())
+        for (const auto& [key, value] : colsJ.items())
+            if (key != "time") s.columns[key] = cols.text(key, "");
     waves.rejectUnknown();
     if (s.waveformsFile.empty()) throw InputError(file, "field 'waveforms.file' is required", "Name a CSV, .sto or .mot file");
 
     const json matJ = top.sub("material");
-    Section mat(matJ, "material", file);
+    StudySection mat(matJ, "material", file);
     const std::string model = mat.text("model", "nonlinear", {"linear", "nonlinear"});
     s.material = model == "linear" ? FoundationMaterial::linearUhmwpe() : FoundationMaterial::nonlinearUhmwpe();
     s.material.youngsModulus = pascalsFromMegapascals(mat.number("youngs_modulus_MPa", 463, 1e-3, 1e6));
@@ -196,21 +117,21 @@ Study readStudy(const std::string& file) {
     mat.rejectUnknown();
 
     const json wearJ = top.sub("wear");
-    Section wear(wearJ, "wear", file);
+    StudySection wear(wearJ, "wear", file);
     s.laws.wearFactor = wearFactorSiFromMm3PerNm(wear.number("factor_mm3_per_Nm", 2.59e-7, 0, 1));
     s.wearFactorSd = wearFactorSiFromMm3PerNm(wear.number("factor_sd_mm3_per_Nm", 0.63e-7, 0, 1));
     s.laws.creepEnabled = wear.flag("creep", true);
     wear.rejectUnknown();
 
     const json evoJ = top.sub("evolution");
-    Section evo(evoJ, "evolution", file);
+    StudySection evo(evoJ, "evolution", file);
     s.evolution.method = parseEvolutionMethod(evo.text("method", "variable", {"none", "fixed", "variable"}));
     s.evolution.threshold = evo.number("threshold_percent", 0.5, 1e-6, 99) / 100;
     s.evolution.interval = evo.number("interval_Mc", 0.25, 1e-9, 1e6) * 1e6;
     evo.rejectUnknown();
 
     const json runJ = top.sub("run");
-    Section run(runJ, "run", file);
+    StudySection run(runJ, "run", file);
     s.totalCycles = run.number("cycles_Mc", 5, 1e-9, 1e6) * 1e6;
     s.framesPerCycle = static_cast<int>(run.number("frames_per_cycle", 50, 1, 100000));
     s.dynamic = run.text("forward", "quasi-static", {"quasi-static", "dynamic"}) == "dynamic";
@@ -238,7 +159,7 @@ std::string describeStudy(const Study& s) {
                {{"file", s.waveformsFile},
                 {"cycle_s", s.cyclePeriod},
                 {"columns",
-                 {{"time", s.timeColumn}, {"flexion", s.flexionColumn}, {"ap", s.apColumn}, {"ie", s.ieColumn}, {"axial", s.axialColumn}}}}},
+                 {{"time", s.timeColumn}}}}},
               {"material",
                {{"model", s.material.law == FoundationMaterial::Law::Linear ? "linear" : "nonlinear"},
                 {"youngs_modulus_MPa", megapascalsFromPascals(s.material.youngsModulus)},
@@ -256,6 +177,8 @@ std::string describeStudy(const Study& s) {
                 {"frames_per_cycle", s.framesPerCycle},
                 {"forward", s.dynamic ? "dynamic" : "quasi-static"},
                 {"detection_threshold_mm", s.detectionThreshold * 1e3}}}};
+    for (const auto& [key, column] : s.columns) j["waveforms"]["columns"][key] = column;
+    if (!s.station.is_null()) j["station"] = s.station;
     return j.dump();
 }
 

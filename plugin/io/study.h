@@ -4,10 +4,17 @@
 // fields are errors naming the field and the file. Values arrive in the
 // units their names state (mm, deg, MPa, mm^3/(N m), Mc) and are stored here
 // in SI.
+//
+// The common sections are read here. What depends on the machine - which
+// waveforms it reads ([waveforms.columns]) and its own parameters
+// ([station]) - is kept as written and read by the rig (rigs/README.md).
 #pragma once
 
+#include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/simbody.h"
 #include "damage/damage_analysis.h"
@@ -19,7 +26,7 @@ namespace kneewear {
 
 struct Study {
     std::string source;                   ///< the study file ("" for built-in defaults)
-    std::string rig = "amti";
+    std::string rig = "amti";             ///< registered rig name (kneewear rigs)
 
     // [implant] (paths resolved against the study file's folder)
     std::string femoralMesh, insertMesh, backingMesh;
@@ -32,8 +39,11 @@ struct Study {
     // [waveforms]
     std::string waveformsFile;
     double cyclePeriod = 1.0;             ///< s
-    std::string timeColumn = "time_s", flexionColumn = "flexion_deg", apColumn = "ap_mm",
-                ieColumn = "ie_deg", axialColumn = "axial_N";
+    std::string timeColumn = "time_s";
+    /// [waveforms.columns] other than time: the rig's input name -> the
+    /// file's column, as written (the rig checks the names).
+    std::map<std::string, std::string> columns;
+    nlohmann::json station;               ///< [station]: the rig's own parameters, as written (null if absent)
 
     FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();  ///< [material]
     DamageLaws laws;                      ///< [wear]: wearFactor in SI

@@ -140,7 +140,13 @@ Waveforms::Waveforms(const WaveformTable& table, const std::string& timeColumn,
         }
         for (double& v : y) v *= ch.toSi;
         m_splines.emplace(ch.name, PeriodicSpline(t, y, period));
+        m_columns.emplace(ch.name, ch.column);
     }
+}
+
+const std::string& Waveforms::getColumn(const std::string& name) const {
+    get(name);  // names a missing channel
+    return m_columns.at(name);
 }
 
 const PeriodicSpline& Waveforms::get(const std::string& name) const {

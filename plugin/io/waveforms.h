@@ -46,10 +46,14 @@ public:
               const std::vector<WaveformChannel>& channels, double period);
 
     const PeriodicSpline& get(const std::string& name) const;
+    /// The file column channel `name` was read from.
+    const std::string& getColumn(const std::string& name) const;
     double getPeriod() const { return m_period; }
+    const std::string& getSource() const { return m_source; }
 
 private:
     std::map<std::string, PeriodicSpline> m_splines;
+    std::map<std::string, std::string> m_columns;
     double m_period;
     std::string m_source;
 };

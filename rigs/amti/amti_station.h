@@ -12,7 +12,7 @@
 // vv free, so the load shares between the condyles as the contact dictates.
 //
 // Static analysis and the quasi-static forward analysis solve the
-// equilibrium of every non-motion axis (Newton, finite-difference Jacobian):
+// equilibrium of every non-motion axis (machine/quasi_static_equilibrium.h):
 // the generalized contact force balances the applied load on each. The
 // dynamic forward analysis integrates one cycle (Runge-Kutta-Merson) from the
 // static pose, with the carriage masses and axis dampers below.
@@ -24,7 +24,8 @@
 
 #include "driver/rig.h"
 #include "io/periodic_spline.h"
-#include "material/foundation_material.h"
+#include "machine/knee_implant.h"
+#include "machine/knee_kinematics.h"
 
 namespace kneewear {
 
@@ -44,14 +45,7 @@ struct AmtiAxisSpec {
     double damping = 0;                       ///< N s/m or N m s/rad; dynamic mode only
 };
 
-struct AmtiStationSpec {
-    SurfaceMesh femoralInF;                   ///< rigid surface, femoral frame F (m)
-    SurfaceMesh insertInI;                    ///< layer surface, insert frame I (m)
-    std::vector<double> thickness;            ///< h_e (m) per insert element
-    SimTK::Transform X_GF0;                   ///< pose of F in G at zero flexion (flexion axis through its origin)
-    SimTK::Transform X_GI0;                   ///< pose of I in G with every tibial axis at zero
-    FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();
-    ContactRegions regions;                   ///< e.g. medial/lateral
+struct AmtiStationSpec : KneeImplant {
     PeriodicSpline flexion;                   ///< rad, positive = knee flexion
     std::array<AmtiAxisSpec, kNumAmtiAxes> axes;
     double femoralMass = 2.0;                 ///< kg
@@ -62,19 +56,6 @@ struct AmtiStationSpec {
     /// Sets the AMTI displacement-control modes: ap and ie motion, si load,
     /// ml and vv free (waveforms in SI: m, rad, N).
     void setDisplacementControl(PeriodicSpline ap, PeriodicSpline ie, PeriodicSpline axial);
-};
-
-/// Relative kinematics of the tibial insert with respect to the femoral
-/// component (the six-degree-of-freedom measurement joint), from the zero
-/// pose, SI. Translations: of the insert relative to the femoral origin,
-/// along the insert's axes (x anterior, y, z superior). Rotations: of the
-/// insert relative to the femur, body-fixed Z-X-Y angles of the femur in the
-/// insert frame, negated: internal-external about the tibial z axis first,
-/// then varus-valgus about x, then flexion (knee flexion positive) - a
-/// Grood-Suntay-like sequence.
-struct KneeKinematics {
-    double flexion = 0, varusValgus = 0, internalExternal = 0;              ///< rad
-    double anteriorPosterior = 0, medialLateral = 0, superiorInferior = 0;  ///< m
 };
 
 class AmtiStation : public Rig {
@@ -88,10 +69,13 @@ public:
     double getCycleDuration() const override { return m_spec.flexion.getPeriod(); }
     SimTK::State findStaticPose() override;
     std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames) override;
+    /// Kinematics (knee_kinematics.h) and axial_load_N.
+    std::vector<FrameOutput> calcFrameOutputs(const SimTK::State& s) const override;
 
     const AmtiStationSpec& getSpec() const { return m_spec; }
     const SimTK::MultibodySystem& getSystem() const;
-    /// Insert relative to the femoral component; state realized to Position.
+    /// Insert relative to the femoral component (the measurement joint,
+    /// knee_kinematics.h); state realized to Position.
     KneeKinematics calcKinematics(const SimTK::State& s) const;
     /// Applied load (N or N m) of a load-controlled axis at the state's time; 0 otherwise.
     double calcAppliedLoad(const SimTK::State& s, AmtiAxis axis) const;
@@ -100,12 +84,6 @@ public:
 
 private:
     struct Model;
-    // Newton on the non-motion axes; `local` keeps it near the start. Returns convergence.
-    bool solveEquilibrium(SimTK::State& s, bool local) const;
-    // Moves s to time t along its equilibrium branch, halving steps as needed.
-    void advanceQuasiStatic(SimTK::State& s, double t, int depth) const;
-    void seatOnSi(SimTK::State& s) const;
-    [[noreturn]] void throwNoEquilibrium(const SimTK::State& s) const;
 
     AmtiStationSpec m_spec;
     std::shared_ptr<DamageField> m_damage;

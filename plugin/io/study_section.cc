@@ -1,0 +1,97 @@
+#include "io/study_section.h"
+
+#include <sstream>
+
+#include "common/input_error.h"
+
+namespace kneewear {
+namespace {
+
+std::string format(double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+}
+
+}  // namespace
+
+using nlohmann::json;
+
+StudySection::StudySection(json table, std::string name, std::string file)
+    : m_j(std::move(table)), m_name(std::move(name)), m_file(std::move(file)) {
+    if (!m_j.is_null() && !m_j.is_object()) fail("", "is not a table");
+}
+
+double StudySection::number(const std::string& key, double fallback, double min, double max) {
+    const json* v = find(key);
+    if (!v) return fallback;
+    if (!v->is_number()) fail(key, "must be a number, not " + std::string(v->type_name()));
+    const double x = v->get<double>();
+    if (!(x >= min && x <= max)) fail(key, "= " + v->dump() + " is outside [" + format(min) + ", " + format(max) + "]");
+    return x;
+}
+
+std::string StudySection::text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed) {
+    const json* v = find(key);
+    if (!v) return fallback;
+    if (!v->is_string()) fail(key, "must be a string, not " + std::string(v->type_name()));
+    const std::string s = v->get<std::string>();
+    if (!allowed.empty() && !allowed.count(s)) {
+        std::string list;
+        for (const std::string& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+        fail(key, "= \"" + s + "\" is not one of " + list);
+    }
+    return s;
+}
+
+bool StudySection::flag(const std::string& key, bool fallback) {
+    const json* v = find(key);
+    if (!v) return fallback;
+    if (!v->is_boolean()) fail(key, "must be true or false");
+    return v->get<bool>();
+}
+
+SimTK::Vec3 StudySection::vec3(const std::string& key, const SimTK::Vec3& fallback) {
+    const json* v = find(key);
+    if (!v) return fallback;
+    if (!v->is_array() || v->size() != 3 || !(*v)[0].is_number() || !(*v)[1].is_number() || !(*v)[2].is_number())
+        fail(key, "must be an array of three numbers");
+    return {(*v)[0].get<double>(), (*v)[1].get<double>(), (*v)[2].get<double>()};
+}
+
+json StudySection::sub(const std::string& key) {
+    const json* v = find(key);
+    return v ? *v : json();
+}
+
+std::string StudySection::path(const std::string& key) const { return m_name.empty() ? key : m_name + "." + key; }
+
+void StudySection::declare(std::initializer_list<const char*> keys) {
+    for (const char* k : keys) m_known.insert(k);
+}
+
+void StudySection::rejectUnknown() const {
+    if (!m_j.is_object()) return;
+    for (const auto& [k, v] : m_j.items())
+        if (!m_used.count(k)) {
+            std::string known;
+            for (const std::string& u : m_known) known += (known.empty() ? "" : ", ") + u;
+            throw InputError(m_file, "unknown field '" + path(k) + "'",
+                             "Known fields here: " + (known.empty() ? std::string("none") : known));
+        }
+}
+
+const json* StudySection::find(const std::string& key) {
+    m_used.insert(key);
+    m_known.insert(key);
+    if (!m_j.is_object()) return nullptr;
+    auto it = m_j.find(key);
+    return it == m_j.end() ? nullptr : &*it;
+}
+
+void StudySection::fail(const std::string& key, const std::string& what) const {
+    throw InputError(m_file, "field '" + path(key) + "' " + what,
+                     "The rig's example study lists every field (kneewear rigs)");
+}
+
+}  // namespace kneewear

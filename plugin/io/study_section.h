@@ -1,0 +1,50 @@
+// Reads the fields of one table of a study file (TOML or JSON, as JSON), so
+// every reader - the common sections and each rig's [station] - reports bad
+// input the same way: the file, the dotted field name, the value and what
+// was expected. Fields never read are reported as unknown by rejectUnknown().
+#pragma once
+
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "common/simbody.h"
+
+namespace kneewear {
+
+class StudySection {
+public:
+    /// `table` is a JSON object or null (an absent table: every field takes
+    /// its fallback); `name` is its dotted path ("" for the top level);
+    /// `file` names the study in messages. Throws InputError for a non-table.
+    StudySection(nlohmann::json table, std::string name, std::string file);
+
+    /// A number in [min, max], or `fallback` when absent.
+    double number(const std::string& key, double fallback, double min, double max);
+    /// A string, one of `allowed` when that is not empty.
+    std::string text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed = {});
+    bool flag(const std::string& key, bool fallback);
+    SimTK::Vec3 vec3(const std::string& key, const SimTK::Vec3& fallback);
+    /// A sub-table (null when absent), to read with its own StudySection.
+    nlohmann::json sub(const std::string& key);
+
+    /// The dotted path of field `key` of this table.
+    std::string path(const std::string& key) const;
+    const std::string& getFile() const { return m_file; }
+    /// Adds fields to the list of known ones that rejectUnknown() prints.
+    void declare(std::initializer_list<const char*> keys);
+    /// Throws InputError for the first field that was never read or declared,
+    /// listing the known ones.
+    void rejectUnknown() const;
+
+private:
+    const nlohmann::json* find(const std::string& key);
+    [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+    nlohmann::json m_j;
+    std::string m_name, m_file;
+    std::set<std::string> m_used, m_known;
+};
+
+}  // namespace kneewear

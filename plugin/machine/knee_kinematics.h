@@ -1,0 +1,34 @@
+// The six-degree-of-freedom measurement joint of a knee-simulator station:
+// relative kinematics of the tibial insert with respect to the femoral
+// component, from the zero pose.
+//
+// Translations: of the insert relative to the femoral origin, along the
+// insert's axes (x anterior, y, z superior). Rotations: of the insert
+// relative to the femur, body-fixed Z-X-Y angles of the femur in the insert
+// frame, negated: internal-external about the tibial z axis first, then
+// varus-valgus about x, then flexion (knee flexion positive) - a
+// Grood-Suntay-like sequence.
+#pragma once
+
+#include <vector>
+
+#include "common/simbody.h"
+#include "driver/rig.h"
+
+namespace kneewear {
+
+struct KneeKinematics {
+    double flexion = 0, varusValgus = 0, internalExternal = 0;              ///< rad
+    double anteriorPosterior = 0, medialLateral = 0, superiorInferior = 0;  ///< m
+};
+
+/// Kinematics from the poses of the femoral frame F and insert frame I in
+/// ground, and of I in F at the zero pose (X_FI0).
+KneeKinematics calcKneeKinematics(const SimTK::Transform& X_GF, const SimTK::Transform& X_GI,
+                                  const SimTK::Transform& X_FI0);
+
+/// The kinematics as frame outputs, in the units of their names:
+/// flexion_deg, ap_mm, ie_deg, vv_deg, ml_mm, si_mm.
+std::vector<FrameOutput> getFrameOutputs(const KneeKinematics& k);
+
+}  // namespace kneewear

@@ -1,0 +1,240 @@
+#include "machine/quasi_static_equilibrium.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/root_finding.h"
+
+namespace kneewear {
+
+QuasiStaticEquilibrium::QuasiStaticEquilibrium(const SimTK::MultibodySystem& system,
+                                               const ElasticFoundationContact& contact,
+                                               std::vector<EquilibriumAxis> unknowns,
+                                               EquilibriumSettings settings)
+    : m_system(system), m_contact(contact), m_unknowns(std::move(unknowns)), m_settings(std::move(settings)) {
+    const SimTK::State& s = m_system.getDefaultState();
+    for (const EquilibriumAxis& a : m_unknowns) {
+        if (a.mobod.getNumQ(s) != 1 || a.mobod.getNumU(s) != 1)
+            throw std::invalid_argument("QuasiStaticEquilibrium: axis '" + a.name + "' has " +
+                                        std::to_string(a.mobod.getNumQ(s)) + " q; expected a 1-dof mobilizer");
+        if (!(a.trustRegion > 0))
+            throw std::invalid_argument("QuasiStaticEquilibrium: axis '" + a.name + "' trust region " +
+                                        std::to_string(a.trustRegion) + "; expected > 0");
+    }
+    if (m_settings.seatAxis < -1 || m_settings.seatAxis >= static_cast<int>(m_unknowns.size()))
+        throw std::invalid_argument("QuasiStaticEquilibrium: seatAxis " + std::to_string(m_settings.seatAxis) +
+                                    "; expected -1 or an index below " + std::to_string(m_unknowns.size()));
+    if (!(m_settings.momentArm > 0))
+        throw std::invalid_argument("QuasiStaticEquilibrium: momentArm " + std::to_string(m_settings.momentArm) +
+                                    " m; expected > 0");
+}
+
+std::vector<double> QuasiStaticEquilibrium::calcResiduals(const SimTK::State& s) const {
+    m_system.realize(s, SimTK::Stage::Dynamics);
+    SimTK::Vector g;
+    m_system.getMatterSubsystem().multiplyBySystemJacobianTranspose(
+        s, m_system.getRigidBodyForces(s, SimTK::Stage::Dynamics), g);
+    g += m_system.getMobilityForces(s, SimTK::Stage::Dynamics);
+    std::vector<double> r;
+    r.reserve(m_unknowns.size());
+    for (const EquilibriumAxis& a : m_unknowns) r.push_back(g[a.mobod.getFirstUIndex(s)]);
+    return r;
+}
+
+bool QuasiStaticEquilibrium::isWithinPositionTolerance(const SimTK::Matrix& J, const std::vector<double>& r) const {
+    const int n = static_cast<int>(r.size());
+    SimTK::Matrix K(n, n);
+    SimTK::Vector rhs(n), dx;
+    for (int a = 0; a < n; ++a) {
+        rhs[a] = r[a];
+        for (int b = 0; b < n; ++b) K(a, b) = -J(a, b);
+    }
+    SimTK::FactorLU(K).solve(rhs, dx);
+    for (int a = 0; a < n; ++a)
+        if (!(std::abs(dx[a]) <= (m_unknowns[a].rotational ? kRotationTolerance : kPositionTolerance))) return false;
+    return true;
+}
+
+bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
+    const int n = static_cast<int>(m_unknowns.size());
+    if (n == 0) return true;
+    const double forceScale =
+        std::max(10.0, m_settings.calcForceScale ? std::abs(m_settings.calcForceScale(s)) : 0.0);
+    std::vector<double> scale(n), q(n), step(n), lo(n), hi(n);
+    for (int i = 0; i < n; ++i) {
+        const EquilibriumAxis& a = m_unknowns[i];
+        scale[i] = a.rotational ? m_settings.momentArm * forceScale : forceScale;
+        step[i] = a.rotational ? 1e-5 : 1e-6;
+        q[i] = a.mobod.getOneQ(s, 0);
+        const double region = local ? a.trustRegion : SimTK::Infinity;
+        lo[i] = q[i] - region;
+        hi[i] = q[i] + region;
+    }
+    auto setQ = [&](const std::vector<double>& x) {
+        for (int i = 0; i < n; ++i) m_unknowns[i].mobod.setOneQ(s, 0, x[i]);
+    };
+    auto merit = [&](const std::vector<double>& r) {
+        double sum = 0;
+        for (int i = 0; i < n; ++i) sum += (r[i] / scale[i]) * (r[i] / scale[i]);
+        return sum;
+    };
+    auto energy = [&] {
+        m_system.realize(s, SimTK::Stage::Dynamics);
+        double e = m_system.calcPotentialEnergy(s);
+        for (const EquilibriumAxis& a : m_unknowns)
+            if (a.calcAppliedLoad) e -= a.calcAppliedLoad(s) * a.mobod.getOneQ(s, 0);
+        return e;
+    };
+    std::vector<double> r = calcResiduals(s);
+    double e = energy();
+    double mu = 1e-6;
+    for (int iter = 0; iter < 60; ++iter) {
+        if (merit(r) < 1e-8) return true;
+        SimTK::Matrix J(n, n);
+        for (int k = 0; k < n; ++k) {
+            std::vector<double> qk = q;
+            qk[k] += step[k];
+            setQ(qk);
+            const std::vector<double> rk = calcResiduals(s);
+            for (int i = 0; i < n; ++i) J(i, k) = (rk[i] - r[i]) / step[k];
+        }
+        // (K + mu diag|K|) dx = r: small mu is Newton; large mu steps along
+        // the generalized force, downhill in V.
+        bool improved = false;
+        for (int tries = 0; tries < 10 && !improved; ++tries) {
+            SimTK::Matrix A(n, n);
+            SimTK::Vector rhs(n), dx;
+            for (int a = 0; a < n; ++a) {
+                rhs[a] = r[a];
+                for (int b = 0; b < n; ++b) A(a, b) = -J(a, b) + (a == b ? mu * std::abs(J(a, a)) : 0.0);
+            }
+            SimTK::FactorLU(A).solve(rhs, dx);
+            if (!std::isfinite(dx.normRMS())) {
+                mu *= 10;
+                continue;
+            }
+            // At most 0.5 mm or 0.02 rad per axis and iteration, inside the
+            // trust region; then halved up to three times (the Newton model
+            // can hold for a fraction of the step only, near contact kinks).
+            double limit = 1;
+            for (int a = 0; a < n; ++a)
+                limit = std::min(limit, (m_unknowns[a].rotational ? 0.02 : 5e-4) / std::max(std::abs(dx[a]), 1e-300));
+            for (int halvings = 0; halvings < 4 && !improved; ++halvings, limit *= 0.5) {
+                std::vector<double> trial(n);
+                for (int a = 0; a < n; ++a) trial[a] = std::clamp(q[a] + limit * dx[a], lo[a], hi[a]);
+                setQ(trial);
+                const double et = energy();
+                const std::vector<double> rt = calcResiduals(s);
+                if (merit(r) > 1e-2 ? et < e : merit(rt) < merit(r)) {
+                    improved = true;
+                    q = trial;
+                    r = rt;
+                    e = et;
+                    mu = std::max(mu / 10, 1e-6);
+                }
+            }
+            if (!improved) mu *= 10;
+        }
+        if (!improved) {
+            // Stalled on the kinks of the contact force (elements entering
+            // or leaving contact): accept when the Newton correction is below
+            // the positioning tolerance and the residual within 1 % of scale.
+            setQ(q);
+            return merit(r) < 1e-4 && isWithinPositionTolerance(J, r);
+        }
+    }
+    setQ(q);
+    return merit(calcResiduals(s)) < 1e-8;
+}
+
+void QuasiStaticEquilibrium::throwNoEquilibrium(const SimTK::State& s) const {
+    const std::vector<double> r = calcResiduals(s);
+    std::ostringstream msg;
+    msg << m_settings.owner << ": no quasi-static equilibrium at t = " << s.getTime() << " s; residuals";
+    for (size_t i = 0; i < r.size(); ++i) msg << ' ' << m_unknowns[i].name << '=' << r[i];
+    m_system.realize(s, SimTK::Stage::Velocity);
+    const ContactReport& report = m_contact.getContactReport(s);
+    msg << " (N or N m), " << report.total.numInContact << " elements in contact carrying "
+        << report.total.forceOnLayerInG.norm() << " N";
+    if (m_settings.calcForceScale) msg << " against a force scale of " << m_settings.calcForceScale(s) << " N";
+    msg << ". The contact may be lost or the free axes unstable at this point of the cycle";
+    throw std::runtime_error(msg.str());
+}
+
+void QuasiStaticEquilibrium::seat(SimTK::State& s) const {
+    if (m_settings.seatAxis < 0) return;
+    const EquilibriumAxis& a = m_unknowns[m_settings.seatAxis];
+    const double q0 = a.mobod.getOneQ(s, 0);
+    const auto residual = [&](double q) {
+        a.mobod.setOneQ(s, 0, q);
+        return calcResiduals(s)[m_settings.seatAxis];
+    };
+    RootOptions options;
+    options.absTolerance = 1e-9;
+    try {
+        a.mobod.setOneQ(s, 0, findRoot(residual, q0 - m_settings.seatBelow, q0 + m_settings.seatAbove,
+                                       m_settings.owner + " (" + a.name + " alone)", options));
+    } catch (const std::runtime_error& e) {
+        std::ostringstream msg;
+        msg << m_settings.owner << ": at t = " << s.getTime() << " s the surfaces carry the load nowhere within -"
+            << m_settings.seatBelow * 1e3 << "..+" << m_settings.seatAbove * 1e3 << " mm along " << a.name << " ("
+            << e.what() << "). Check implant.femoral_pose and implant.insert_pose (the surfaces should touch in "
+            << "the zero pose) and that the meshes cover the motion";
+        throw std::runtime_error(msg.str());
+    }
+}
+
+SimTK::State QuasiStaticEquilibrium::findStaticPose() const {
+    SimTK::State s = m_system.getDefaultState();
+    m_system.realize(s, SimTK::Stage::Time);
+    m_system.prescribe(s);
+    seat(s);
+    if (!solve(s, false)) throwNoEquilibrium(s);
+    m_system.realize(s, SimTK::Stage::Velocity);
+    return s;
+}
+
+void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, int depth) const {
+    const SimTK::State before = s;
+    s.updTime() = t;
+    m_system.realize(s, SimTK::Stage::Time);
+    m_system.prescribe(s);
+    if (solve(s, true)) return;
+    if (depth >= 8) throwNoEquilibrium(s);
+    s = before;
+    advance(s, 0.5 * (before.getTime() + t), depth + 1);
+    advance(s, t, depth + 1);
+}
+
+std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::State& start, int numFrames,
+                                                                double period) const {
+    if (numFrames < 1 || !(period > 0))
+        throw std::invalid_argument("QuasiStaticEquilibrium::simulateCycle: " + std::to_string(numFrames) +
+                                    " frames over " + std::to_string(period) + " s; expected >= 1 and > 0 s");
+    const double dt = period / numFrames;
+    std::vector<SimTK::State> frames;
+    frames.reserve(numFrames);
+    SimTK::State s = start;
+    for (int i = 0; i <= numFrames; ++i) {
+        if (i > 0) advance(s, start.getTime() + i * dt, 0);
+        if (i < numFrames) frames.push_back(s);
+    }
+    // s is now the pose one period on: q_{-1} = q_{n-1} + (q_0 - q_n) keeps
+    // the central difference periodic even if the cycle drifts.
+    const int n = numFrames;
+    for (const EquilibriumAxis& a : m_unknowns) {
+        std::vector<double> q(n + 1);
+        for (int i = 0; i < n; ++i) q[i] = a.mobod.getOneQ(frames[i], 0);
+        q[n] = a.mobod.getOneQ(s, 0);
+        for (int i = 0; i < n; ++i) {
+            const double prev = i > 0 ? q[i - 1] : q[n - 1] + (q[0] - q[n]);
+            a.mobod.setOneU(frames[i], 0, (q[i + 1] - prev) / (2 * dt));
+        }
+    }
+    for (SimTK::State& f : frames) m_system.realize(f, SimTK::Stage::Velocity);
+    return frames;
+}
+
+}  // namespace kneewear

@@ -1,0 +1,102 @@
+// Quasi-static forward analysis for simulator-machine rigs: at every frame
+// the motion-controlled axes follow their waveforms and every other 1-dof
+// axis (load-controlled, spring-restrained or free) sits where the
+// generalized force on it vanishes,
+//     r_k(q, t) = [J^T F_bodies + f_mobility]_k = 0     for each unknown axis k,
+// contact, restraint springs and applied loads included.
+//
+// Solver: Levenberg-Marquardt on the stiffness K = -dr/dq (finite
+// differences). Far from equilibrium (residual above 10 % of the force
+// scale) a step is accepted only if it lowers the potential energy at frozen
+// time, V = sum of the system's potential energies (layer strain energy,
+// springs) - sum_k f_k(t) q_k (applied loads): energy descent heads for a
+// stable equilibrium where a residual descent can climb to an unstable one or
+// stall on the kinks of a worn surface. Close in, the residual norm decides
+// (the ray-cast contact force is V's gradient only up to the angle between
+// the layer and rigid normals). Converged when every force residual is below
+// 1e-4 of the force scale and every moment below that times the moment arm;
+// or, where the solver stalls on the kinks of the contact force (elements
+// entering or leaving contact), when the residual is within 1 % of that
+// and the Newton correction -K^-1 r is below 1 um and 1e-5 rad.
+// Within a cycle each frame starts from the last, inside a trust region per
+// axis, and the time step is halved (up to 8 times) when a frame is too far
+// to reach: the solution follows one equilibrium branch.
+//
+// Velocities: frames are returned realized to Velocity. Motion axes carry
+// their waveforms' exact rates; the unknown axes get the periodic central
+// difference of their equilibrium positions, u_i = (q_{i+1} - q_{i-1}) / 2dt,
+// so their sliding enters the wear (E4) like the prescribed axes' does.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/simbody.h"
+#include "contact/elastic_foundation_contact.h"
+
+namespace kneewear {
+
+/// One unknown (non-motion) 1-dof axis of a rig.
+struct EquilibriumAxis {
+    SimTK::MobilizedBody mobod;                ///< a 1-dof mobilizer (Slider or Pin)
+    std::string name;                          ///< for messages, e.g. "ap"
+    bool rotational = false;                   ///< Pin (rad, N m) rather than Slider (m, N)
+    double trustRegion = 1e-3;                 ///< how far one frame may move it (m or rad), > 0
+    /// Applied (non-conservative) load on this axis at the state's time (N or
+    /// N m), for the energy V; empty when none is applied.
+    std::function<double(const SimTK::State&)> calcAppliedLoad;
+};
+
+struct EquilibriumSettings {
+    std::string owner = "rig";                 ///< names the rig in messages
+    /// Force scale at the state's time (N), e.g. the applied axial load;
+    /// floored at 10 N. Sets the convergence tolerance and the residual weights.
+    std::function<double(const SimTK::State&)> calcForceScale;
+    double momentArm = 0.01;                   ///< m: moments are weighed as force scale x this
+    /// Before the joint solve of the static pose, this axis alone (index into
+    /// the unknowns; -1: none) is seated by a 1-D root search over
+    /// [q - seatBelow, q + seatAbove] (m or rad), so the solve starts in contact.
+    int seatAxis = -1;
+    double seatBelow = 2e-3, seatAbove = 4e-3;
+};
+
+class QuasiStaticEquilibrium {
+public:
+    /// `system` and `contact` must outlive this object; the system's topology
+    /// must be realized. Throws std::invalid_argument on a bad axis or setting.
+    QuasiStaticEquilibrium(const SimTK::MultibodySystem& system, const ElasticFoundationContact& contact,
+                           std::vector<EquilibriumAxis> unknowns, EquilibriumSettings settings);
+
+    const std::vector<EquilibriumAxis>& getUnknowns() const { return m_unknowns; }
+
+    /// Generalized force residual r_k on each unknown axis (N or N m);
+    /// realizes s to Dynamics.
+    std::vector<double> calcResiduals(const SimTK::State& s) const;
+
+    /// Static analysis from the system's default state at time 0 (the
+    /// default q as the first guess). Throws std::runtime_error naming the
+    /// time, residuals and contact when there is no equilibrium.
+    SimTK::State findStaticPose() const;
+
+    /// Quasi-static frames at t_i = t_start + i T / n, i = 0..n-1, from the
+    /// equilibrium `start`, realized to Velocity (see the header comment).
+    std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames, double period) const;
+
+    static constexpr double kPositionTolerance = 1e-6;  ///< m
+    static constexpr double kRotationTolerance = 1e-5;  ///< rad
+
+private:
+    bool isWithinPositionTolerance(const SimTK::Matrix& J, const std::vector<double>& r) const;
+    bool solve(SimTK::State& s, bool local) const;
+    void advance(SimTK::State& s, double t, int depth) const;
+    void seat(SimTK::State& s) const;
+    [[noreturn]] void throwNoEquilibrium(const SimTK::State& s) const;
+
+    const SimTK::MultibodySystem& m_system;
+    const ElasticFoundationContact& m_contact;
+    std::vector<EquilibriumAxis> m_unknowns;
+    EquilibriumSettings m_settings;
+};
+
+}  // namespace kneewear

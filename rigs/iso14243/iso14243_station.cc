@@ -1,0 +1,132 @@
+#include "iso14243/iso14243_station.h"
+
+#include <array>
+#include <stdexcept>
+
+#include "machine/quasi_static_equilibrium.h"
+#include "machine/waveform_axis.h"
+
+namespace kneewear {
+
+Iso14243Restraints getIso14243Restraints(int edition) {
+    const double perMm = 1e3, perDeg = 180 / SimTK::Pi, deg = SimTK::Pi / 180;
+    if (edition == 2009) return {{9.3 * perMm, 2.5e-3}, {0.13 * perDeg, 6 * deg}};
+    if (edition == 2002) return {{30 * perMm, 0}, {0.6 * perDeg, 0}};
+    throw std::invalid_argument("getIso14243Restraints: edition " + std::to_string(edition) +
+                                "; expected 2002 or 2009");
+}
+
+namespace {
+
+enum Axis { Ap = 0, Ml, Si, Ie, Vv, kNumAxes };
+const char* kAxisNames[kNumAxes] = {"ap", "ml", "si", "ie", "vv"};
+bool isRotational(int axis) { return axis == Ie || axis == Vv; }
+
+// Mobilizer frame whose x (sliders) or z (pins) is the ground axis.
+SimTK::Transform getAxisFrame(int axis) {
+    switch (axis) {
+    case Ml: return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(0, 1, 0), SimTK::XAxis));
+    case Si: return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(0, 0, 1), SimTK::XAxis));
+    case Vv: return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(1, 0, 0), SimTK::ZAxis));
+    default: return SimTK::Transform();  // ap slides along x, ie turns about z
+    }
+}
+
+}  // namespace
+
+struct Iso14243Station::Model {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    SimTK::MobilizedBody::Pin flexion;
+    std::array<SimTK::MobilizedBody, kNumAxes> axes;
+    std::unique_ptr<ElasticFoundationContact> contact;
+    std::unique_ptr<QuasiStaticEquilibrium> equilibrium;
+    SimTK::Transform X_FI0;
+};
+
+Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
+    : m_spec(std::move(spec)), m_model(std::make_unique<Model>()) {
+    Model& m = *m_model;
+    // Quasi-static: masses only make the mass matrix regular.
+    const SimTK::Body::Rigid body(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1e-3)));
+    const SimTK::Transform X_flex(SimTK::Rotation(SimTK::UnitVec3(0, -1, 0), SimTK::ZAxis));
+    m.flexion = SimTK::MobilizedBody::Pin(m.matter.updGround(), m_spec.X_GF0 * X_flex, body, X_flex);
+    WaveformMotion(m.flexion, m_spec.flexion);
+
+    SimTK::MobilizedBody parent = m.matter.updGround();
+    for (int k = 0; k < kNumAxes; ++k) {
+        const SimTK::Transform X_axis = getAxisFrame(k);
+        const SimTK::Transform X_inboard = k == 0 ? m_spec.X_GI0 * X_axis : X_axis;
+        m.axes[k] = isRotational(k) ? SimTK::MobilizedBody(SimTK::MobilizedBody::Pin(parent, X_inboard, body, X_axis))
+                                    : SimTK::MobilizedBody(SimTK::MobilizedBody::Slider(parent, X_inboard, body, X_axis));
+        parent = m.axes[k];
+    }
+    WaveformMobilityForce(m.forces, m.axes[Si], 0, m_spec.axialForce);
+    WaveformMobilityForce(m.forces, m.axes[Ap], 0, m_spec.apForce);
+    WaveformMobilityForce(m.forces, m.axes[Ie], 0, m_spec.ieTorque);
+    RestraintSpring(m.forces, m.axes[Ap], m_spec.restraints.ap);
+    RestraintSpring(m.forces, m.axes[Ie], m_spec.restraints.ie);
+
+    m_damage = std::make_shared<DamageField>(m_spec.insertInI.getNumElements());
+    ElasticFoundationParameters params;
+    params.material = m_spec.material;
+    params.thickness = m_spec.thickness;
+    params.regions = m_spec.regions;
+    params.damage = m_damage;
+    m.contact = std::make_unique<ElasticFoundationContact>(m.forces, m.flexion, m_spec.femoralInF, m.axes[Vv],
+                                                           m_spec.insertInI, std::move(params));
+    m.X_FI0 = ~m_spec.X_GF0 * m_spec.X_GI0;
+    m.system.realizeTopology();
+
+    // All five tibial axes are unknowns. Trust regions per frame: AP moves
+    // freely in force control (2 mm), si follows the layer's deflection (3 mm).
+    const std::array<double, kNumAxes> trust = {2e-3, 1e-3, 3e-3, 0.03, 0.02};
+    const std::array<const PeriodicSpline*, kNumAxes> loads = {&m_spec.apForce, nullptr, &m_spec.axialForce,
+                                                               &m_spec.ieTorque, nullptr};
+    std::vector<EquilibriumAxis> unknowns;
+    for (int k = 0; k < kNumAxes; ++k) {
+        EquilibriumAxis a{m.axes[k], kAxisNames[k], isRotational(k), trust[k], {}};
+        if (const PeriodicSpline* w = loads[k])
+            a.calcAppliedLoad = [w](const SimTK::State& s) { return w->calcValue(s.getTime()); };
+        unknowns.push_back(std::move(a));
+    }
+    EquilibriumSettings settings;
+    settings.owner = "Iso14243Station";
+    settings.calcForceScale = [this](const SimTK::State& s) { return m_spec.axialForce.calcValue(s.getTime()); };
+    settings.seatAxis = Si;
+    m.equilibrium = std::make_unique<QuasiStaticEquilibrium>(m.system, *m.contact, std::move(unknowns), settings);
+}
+
+Iso14243Station::~Iso14243Station() = default;
+
+const ElasticFoundationContact& Iso14243Station::getContact() const { return *m_model->contact; }
+
+SimTK::State Iso14243Station::findStaticPose() { return m_model->equilibrium->findStaticPose(); }
+
+std::vector<SimTK::State> Iso14243Station::simulateCycle(const SimTK::State& start, int numFrames) {
+    return m_model->equilibrium->simulateCycle(start, numFrames, getCycleDuration());
+}
+
+std::vector<double> Iso14243Station::calcResiduals(const SimTK::State& s) const {
+    return m_model->equilibrium->calcResiduals(s);
+}
+
+KneeKinematics Iso14243Station::calcKinematics(const SimTK::State& s) const {
+    const Model& m = *m_model;
+    return calcKneeKinematics(m.flexion.getBodyTransform(s), m.axes[Vv].getBodyTransform(s), m.X_FI0);
+}
+
+std::vector<FrameOutput> Iso14243Station::calcFrameOutputs(const SimTK::State& s) const {
+    const Model& m = *m_model;
+    const double t = s.getTime();
+    std::vector<FrameOutput> out = getFrameOutputs(calcKinematics(s));
+    out.push_back({"axial_load_N", m_spec.axialForce.calcValue(t)});
+    out.push_back({"ap_force_N", m_spec.apForce.calcValue(t)});
+    out.push_back({"ie_torque_Nm", m_spec.ieTorque.calcValue(t)});
+    out.push_back({"ap_restraint_N", calcRestraintForce(m.axes[Ap].getOneQ(s, 0), m_spec.restraints.ap)});
+    out.push_back({"ie_restraint_Nm", calcRestraintForce(m.axes[Ie].getOneQ(s, 0), m_spec.restraints.ie)});
+    return out;
+}
+
+}  // namespace kneewear
