@@ -24,9 +24,19 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(KNEEWEAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KNEEWEAR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(KNEEWEAR_FUZZ "Build only the library and the libFuzzer targets (clang; scripts/fuzz)" OFF)
 
 if(KNEEWEAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(KNEEWEAR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KNEEWEAR_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -39,6 +49,10 @@ find_package(Boost 1.74 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED CONFIG)
 
 add_subdirectory(plugin)
+if(KNEEWEAR_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(rigs)
 add_subdirectory(plugin/cli)
 

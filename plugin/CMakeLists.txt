@@ -2,6 +2,7 @@ add_library(kneewear
   common/root_finding.cc
   units/units.cc
   mesh/surface_mesh.cc
+  mesh/ply_header.cc
   mesh/mesh_writer.cc
   mesh/mesh_generators.cc
   mesh/triangle_bvh.cc

@@ -25,6 +25,7 @@ kneewear_add_test(ndebug_guard_test common/ndebug_guard_test.cc)
 kneewear_add_test(root_finding_test common/root_finding_test.cc)
 kneewear_add_test(units_test units/units_test.cc)
 kneewear_add_test(surface_mesh_test mesh/surface_mesh_test.cc)
+kneewear_add_test(ply_header_test mesh/ply_header_test.cc)
 kneewear_add_test(mesh_generators_test mesh/mesh_generators_test.cc)
 kneewear_add_test(triangle_bvh_test mesh/triangle_bvh_test.cc)
 kneewear_add_test(layer_thickness_test mesh/layer_thickness_test.cc)
@@ -60,3 +61,15 @@ add_test(NAME ndebug_guard_rejects_NDEBUG
           -I${PROJECT_SOURCE_DIR}/plugin -I${Simbody_INCLUDE_DIR}
           ${PROJECT_SOURCE_DIR}/plugin/common/simbody.h)
 set_tests_properties(ndebug_guard_rejects_NDEBUG PROPERTIES WILL_FAIL TRUE LABELS unit)
+kneewear_add_test(restraint_spring_test machine/restraint_spring_test.cc)
+kneewear_add_test(quasi_static_equilibrium_test machine/quasi_static_equilibrium_test.cc)
+kneewear_add_test(registry_test rigs/registry_test.cc)
+kneewear_add_test(iso14243_station_test rigs/iso14243/iso14243_station_test.cc slow)
+kneewear_add_test(study_inputs_test io/study_inputs_test.cc)
+kneewear_add_test(knee_kinematics_test machine/knee_kinematics_test.cc)
+
+# SIGKILL partway through `kneewear run`, then --resume: the same result files.
+add_test(NAME kneewear_run_survives_sigkill
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/kill_resume)
+set_tests_properties(kneewear_run_survives_sigkill PROPERTIES LABELS slow TIMEOUT 600)

@@ -353,7 +353,7 @@ void ElasticFoundationContact::Impl::calcReport(const SimTK::State& s,
         const SimTK::Vec3 n_G = X_GB.R() * SimTK::Vec3(m_layer.normals[e]);
         c.contactPointInG = X_GB * m_layer.centroids[e] + hit.t * n_G;
         if (d <= delta) continue;
-        if (d >= h - delta) ++r.numOverPenetrated;
+        if (d >= h) ++r.numOverPenetrated;  // strain (d - delta) / (h - delta) >= 1: through the layer
 
         const double strain = calcLayerStrain(d, delta, h);
         double p = calcPressureFromLayerStrain(mat, strain);

@@ -84,7 +84,7 @@ struct ElementContact {
 struct ContactReport {
     std::uint64_t damageRevision = 0;     ///< DamageField revision used
     std::vector<ElementContact> proximity;///< elements with the rigid surface in reach
-    int numOverPenetrated = 0;            ///< elements with d >= h - delta (through the layer)
+    int numOverPenetrated = 0;            ///< elements with d >= h: pressed through what is left of the layer
     ContactSummary total;
     std::vector<ContactSummary> regions;  ///< one per ContactRegions name
 

@@ -1,12 +1,56 @@
 #include "driver/damage_driver.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/input_error.h"
 #include "io/checkpoint.h"
 
 namespace kneewear {
+
+namespace {
+
+// The elements pressed through what is left of the layer (d >= h, strain >= 1)
+// at any frame: the insert is worn or crushed through and E2 no longer holds.
+void checkPenetration(const ElasticFoundationContact& contact, const std::vector<SimTK::State>& frames,
+                      const DamageField& field) {
+    // numOverPenetrated counts elements; list the first five.
+    const std::vector<double>& h = contact.getParameters().thickness;
+    for (const SimTK::State& s : frames) {
+        const ContactReport& r = contact.getContactReport(s);
+        if (r.numOverPenetrated == 0) continue;
+        std::ostringstream msg;
+        msg << r.numOverPenetrated << " elements pressed through the layer at t = " << s.getTime() << " s:";
+        int listed = 0;
+        for (const ElementContact& c : r.proximity) {
+            if (c.deflection < h[c.element] || listed == 5) continue;
+            const SimTK::Vec3 p = contact.getLayerSurface().centroids[c.element] * 1e3;
+            msg << " element " << c.element << " at (" << p[0] << ", " << p[1] << ", " << p[2] << ") mm, deflection "
+                << c.deflection * 1e3 << " mm, damage " << field.getDamageDepths()[c.element] * 1e3 << " mm, thickness "
+                << h[c.element] * 1e3 << " mm;";
+            ++listed;
+        }
+        msg << " the insert is worn or crushed through there";
+        throw std::runtime_error(msg.str());
+    }
+}
+
+std::string describeCheckpoint(const std::string& path, int simulations) {
+    if (path.empty()) return "no checkpoint was requested";
+    if (simulations == 0) return "no simulation had completed, so there is no checkpoint";
+    return "the last good checkpoint (after simulation " + std::to_string(simulations) + ") is " + path +
+           "; fix the cause and run again with --resume";
+}
+
+}  // namespace
+
+SimulationError::SimulationError(int simulation, double startCycles, const std::string& cause,
+                                 const std::string& checkpointPath)
+    : std::runtime_error("simulation " + std::to_string(simulation) + " (from " +
+                         std::to_string(startCycles / 1e6) + " Mc) failed: " + cause + ". " +
+                         describeCheckpoint(checkpointPath, simulation - 1)),
+      m_simulation(simulation) {}
 
 DamageDriver::DamageDriver(Rig& rig, DriverSettings settings)
     : m_rig(rig), m_settings(std::move(settings)) {
@@ -52,9 +96,16 @@ DriverResult DamageDriver::run(bool resume,
 
     while (field.getState().cycles < total) {
         const DamageState& current = field.getState();
-        const SimTK::State start = m_rig.findStaticPose();                              // 1 static
-        const std::vector<SimTK::State> frames =
-            m_rig.simulateCycle(start, m_settings.framesPerCycle);                       // 2 forward
+        std::vector<SimTK::State> frames;
+        try {
+            const SimTK::State start = m_rig.findStaticPose();                          // 1 static
+            frames = m_rig.simulateCycle(start, m_settings.framesPerCycle);              // 2 forward
+            checkPenetration(contact, frames, field);
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::exception& e) {
+            throw SimulationError(current.simulations + 1, current.cycles, e.what(), m_settings.checkpointPath);
+        }
         const CycleLoading loading =
             calcCycleLoading(contact, frames, m_rig.getCycleDuration());                 // 3 inverse
         std::vector<ContactReport> reports;  // as the simulation saw them, for the callback
@@ -79,10 +130,12 @@ DriverResult DamageDriver::run(bool resume,
                         calcDamageMeasures(next, layer, regions, m_settings.detectionThreshold)};
         field.commit(std::move(next));                                                   // 5 evolution
         result.steps.push_back(step);
+        // The checkpoint last: a run killed before it redoes this simulation,
+        // outputs included, instead of resuming with them half written.
+        if (onStep) onStep(step, SimulationView{frames, reports, loading});
         if (!m_settings.checkpointPath.empty())
             writeCheckpoint(m_settings.checkpointPath,
                             {m_settings.fingerprint, field.getState(), result.steps, result.probes});
-        if (onStep) onStep(step, SimulationView{frames, reports, loading});
     }
     result.finalState = field.getState();
     return result;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,20 @@ struct DriverResult {
     DamageState finalState;
 };
 
+/// A simulation could not be completed (no equilibrium, integrator failure,
+/// the layer penetrated through its thickness). The message names the
+/// simulation, its starting cycle count, the cause (with the cycle time and
+/// elements where the rig or the check knows them) and the last good
+/// checkpoint, which is left as it was.
+class SimulationError : public std::runtime_error {
+public:
+    SimulationError(int simulation, double startCycles, const std::string& cause, const std::string& checkpointPath);
+    int getSimulation() const { return m_simulation; }
+
+private:
+    int m_simulation;
+};
+
 class DamageDriver {
 public:
     /// Throws std::invalid_argument naming the setting, value and legal range.
@@ -63,7 +78,11 @@ public:
 
     /// Runs to settings.totalCycles. With `resume`, continues from the
     /// checkpoint (InputError if it is missing, corrupt or for another run).
-    /// `onStep` is called after each committed (and checkpointed) simulation.
+    /// `onStep` is called after each committed simulation and before its
+    /// checkpoint is written, so what it writes is part of what a resumed
+    /// run finds done (a run stopped inside it redoes that simulation).
+    /// Throws SimulationError when a simulation fails; what was committed
+    /// before it stays in the checkpoint.
     DriverResult run(bool resume = false,
                      const std::function<void(const StepRecord&, const SimulationView&)>& onStep = {});
 

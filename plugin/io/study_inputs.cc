@@ -30,7 +30,8 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
 }
 
 Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> inputs) {
-    for (const auto& [key, column] : study.columns) {
+    for (const auto& entry : study.columns) {
+        const std::string& key = entry.first;  // C++17 lambdas cannot capture structured bindings
         auto it = std::find_if(inputs.begin(), inputs.end(), [&](const WaveformChannel& c) { return c.name == key; });
         if (it == inputs.end()) {
             std::string known = "time";
@@ -38,7 +39,7 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
             throw InputError(study.source, "unknown field 'waveforms.columns." + key + "' for rig '" + study.rig + "'",
                              "This rig reads: " + known);
         }
-        it->column = column;
+        it->column = entry.second;
     }
     return Waveforms(readWaveformTable(study.waveformsFile), study.timeColumn, inputs, study.cyclePeriod);
 }

@@ -113,20 +113,30 @@ Waveforms::Waveforms(const WaveformTable& table, const std::string& timeColumn,
             throw InputError(table.source, "time does not increase at row " + std::to_string(i + 1) + " (" +
                                                std::to_string(t[i - 1]) + " s then " + std::to_string(t[i]) + " s)",
                              "Sort the rows by time and remove duplicates");
-        if (i > 0 && t[i] - t[i - 1] > 0.1 * period)
+        if (i > 0 && t[i] - t[i - 1] > 0.1 * period * (1 + 1e-9))  // exactly a tenth passes despite rounding
             throw InputError(table.source, "gap of " + std::to_string(t[i] - t[i - 1]) + " s between rows " +
                                                std::to_string(i) + " and " + std::to_string(i + 1),
                              "Sample the cycle at least every tenth of its period");
     }
     const double end = t.front() + period;
+    if (!(end - t.front() > 0.5 * period))  // found by fuzzing: t_0 = 2e57 s absorbed the period
+        throw InputError(table.source, "time starts at " + std::to_string(t.front()) + " s, where a " +
+                                           std::to_string(period) + " s cycle cannot be resolved in double precision",
+                         "Start the cycle near t = 0");
     size_t rows = t.size();
-    const bool closes = std::abs(t.back() - end) <= 1e-9 * period;
+    const bool closes = rows > 1 && std::abs(t.back() - end) <= 1e-9 * period;
     if (!closes && t.back() > end)
         throw InputError(table.source, "spans " + std::to_string(t.back() - t.front()) + " s, more than the cycle's " +
                                            std::to_string(period) + " s",
                          "Give exactly one cycle, or set the cycle period");
     if (closes) --rows;
     t.resize(rows);
+    // The wrap-around gap, from the last row to the first of the next cycle.
+    if (end - t.back() > 0.1 * period * (1 + 1e-9))
+        throw InputError(table.source, "gap of " + std::to_string(end - t.back()) + " s from the last row (t = " +
+                                           std::to_string(t.back()) + " s) to the cycle's end (t = " +
+                                           std::to_string(end) + " s)",
+                         "Sample the whole cycle, at least every tenth of its period");
     for (const WaveformChannel& ch : channels) {
         std::vector<double> y = column(ch.column);
         if (closes) {

@@ -43,20 +43,6 @@ std::vector<double> QuasiStaticEquilibrium::calcResiduals(const SimTK::State& s)
     return r;
 }
 
-bool QuasiStaticEquilibrium::isWithinPositionTolerance(const SimTK::Matrix& J, const std::vector<double>& r) const {
-    const int n = static_cast<int>(r.size());
-    SimTK::Matrix K(n, n);
-    SimTK::Vector rhs(n), dx;
-    for (int a = 0; a < n; ++a) {
-        rhs[a] = r[a];
-        for (int b = 0; b < n; ++b) K(a, b) = -J(a, b);
-    }
-    SimTK::FactorLU(K).solve(rhs, dx);
-    for (int a = 0; a < n; ++a)
-        if (!(std::abs(dx[a]) <= (m_unknowns[a].rotational ? kRotationTolerance : kPositionTolerance))) return false;
-    return true;
-}
-
 bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
     const int n = static_cast<int>(m_unknowns.size());
     if (n == 0) return true;
@@ -92,14 +78,27 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
     double mu = 1e-6;
     for (int iter = 0; iter < 60; ++iter) {
         if (merit(r) < 1e-8) return true;
+        // Forward differences; central ones when a step fails with them: the
+        // soft AP-IE mode of a force-controlled station makes the Newton
+        // step sensitive to the forward differences' O(h) error.
         SimTK::Matrix J(n, n);
-        for (int k = 0; k < n; ++k) {
-            std::vector<double> qk = q;
-            qk[k] += step[k];
-            setQ(qk);
-            const std::vector<double> rk = calcResiduals(s);
-            for (int i = 0; i < n; ++i) J(i, k) = (rk[i] - r[i]) / step[k];
-        }
+        auto calcJacobian = [&](bool central) {
+            for (int k = 0; k < n; ++k) {
+                std::vector<double> qk = q;
+                qk[k] += step[k];
+                setQ(qk);
+                const std::vector<double> rPlus = calcResiduals(s);
+                std::vector<double> rMinus = r;
+                if (central) {
+                    qk[k] = q[k] - step[k];
+                    setQ(qk);
+                    rMinus = calcResiduals(s);
+                }
+                for (int i = 0; i < n; ++i) J(i, k) = (rPlus[i] - rMinus[i]) / (central ? 2 * step[k] : step[k]);
+            }
+        };
+        calcJacobian(false);
+        bool central = false;
         // (K + mu diag|K|) dx = r: small mu is Newton; large mu steps along
         // the generalized force, downhill in V.
         bool improved = false;
@@ -135,15 +134,15 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
                     mu = std::max(mu / 10, 1e-6);
                 }
             }
-            if (!improved) mu *= 10;
+            if (improved) break;
+            if (!central) {
+                calcJacobian(true);
+                central = true;
+                continue;
+            }
+            mu *= 10;
         }
-        if (!improved) {
-            // Stalled on the kinks of the contact force (elements entering
-            // or leaving contact): accept when the Newton correction is below
-            // the positioning tolerance and the residual within 1 % of scale.
-            setQ(q);
-            return merit(r) < 1e-4 && isWithinPositionTolerance(J, r);
-        }
+        if (!improved) break;
     }
     setQ(q);
     return merit(calcResiduals(s)) < 1e-8;

@@ -5,8 +5,9 @@
 //     r_k(q, t) = [J^T F_bodies + f_mobility]_k = 0     for each unknown axis k,
 // contact, restraint springs and applied loads included.
 //
-// Solver: Levenberg-Marquardt on the stiffness K = -dr/dq (finite
-// differences). Far from equilibrium (residual above 10 % of the force
+// Solver: Levenberg-Marquardt on the stiffness K = -dr/dq (forward
+// differences, central ones when a step fails with those), each step halved
+// up to three times before the damping grows. Far from equilibrium (residual above 10 % of the force
 // scale) a step is accepted only if it lowers the potential energy at frozen
 // time, V = sum of the system's potential energies (layer strain energy,
 // springs) - sum_k f_k(t) q_k (applied loads): energy descent heads for a
@@ -14,10 +15,8 @@
 // stall on the kinks of a worn surface. Close in, the residual norm decides
 // (the ray-cast contact force is V's gradient only up to the angle between
 // the layer and rigid normals). Converged when every force residual is below
-// 1e-4 of the force scale and every moment below that times the moment arm;
-// or, where the solver stalls on the kinks of the contact force (elements
-// entering or leaving contact), when the residual is within 1 % of that
-// and the Newton correction -K^-1 r is below 1 um and 1e-5 rad.
+// 1e-4 of the force scale and every moment below that times the moment arm
+// (a weighted norm).
 // Within a cycle each frame starts from the last, inside a trust region per
 // axis, and the time step is halved (up to 8 times) when a frame is too far
 // to reach: the solution follows one equilibrium branch.
@@ -83,11 +82,7 @@ public:
     /// equilibrium `start`, realized to Velocity (see the header comment).
     std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames, double period) const;
 
-    static constexpr double kPositionTolerance = 1e-6;  ///< m
-    static constexpr double kRotationTolerance = 1e-5;  ///< rad
-
 private:
-    bool isWithinPositionTolerance(const SimTK::Matrix& J, const std::vector<double>& r) const;
     bool solve(SimTK::State& s, bool local) const;
     void advance(SimTK::State& s, double t, int depth) const;
     void seat(SimTK::State& s) const;

@@ -4,6 +4,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,9 +13,12 @@
 #include <unordered_map>
 
 #include "common/input_error.h"
+#include "mesh/ply_header.h"
 
 namespace kneewear {
 namespace {
+
+constexpr double kMaxCoordinate = 1e3;  // m
 
 // Welds positions closer than `tol` by hashing onto a grid of that size and
 // checking the 27 neighbouring cells, so points straddling a cell face merge.
@@ -84,12 +88,21 @@ SurfaceMesh buildSurfaceMesh(const std::vector<SimTK::Vec3>& positions,
     out = MeshBuildLog{};
     out.numInputTriangles = static_cast<int>(triangles.size());
 
-    for (size_t i = 0; i < positions.size(); ++i)
+    for (size_t i = 0; i < positions.size(); ++i) {
         if (!positions[i].isFinite()) {
             std::ostringstream msg;
             msg << "vertex " << i << " has a non-finite coordinate (" << positions[i] << ")";
             throw InputError(source, msg.str(), "Re-export the mesh; NaN/Inf are not geometry");
         }
+        // Beyond a kilometre no implant is meant, and the weld grid's integer
+        // keys (coordinate / tolerance) would overflow.
+        if (std::max({std::abs(positions[i][0]), std::abs(positions[i][1]), std::abs(positions[i][2])}) > kMaxCoordinate) {
+            std::ostringstream msg;
+            msg << "vertex " << i << " at (" << positions[i] << ") m is more than " << kMaxCoordinate
+                << " m from the origin";
+            throw InputError(source, msg.str(), "Check the mesh unit (mm or m) and that the file is not corrupt");
+        }
+    }
     for (size_t t = 0; t < triangles.size(); ++t)
         for (int k = 0; k < 3; ++k)
             if (triangles[t][k] < 0 || triangles[t][k] >= static_cast<int>(positions.size()))
@@ -98,9 +111,9 @@ SurfaceMesh buildSurfaceMesh(const std::vector<SimTK::Vec3>& positions,
                                      std::to_string(triangles[t][k]) + " of " +
                                      std::to_string(positions.size()),
                                  "The file is corrupt; re-export it");
-    if (!(options.weldTolerance > 0))
+    if (!(options.weldTolerance >= 1e-14))
         throw InputError(source, "weld tolerance " + std::to_string(options.weldTolerance) +
-                                     " m is not positive",
+                                     " m is below 1e-14 m",
                          "Use a small positive tolerance such as 1e-9 m");
 
     SurfaceMesh mesh;
@@ -162,6 +175,46 @@ SurfaceMesh buildSurfaceMesh(const std::vector<SimTK::Vec3>& positions,
     return mesh;
 }
 
+namespace {
+
+// Appends the triangles of `node`'s meshes and its children's, in ground
+// coordinates (the nodes' transforms composed) scaled to metres; polygons
+// as fans. Throws InputError for an index beyond its mesh's vertices.
+void appendSceneTriangles(const aiScene& scene, const aiNode& node, aiMatrix4x4 X, int depth, double scale,
+                          const std::string& path, std::vector<SimTK::Vec3>& positions,
+                          std::vector<std::array<int, 3>>& triangles) {
+    if (depth > 64) throw InputError(path, "has a scene graph deeper than 64 nodes", "Export a flat mesh");
+    X = X * node.mTransformation;
+    for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+        if (node.mMeshes[k] >= scene.mNumMeshes) continue;  // ValidateDS rejects these; keep it local
+        const aiMesh& am = *scene.mMeshes[node.mMeshes[k]];
+        const int base = static_cast<int>(positions.size());
+        for (unsigned v = 0; v < am.mNumVertices; ++v) {
+            const aiVector3D p = X * am.mVertices[v];
+            positions.emplace_back(scale * p.x, scale * p.y, scale * p.z);
+        }
+        for (unsigned f = 0; f < am.mNumFaces; ++f) {
+            const aiFace& face = am.mFaces[f];
+            for (unsigned i = 0; i < face.mNumIndices; ++i)
+                if (face.mIndices[i] >= am.mNumVertices)
+                    throw InputError(path,
+                                     "face " + std::to_string(f) + " refers to vertex " + std::to_string(face.mIndices[i]) +
+                                         " of " + std::to_string(am.mNumVertices),
+                                     "The file is corrupt; re-export it");
+            // Points and lines are not surface; polygons become fans.
+            for (unsigned i = 2; i < face.mNumIndices; ++i)
+                triangles.push_back({base + static_cast<int>(face.mIndices[0]),
+                                     base + static_cast<int>(face.mIndices[i - 1]),
+                                     base + static_cast<int>(face.mIndices[i])});
+        }
+    }
+    for (unsigned c = 0; c < node.mNumChildren; ++c)
+        if (node.mChildren[c])
+            appendSceneTriangles(scene, *node.mChildren[c], X, depth + 1, scale, path, positions, triangles);
+}
+
+}  // namespace
+
 SurfaceMesh loadSurfaceMesh(const std::string& path, const MeshLoadOptions& options,
                             MeshBuildLog* log) {
     namespace fs = std::filesystem;
@@ -172,33 +225,20 @@ SurfaceMesh loadSurfaceMesh(const std::string& path, const MeshLoadOptions& opti
     if (!std::ifstream(path).good())
         throw InputError(path, "file cannot be opened for reading", "Check its permissions");
 
+    checkPlyHeader(path);  // before assimp, which can hang on a malformed one
     Assimp::Importer importer;
-    // Triangulate polygons (OBJ/PLY quads); flatten node transforms. Welding
-    // and degeneracy checks are ours, so they are counted and logged.
-    const aiScene* scene =
-        importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
-    if (!scene)
+    // Only assimp's validation: its triangulation and pre-transform steps
+    // abort the process on some malformed files (found by fuzzing), so
+    // polygons are fanned and node transforms applied here.
+    const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+    if (!scene || !scene->mRootNode)
         throw InputError(path, std::string("cannot be read as a triangle mesh: ") + importer.GetErrorString(),
                          "Use STL (ASCII or binary), OBJ or PLY");
 
     const double scale = getMetresPer(options.unit);
     std::vector<SimTK::Vec3> positions;
     std::vector<std::array<int, 3>> triangles;
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-        const aiMesh* am = scene->mMeshes[m];
-        const int base = static_cast<int>(positions.size());
-        for (unsigned v = 0; v < am->mNumVertices; ++v) {
-            const aiVector3D& p = am->mVertices[v];
-            positions.emplace_back(scale * p.x, scale * p.y, scale * p.z);
-        }
-        for (unsigned f = 0; f < am->mNumFaces; ++f) {
-            const aiFace& face = am->mFaces[f];
-            if (face.mNumIndices != 3) continue;  // points and lines are not surface
-            triangles.push_back({base + static_cast<int>(face.mIndices[0]),
-                                 base + static_cast<int>(face.mIndices[1]),
-                                 base + static_cast<int>(face.mIndices[2])});
-        }
-    }
+    appendSceneTriangles(*scene, *scene->mRootNode, aiMatrix4x4(), 0, scale, path, positions, triangles);
     if (triangles.empty())
         throw InputError(path, "contains no triangles",
                          "Export the surface as a triangle mesh (STL, OBJ or PLY)");

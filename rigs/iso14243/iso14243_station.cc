@@ -124,8 +124,12 @@ std::vector<FrameOutput> Iso14243Station::calcFrameOutputs(const SimTK::State& s
     out.push_back({"axial_load_N", m_spec.axialForce.calcValue(t)});
     out.push_back({"ap_force_N", m_spec.apForce.calcValue(t)});
     out.push_back({"ie_torque_Nm", m_spec.ieTorque.calcValue(t)});
-    out.push_back({"ap_restraint_N", calcRestraintForce(m.axes[Ap].getOneQ(s, 0), m_spec.restraints.ap)});
-    out.push_back({"ie_restraint_Nm", calcRestraintForce(m.axes[Ie].getOneQ(s, 0), m_spec.restraints.ie)});
+    const double apAxis = m.axes[Ap].getOneQ(s, 0), ieAxis = m.axes[Ie].getOneQ(s, 0);
+    out.push_back({"ap_restraint_N", calcRestraintForce(apAxis, m_spec.restraints.ap)});
+    out.push_back({"ie_restraint_Nm", calcRestraintForce(ieAxis, m_spec.restraints.ie)});
+    // The actuators' own readings: what a displacement-controlled station replays.
+    out.push_back({"ap_axis_mm", apAxis * 1e3});
+    out.push_back({"ie_axis_deg", ieAxis * 180 / SimTK::Pi});
     return out;
 }
 

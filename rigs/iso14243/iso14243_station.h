@@ -61,8 +61,9 @@ public:
     SimTK::State findStaticPose() override;
     std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames) override;
     /// Kinematics (knee_kinematics.h), the applied loads axial_load_N,
-    /// ap_force_N, ie_torque_Nm, and the restraint springs' ap_restraint_N,
-    /// ie_restraint_Nm.
+    /// ap_force_N, ie_torque_Nm, the restraint springs' ap_restraint_N,
+    /// ie_restraint_Nm, and the ap and ie actuator positions ap_axis_mm,
+    /// ie_axis_deg (what a displacement-controlled station would replay).
     std::vector<FrameOutput> calcFrameOutputs(const SimTK::State& s) const override;
 
     const Iso14243StationSpec& getSpec() const { return m_spec; }

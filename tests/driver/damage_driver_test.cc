@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "io/checkpoint.h"
 #include "cylinder/cylinder_on_plate.h"
 #include "units/units.h"
 
@@ -31,7 +32,66 @@ DriverSettings makeSettings(const std::string& checkpoint) {
 
 struct Interrupted {};
 
+// The cylinder rig, failing in its forward analysis from call `failAt` on.
+class FailingRig : public CylinderOnPlateRig {
+public:
+    explicit FailingRig(int failAt) : m_failAt(failAt) {}
+    std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int n) override {
+        if (++m_calls >= m_failAt) throw std::runtime_error("no equilibrium at t = 0.3 s");
+        return CylinderOnPlateRig::simulateCycle(start, n);
+    }
+
+private:
+    int m_failAt, m_calls = 0;
+};
+
 }  // namespace
+
+TEST(DamageDriver, AFailedSimulationIsNamedAndTheLastCheckpointKept) {
+    const std::string path = kTmp + "/failing.checkpoint.json";
+    std::remove(path.c_str());
+    FailingRig rig(3);
+    try {
+        DamageDriver(rig, makeSettings(path)).run();
+        FAIL() << "expected SimulationError";
+    } catch (const SimulationError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(e.getSimulation(), 3);
+        for (const char* part : {"simulation 3", "from 1.000000 Mc", "no equilibrium at t = 0.3 s", "after simulation 2",
+                                 "failing.checkpoint.json", "--resume"})
+            EXPECT_NE(what.find(part), std::string::npos) << "missing '" << part << "' in: " << what;
+    }
+    EXPECT_EQ(readCheckpoint(path).steps.size(), 2u);
+}
+
+TEST(DamageDriver, ALayerPressedThroughStopsWithTheElements) {
+    // Fault injection: the second simulation's frames lower the cylinder by
+    // the plate thickness h, so the central elements' deflection exceeds h.
+    class SinkingRig : public CylinderOnPlateRig {
+    public:
+        std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int n) override {
+            std::vector<SimTK::State> frames = CylinderOnPlateRig::simulateCycle(start, n);
+            if (++m_calls == 2) {
+                frames[1].updQ()[0] -= getSpec().plateThickness;  // q[0]: the carriage height
+                getContact().getForceSubsystem().getSystem().realize(frames[1], SimTK::Stage::Velocity);
+            }
+            return frames;
+        }
+
+    private:
+        int m_calls = 0;
+    } rig;
+    try {
+        DamageDriver(rig, makeSettings("")).run();
+        FAIL() << "expected SimulationError";
+    } catch (const SimulationError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(e.getSimulation(), 2);
+        for (const char* part : {"pressed through the layer at t = 0.5 s", "element ", "thickness 10 mm",
+                                 "worn or crushed through"})
+            EXPECT_NE(what.find(part), std::string::npos) << "missing '" << part << "' in: " << what;
+    }
+}
 
 TEST(DamageDriver, StepsFollowTheRuleAndLandOnTheTotal) {
     CylinderOnPlateRig rig;

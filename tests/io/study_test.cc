@@ -42,6 +42,23 @@ TEST(Study, TheDefaultStudyFileEqualsTheBuiltInDefaults) {
     EXPECT_EQ(full.waveformsFile, KNEEWEAR_SOURCE_DIR "/rigs/amti/default_waveforms.csv");
 }
 
+TEST(Study, RigSpecificTablesAreKeptForTheRigAndFingerprinted) {
+    // [waveforms.columns] and [station] belong to the rig: kept as written,
+    // and part of describeStudy (the checkpoint fingerprint).
+    const Study iso = readStudy(KNEEWEAR_SOURCE_DIR "/rigs/iso14243/default.toml");
+    EXPECT_EQ(iso.rig, "iso14243-1");
+    EXPECT_EQ(iso.columns.at("ap_force"), "ap_force_N");
+    EXPECT_EQ(iso.station.at("restraint_edition"), "2009");
+    const std::string described = describeStudy(iso);
+    EXPECT_NE(described.find("ap_stiffness_N_per_mm"), std::string::npos);
+    EXPECT_NE(described.find("ie_torque_Nm"), std::string::npos);
+    const Study stiffer = readStudy(writeTestFile(
+        "stiffer.toml", std::string(kMinimal) + "[station]\nap_stiffness_N_per_mm = 30.0\n"));
+    EXPECT_NE(describeStudy(stiffer), describeStudy(readStudy(writeTestFile("plain.toml", kMinimal))));
+    const std::string notTable = writeTestFile("station.toml", std::string("station = 3\n") + kMinimal);
+    expectInputError([&] { readStudy(notTable); }, {"station.toml", "'station'", "table"});
+}
+
 TEST(Study, JsonReadsLikeToml) {
     const Study t = readStudy(writeTestFile("a.toml", std::string(kMinimal) + "[wear]\nfactor_mm3_per_Nm = 1.3e-7\ncreep = false\n"));
     const Study j = readStudy(writeTestFile("a.json",

@@ -58,6 +58,14 @@ TEST(Waveforms, BadFilesAreClearErrors) {
     const std::string sparse = writeTestFile("sparse.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.5,1,2\n0.6,1,2\n");
     expectInputError([&] { Waveforms(readWaveformTable(sparse), "time_s", kChannels, 1.0); },
                      {"sparse.csv", "gap of"});
+    // Found by fuzzing: rows covering only part of the cycle (here its first
+    // tenth) reached the spline with too few samples.
+    const std::string part = writeTestFile("part.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.05,1,2\n0.1,1,2\n");
+    expectInputError([&] { Waveforms(readWaveformTable(part), "time_s", kChannels, 1.0); },
+                     {"part.csv", "from the last row (t = 0.1", "to the cycle's end"});
+    const std::string late = writeTestFile("late.csv", "time_s,flexion_deg,axial_N\n2e57,0,1\n");
+    expectInputError([&] { Waveforms(readWaveformTable(late), "time_s", kChannels, 1.0); },
+                     {"late.csv", "time starts at", "double precision"});
     const std::string cols = writeTestFile("cols.csv", "time_s,knee_angle,axial_N\n" + makeRows(0.95, ","));
     expectInputError([&] { Waveforms(readWaveformTable(cols), "time_s", kChannels, 1.0); },
                      {"cols.csv", "no column 'flexion_deg'", "knee_angle"});

@@ -137,6 +137,10 @@ TEST(SurfaceMesh, BadFilesGiveClearErrors) {
     const std::string nan = kTmp + "/nan.obj";
     std::ofstream(nan) << "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n";
     expectInputError([&] { loadSurfaceMesh(nan, {}); }, {nan, "non-finite"});
+    // Found by fuzzing: a coordinate of 1e30 overflowed the weld grid's keys.
+    const std::string far = kTmp + "/far.obj";
+    std::ofstream(far) << "v 0 0 0\nv 1e30 0 0\nv 0 1 0\nf 1 2 3\n";
+    expectInputError([&] { loadSurfaceMesh(far, {}); }, {far, "vertex 1", "more than 1000 m"});
     const std::string flat = kTmp + "/degenerate.obj";
     std::ofstream(flat) << "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n";
     expectInputError([&] { loadSurfaceMesh(flat, {}); }, {flat, "no usable triangles"});

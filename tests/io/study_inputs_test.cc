@@ -1,0 +1,79 @@
+// What rigs read from a study: waveform columns by the rig's declared
+// inputs, the compressive-load check, the implant in SI.
+#include "io/study_inputs.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+
+#include "common/test_helpers.h"
+
+namespace kneewear {
+
+using testing::expectInputError;
+using testing::writeTestFile;
+
+namespace {
+
+const std::vector<WaveformChannel> kInputs = {{"flexion", "flexion_deg", SimTK::Pi / 180}, {"axial", "axial_N", 1.0}};
+
+// A 10-row cycle (the readers require a sample every tenth of the period)
+// of time_s, flexion_deg = 60 t, axial_N = `axial`(t), load = 50 + t.
+std::string makeTable(const std::function<double(double)>& axial) {
+    std::string table = "time_s,flexion_deg,axial_N,load\n";
+    for (int i = 0; i < 10; ++i) {
+        const double t = i / 10.0;
+        table += std::to_string(t) + "," + std::to_string(60 * t) + "," + std::to_string(axial(t)) + "," +
+                 std::to_string(50 + t) + "\n";
+    }
+    return table;
+}
+
+Study makeStudy(const std::string& table) {
+    Study s;
+    s.source = "inputs.toml";
+    s.rig = "test-rig";
+    s.waveformsFile = writeTestFile("inputs.csv", table);
+    return s;
+}
+
+}  // namespace
+
+TEST(StudyInputs, ColumnsDefaultToTheRigsAndCanBeRenamed) {
+    Study s = makeStudy(makeTable([](double t) { return 100 + t; }));
+    const Waveforms byDefault = readStudyWaveforms(s, kInputs);
+    EXPECT_NEAR(byDefault.get("flexion").calcValue(0.5), 30 * SimTK::Pi / 180, 1e-12);  // deg -> rad at the edge
+    EXPECT_EQ(byDefault.getColumn("axial"), "axial_N");
+    s.columns["axial"] = "load";
+    const Waveforms renamed = readStudyWaveforms(s, kInputs);
+    EXPECT_NEAR(renamed.get("axial").calcValue(0.5), 50.5, 1e-12);
+    EXPECT_EQ(renamed.getColumn("axial"), "load");
+}
+
+TEST(StudyInputs, AColumnTheRigDoesNotReadIsAnError) {
+    Study s = makeStudy(makeTable([](double) { return 100; }));
+    s.columns["ap"] = "ap_mm";  // an AMTI input, not this rig's
+    expectInputError([&] { readStudyWaveforms(s, kInputs); },
+                     {"inputs.toml", "waveforms.columns.ap", "test-rig", "time, flexion, axial"});
+}
+
+TEST(StudyInputs, ATensileAxialForceNamesTheColumnAndTime) {
+    const Waveforms tensile = readStudyWaveforms(makeStudy(makeTable([](double t) { return t == 0.3 ? -5 : 100; })), kInputs);
+    expectInputError([&] { checkCompressive(tensile, "axial"); }, {"inputs.csv", "column 'axial_N'", "compressive"});
+    const Waveforms compressive = readStudyWaveforms(makeStudy(makeTable([](double) { return 100; })), kInputs);
+    EXPECT_NO_THROW(checkCompressive(compressive, "axial"));
+}
+
+TEST(StudyInputs, TheImplantOfTheDefaultStudyIsInSiWithBothRegions) {
+    const KneeImplant implant = loadKneeImplant(readStudy(KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml"));
+    ASSERT_EQ(implant.regions.names.size(), 2u);
+    EXPECT_EQ(implant.regions.names[0], "medial");
+    EXPECT_EQ(implant.thickness.size(), size_t(implant.insertInI.getNumElements()));
+    // About 7 mm of polyethylene under the dwell point (meshes/README.md), in m.
+    EXPECT_GT(*std::max_element(implant.thickness.begin(), implant.thickness.end()), 5e-3);
+    EXPECT_LT(*std::max_element(implant.thickness.begin(), implant.thickness.end()), 2e-2);
+    EXPECT_DOUBLE_EQ(implant.X_GF0.p()[2], 0.045);
+}
+
+}  // namespace kneewear

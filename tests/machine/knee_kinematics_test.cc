@@ -1,0 +1,47 @@
+// The measurement joint (knee_kinematics.h): known relative poses come back
+// as the named kinematics, in the stated sequence and signs.
+#include "machine/knee_kinematics.h"
+
+#include <gtest/gtest.h>
+
+namespace kneewear {
+
+TEST(KneeKinematics, ZeroPoseIsZero) {
+    const SimTK::Transform X_GF0(SimTK::Vec3(0, 0, 0.045));
+    const KneeKinematics k = calcKneeKinematics(X_GF0, SimTK::Transform(), X_GF0.invert());
+    EXPECT_NEAR(k.flexion, 0, 1e-15);
+    EXPECT_NEAR(k.anteriorPosterior, 0, 1e-15);
+    EXPECT_NEAR(k.superiorInferior, 0, 1e-15);
+}
+
+TEST(KneeKinematics, TibialTranslationsAndRotationsComeBackNamed) {
+    const SimTK::Transform X_GF0(SimTK::Vec3(0, 0, 0.045));
+    const SimTK::Transform X_FI0 = ~X_GF0;
+    // Tibia 3 mm anterior, 1 mm medial-lateral, 0.5 mm down.
+    const KneeKinematics t = calcKneeKinematics(X_GF0, SimTK::Transform(SimTK::Vec3(3e-3, 1e-3, -0.5e-3)), X_FI0);
+    EXPECT_NEAR(t.anteriorPosterior, 3e-3, 1e-15);
+    EXPECT_NEAR(t.medialLateral, 1e-3, 1e-15);
+    EXPECT_NEAR(t.superiorInferior, -0.5e-3, 1e-15);
+    // Tibia turned 5 deg about +z (IE), femur flexed 30 deg (about -y).
+    const double ie = 5 * SimTK::Pi / 180, flexion = 30 * SimTK::Pi / 180;
+    const SimTK::Transform X_GF(SimTK::Rotation(flexion, SimTK::UnitVec3(0, -1, 0)), X_GF0.p());
+    const SimTK::Transform X_GI(SimTK::Rotation(ie, SimTK::ZAxis), SimTK::Vec3(0));
+    const KneeKinematics r = calcKneeKinematics(X_GF, X_GI, X_FI0);
+    EXPECT_NEAR(r.internalExternal, ie, 1e-12);
+    EXPECT_NEAR(r.flexion, flexion, 1e-12);
+    EXPECT_NEAR(r.varusValgus, 0, 1e-12);
+}
+
+TEST(KneeKinematics, FrameOutputsCarryTheirUnits) {
+    KneeKinematics k;
+    k.flexion = SimTK::Pi / 2;
+    k.anteriorPosterior = 2e-3;
+    const std::vector<FrameOutput> o = getFrameOutputs(k);
+    ASSERT_EQ(o.size(), 6u);
+    EXPECT_EQ(o[0].name, "flexion_deg");
+    EXPECT_NEAR(o[0].value, 90, 1e-12);
+    EXPECT_EQ(o[1].name, "ap_mm");
+    EXPECT_NEAR(o[1].value, 2, 1e-12);
+}
+
+}  // namespace kneewear

@@ -1,0 +1,104 @@
+// Quasi-static forward analysis on a case with a closed form: a rigid sphere
+// on a vertical slider, loaded by a periodic force, on a linear layer.
+// Equilibrium: F(t) = (K/h) pi delta^2 (R - delta/3) (sphere_indenter.h);
+// the slider's velocity is d delta/dt = (dF/dt) / (dF/d delta).
+#include "machine/quasi_static_equilibrium.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/root_finding.h"
+#include "indenter/sphere_indenter.h"
+#include "machine/waveform_axis.h"
+#include "mesh/layer_thickness.h"
+#include "mesh/mesh_generators.h"
+
+namespace kneewear {
+namespace {
+
+constexpr double kRadius = 0.02, kThickness = 0.006, kMeanLoad = 1000, kSwing = 400;  // m, m, N, N
+
+double calcLoad(double t) { return kMeanLoad + kSwing * std::sin(2 * SimTK::Pi * t); }
+
+struct LoadedSphere {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    SimTK::MobilizedBody::Slider slider;
+    std::unique_ptr<ElasticFoundationContact> contact;
+    std::unique_ptr<QuasiStaticEquilibrium> equilibrium;
+
+    LoadedSphere() {  // sphere centre at z = R + q: indentation -q
+        const SimTK::Transform X_z(SimTK::Rotation(SimTK::UnitVec3(0, 0, 1), SimTK::XAxis));
+        slider = SimTK::MobilizedBody::Slider(matter.updGround(), SimTK::Transform(X_z.R(), SimTK::Vec3(0, 0, kRadius)),
+                                              SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1))),
+                                              X_z);
+        std::vector<double> t, f;
+        for (int i = 0; i < 200; ++i) {
+            t.push_back(i / 200.0);
+            f.push_back(-calcLoad(t.back()));  // pushes the sphere down
+        }
+        const PeriodicSpline load(t, f, 1.0);
+        WaveformMobilityForce(forces, slider, 0, load);
+        SurfaceMesh layer = makeRectangleMesh(0.03, 0.03, 60, 60);
+        ElasticFoundationParameters params;
+        params.material = FoundationMaterial::linearUhmwpe();
+        params.thickness = makeUniformThickness(layer, kThickness);
+        contact = std::make_unique<ElasticFoundationContact>(forces, slider, makeIcosphereMesh(kRadius, 6),
+                                                             matter.updGround(), std::move(layer), std::move(params));
+        system.realizeTopology();
+        EquilibriumAxis z{slider, "z", false, 1e-3,
+                          [load](const SimTK::State& s) { return load.calcValue(s.getTime()); }};
+        EquilibriumSettings settings;
+        settings.calcForceScale = [](const SimTK::State& s) { return calcLoad(s.getTime()); };
+        settings.seatAxis = 0;
+        equilibrium = std::make_unique<QuasiStaticEquilibrium>(system, *contact, std::vector<EquilibriumAxis>{z}, settings);
+    }
+};
+
+double calcClosedFormIndentation(double load) {
+    const double K = calcConfinedModulus(FoundationMaterial::linearUhmwpe().youngsModulus,
+                                         FoundationMaterial::linearUhmwpe().poissonsRatio);
+    return findRoot([&](double d) { return calcSphereOnLayerForce(K, kThickness, kRadius, d) - load; }, 0,
+                    0.9 * kThickness, "closed form");
+}
+
+}  // namespace
+
+TEST(QuasiStaticEquilibrium, FramesFollowTheClosedFormPositionAndVelocity) {
+    LoadedSphere rig;
+    const int n = 40;
+    const std::vector<SimTK::State> frames = rig.equilibrium->simulateCycle(rig.equilibrium->findStaticPose(), n, 1.0);
+    ASSERT_EQ(frames.size(), size_t(n));
+    double maxSpeed = 0;
+    for (const SimTK::State& s : frames) {
+        const double t = s.getTime();
+        // Equilibrium: the contact carries the load (1e-4 of it).
+        EXPECT_NEAR(rig.equilibrium->calcResiduals(s)[0] / calcLoad(t), 0, 1e-4) << "t = " << t;
+        // Position: faceting of the 60 x 60 layer and the icosphere costs ~1 %.
+        const double delta = -rig.slider.getOneQ(s, 0), expected = calcClosedFormIndentation(calcLoad(t));
+        EXPECT_NEAR(delta / expected, 1, 0.02) << "t = " << t;
+        // Velocity of the unknown axis, from the frames' central difference.
+        const double h = 1e-4;
+        const double rate = (calcClosedFormIndentation(calcLoad(t + h)) - calcClosedFormIndentation(calcLoad(t - h))) / (2 * h);
+        maxSpeed = std::max(maxSpeed, std::abs(rate));
+        EXPECT_NEAR(-rig.slider.getOneU(s, 0), rate, 0.03 * 2 * SimTK::Pi * kSwing / kMeanLoad * expected + 1e-6)
+            << "t = " << t;
+        EXPECT_GE(s.getSystemStage(), SimTK::Stage::Velocity);
+    }
+    EXPECT_GT(maxSpeed, 1e-4);  // m/s: the slider does move
+}
+
+TEST(QuasiStaticEquilibrium, BadSettingsNameTheValue) {
+    LoadedSphere rig;
+    EXPECT_THROW(QuasiStaticEquilibrium(rig.system, *rig.contact, {{rig.slider, "z", false, 0, {}}}, {}),
+                 std::invalid_argument);
+    EquilibriumSettings bad;
+    bad.seatAxis = 3;
+    EXPECT_THROW(QuasiStaticEquilibrium(rig.system, *rig.contact, {{rig.slider, "z", false, 1e-3, {}}}, bad),
+                 std::invalid_argument);
+    EXPECT_THROW(rig.equilibrium->simulateCycle(rig.equilibrium->findStaticPose(), 0, 1.0), std::invalid_argument);
+}
+
+}  // namespace kneewear
