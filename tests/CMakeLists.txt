@@ -73,3 +73,7 @@ add_test(NAME kneewear_run_survives_sigkill
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/kill_resume)
 set_tests_properties(kneewear_run_survives_sigkill PROPERTIES LABELS slow TIMEOUT 600)
+add_test(NAME kneewear_run_output_folder_errors
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_folder.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/output_folder)
+set_tests_properties(kneewear_run_output_folder_errors PROPERTIES LABELS unit TIMEOUT 300)

@@ -150,8 +150,8 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
     const std::vector<std::string>& names = rig.getContact().getParameters().regions.names;
     std::vector<std::string> regionNames = names;
     regionNames.push_back("total");
-    {  // closed before the plotting script reads it
-        std::ofstream evolution(outDir + "/evolution.csv");
+    {
+        std::ostringstream evolution;
         evolution << "simulation,start_cycles,cycles,end_cycles";
         for (const std::string& r : regionNames)
             for (const char* m : {"wear_volume_mm3", "damage_volume_mm3", "wear_depth_mm", "damage_depth_mm",
@@ -167,6 +167,7 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
                           << m.damageArea * 1e6;
             evolution << '\n';
         }
+        writeTextFile(outDir + "/evolution.csv", evolution.str());
     }
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -180,7 +181,7 @@ int runStudy(const std::string& studyPath, const std::string& outDir, bool resum
                               {"study", nlohmann::json::parse(describeStudy(study))}};
     const std::vector<DamageMeasures>& final = result.steps.back().measures;
     for (size_t k = 0; k < regionNames.size(); ++k) summary[regionNames[k]] = toJson(final[k]);
-    std::ofstream(outDir + "/summary.json") << summary.dump(2) << '\n';
+    writeTextFile(outDir + "/summary.json", summary.dump(2) + "\n");
 
     out << "kneewear run: " << (study.source.empty() ? "(defaults)" : study.source) << "\n"
         << std::fixed << std::setprecision(3) << result.finalState.cycles / 1e6 << " Mc in "

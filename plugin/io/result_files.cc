@@ -22,6 +22,12 @@ void finish(std::ofstream& out, const std::string& path) {
 
 }  // namespace
 
+void writeTextFile(const std::string& path, const std::string& text) {
+    std::ofstream out = openForWriting(path);
+    out << text;
+    finish(out, path);
+}
+
 void writeVtp(const std::string& path, const SurfaceMesh& mesh, const std::vector<NamedColumn>& cellData) {
     std::ofstream out = openForWriting(path);
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"

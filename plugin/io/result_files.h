@@ -17,6 +17,10 @@ using NamedColumn = std::pair<std::string, std::vector<double>>;
 /// Throws InputError naming the path if it cannot be written.
 void writeVtp(const std::string& path, const SurfaceMesh& mesh, const std::vector<NamedColumn>& cellData);
 
+/// Writes `text` to `path`; InputError naming the path if it cannot be
+/// opened or the write fails (a full disk).
+void writeTextFile(const std::string& path, const std::string& text);
+
 /// ParaView collection: (time value, file name relative to the .pvd) pairs.
 void writePvd(const std::string& path, const std::vector<std::pair<double, std::string>>& series);
 

@@ -44,6 +44,17 @@ std::vector<double> QuasiStaticEquilibrium::calcResiduals(const SimTK::State& s)
 }
 
 bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
+    if (!local) return solve(s, false, false);
+    // Reusing the Jacobian is about twice as fast; where it fails (it can
+    // wander off on a worn surface), the fresh-Jacobian solve decides.
+    const SimTK::State start = s;
+    if (solve(s, true, true)) return true;
+    m_jacobian.clear();
+    s = start;
+    return solve(s, true, false);
+}
+
+bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobian) const {
     const int n = static_cast<int>(m_unknowns.size());
     if (n == 0) return true;
     const double forceScale =
@@ -78,11 +89,13 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
     double mu = 1e-6;
     for (int iter = 0; iter < 60; ++iter) {
         if (merit(r) < 1e-8) return true;
-        // Forward differences; central ones when a step fails with them: the
-        // soft AP-IE mode of a force-controlled station makes the Newton
-        // step sensitive to the forward differences' O(h) error.
-        SimTK::Matrix J(n, n);
+        // The Jacobian of the last accepted step, Broyden-updated, until a
+        // step fails with it; then forward differences, then central ones
+        // (the soft AP-IE mode of a force-controlled station makes the
+        // Newton step sensitive to the forward differences' O(h) error).
+        SimTK::Matrix& J = m_jacobian;
         auto calcJacobian = [&](bool central) {
+            J.resize(n, n);
             for (int k = 0; k < n; ++k) {
                 std::vector<double> qk = q;
                 qk[k] += step[k];
@@ -97,8 +110,11 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
                 for (int i = 0; i < n; ++i) J(i, k) = (rPlus[i] - rMinus[i]) / (central ? 2 * step[k] : step[k]);
             }
         };
-        calcJacobian(false);
-        bool central = false;
+        bool fresh = false, central = false;
+        if (J.nrow() != n || !reuseJacobian) {
+            calcJacobian(false);
+            fresh = true;
+        }
         // (K + mu diag|K|) dx = r: small mu is Newton; large mu steps along
         // the generalized force, downhill in V.
         bool improved = false;
@@ -128,6 +144,20 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
                 const std::vector<double> rt = calcResiduals(s);
                 if (merit(r) > 1e-2 ? et < e : merit(rt) < merit(r)) {
                     improved = true;
+                    // Broyden: J += (dr - J dq) (D dq)^T / (dq^T D dq), D = diag(1 / step^2).
+                    std::vector<double> dq(n), Ddq(n);
+                    double dqDdq = 0;
+                    for (int a = 0; a < n; ++a) {
+                        dq[a] = trial[a] - q[a];
+                        Ddq[a] = dq[a] / (step[a] * step[a]);
+                        dqDdq += dq[a] * Ddq[a];
+                    }
+                    if (dqDdq > 0)
+                        for (int i = 0; i < n; ++i) {
+                            double residual = rt[i] - r[i];
+                            for (int b = 0; b < n; ++b) residual -= J(i, b) * dq[b];
+                            for (int b = 0; b < n; ++b) J(i, b) += residual * Ddq[b] / dqDdq;
+                        }
                     q = trial;
                     r = rt;
                     e = et;
@@ -135,9 +165,10 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
                 }
             }
             if (improved) break;
-            if (!central) {
-                calcJacobian(true);
-                central = true;
+            if (!fresh || !central) {
+                calcJacobian(fresh);  // forward differences first, then central
+                central = fresh;
+                fresh = true;
                 continue;
             }
             mu *= 10;
@@ -212,6 +243,7 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     if (numFrames < 1 || !(period > 0))
         throw std::invalid_argument("QuasiStaticEquilibrium::simulateCycle: " + std::to_string(numFrames) +
                                     " frames over " + std::to_string(period) + " s; expected >= 1 and > 0 s");
+    m_jacobian.clear();  // each cycle starts afresh: a resumed run repeats it exactly
     const double dt = period / numFrames;
     std::vector<SimTK::State> frames;
     frames.reserve(numFrames);

@@ -5,9 +5,12 @@
 //     r_k(q, t) = [J^T F_bodies + f_mobility]_k = 0     for each unknown axis k,
 // contact, restraint springs and applied loads included.
 //
-// Solver: Levenberg-Marquardt on the stiffness K = -dr/dq (forward
-// differences, central ones when a step fails with those), each step halved
-// up to three times before the damping grows. Far from equilibrium (residual above 10 % of the force
+// Solver: Levenberg-Marquardt on the stiffness K = -dr/dq, each step halved
+// up to three times before the damping grows. Within a cycle K is first the
+// last one, Broyden-updated after every accepted step (across frames too),
+// until a step fails with it; then forward differences, then central ones.
+// If that solve fails it is repeated from its start with fresh differences
+// at every iteration, as the static pose always is. Far from equilibrium (residual above 10 % of the force
 // scale) a step is accepted only if it lowers the potential energy at frozen
 // time, V = sum of the system's potential energies (layer strain energy,
 // springs) - sum_k f_k(t) q_k (applied loads): energy descent heads for a
@@ -83,7 +86,10 @@ public:
     std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames, double period) const;
 
 private:
+    // `local`: inside the trust region around the start. A local solve first
+    // reuses the Jacobian, then retries from the start with a fresh one.
     bool solve(SimTK::State& s, bool local) const;
+    bool solve(SimTK::State& s, bool local, bool reuseJacobian) const;
     void advance(SimTK::State& s, double t, int depth) const;
     void seat(SimTK::State& s) const;
     [[noreturn]] void throwNoEquilibrium(const SimTK::State& s) const;
@@ -92,6 +98,9 @@ private:
     const ElasticFoundationContact& m_contact;
     std::vector<EquilibriumAxis> m_unknowns;
     EquilibriumSettings m_settings;
+    // The last Jacobian (empty: none), reused across iterations and frames
+    // of one cycle; cleared when a cycle starts.
+    mutable SimTK::Matrix m_jacobian;
 };
 
 }  // namespace kneewear
