@@ -13,6 +13,10 @@ int runContactDemo(double loadNewtons, int layerCells, std::ostream& out);
 /// Contact-evaluation benchmark, kneewear vs Simbody's ElasticFoundationForce.
 int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 
+/// Per-cycle and per-evaluation cost of the AMTI station for inserts of
+/// about 4k, 16k and 64k elements, with peak memory.
+int runCycleBench(bool json, double secondsPerCase, std::ostream& out);
+
 /// Full damage prediction of a study into `outDir` (resuming from its checkpoint).
 int runStudy(const std::string& studyPath, const std::string& outDir, bool resume, std::ostream& out);
 

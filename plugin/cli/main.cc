@@ -52,6 +52,12 @@ int main(int argc, char** argv) {
     benchCylinder->add_option("--repeats", repeats, "Runs per case; the best is reported")
         ->check(CLI::Range(1, 100));
 
+    CLI::App* benchCycle = bench->add_subcommand(
+        "cycle", "One simulated cycle and one contact evaluation of the AMTI station, inserts of 4k/16k/64k elements");
+    benchCycle->add_flag("--json", json, "Print one JSON object per size");
+    benchCycle->add_option("--seconds", seconds, "Timing budget per evaluation case (s)")
+        ->check(CLI::PositiveNumber);
+
     CLI::App* validate = app.add_subcommand("validate", "Runs a validation against a closed form");
     validate->require_subcommand(1);
     CLI::App* validateCylinder = validate->add_subcommand(
@@ -68,6 +74,7 @@ int main(int argc, char** argv) {
         if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
         if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);
+        if (benchCycle->parsed()) return kneewear::cli::runCycleBench(json, seconds, std::cout);
         if (benchCylinder->parsed()) return kneewear::cli::runCylinderBench(json, repeats, std::cout);
         if (validateCylinder->parsed())
             return kneewear::cli::runCylinderValidation(validateJson, outDir, std::cout);
