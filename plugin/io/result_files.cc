@@ -1,5 +1,6 @@
 #include "io/result_files.h"
 
+#include <charconv>
 #include <fstream>
 #include <iomanip>
 
@@ -28,25 +29,40 @@ void writeTextFile(const std::string& path, const std::string& text) {
     finish(out, path);
 }
 
+// Appends x as printf's %.9g would write it (the streams' setprecision(9)),
+// without the stream's locale machinery: the .vtp of every simulation is the
+// largest output, and formatting dominated writing it.
+void appendNumber(std::string& text, double x, char end) {
+    char buf[32];
+    const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 9);
+    text.append(buf, r.ptr);
+    text.push_back(end);
+}
+
 void writeVtp(const std::string& path, const SurfaceMesh& mesh, const std::vector<NamedColumn>& cellData) {
-    std::ofstream out = openForWriting(path);
-    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        << "<PolyData>\n<Piece NumberOfPoints=\"" << mesh.vertices.size() << "\" NumberOfPolys=\""
-        << mesh.getNumElements() << "\">\n<Points>\n<DataArray type=\"Float64\" Name=\"position_mm\" "
-        << "NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for (const SimTK::Vec3& v : mesh.vertices) out << v[0] * 1e3 << ' ' << v[1] * 1e3 << ' ' << v[2] * 1e3 << '\n';
-    out << "</DataArray>\n</Points>\n<Polys>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
-    for (const auto& t : mesh.triangles) out << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-    out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
-    for (int e = 1; e <= mesh.getNumElements(); ++e) out << 3 * e << '\n';
-    out << "</DataArray>\n</Polys>\n<CellData>\n";
-    for (const auto& [name, values] : cellData) {
-        out << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
-        for (double v : values) out << v << '\n';
-        out << "</DataArray>\n";
+    std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                       "<PolyData>\n<Piece NumberOfPoints=\"" + std::to_string(mesh.vertices.size()) +
+                       "\" NumberOfPolys=\"" + std::to_string(mesh.getNumElements()) +
+                       "\">\n<Points>\n<DataArray type=\"Float64\" Name=\"position_mm\" NumberOfComponents=\"3\" "
+                       "format=\"ascii\">\n";
+    for (const SimTK::Vec3& v : mesh.vertices) {
+        appendNumber(text, v[0] * 1e3, ' ');
+        appendNumber(text, v[1] * 1e3, ' ');
+        appendNumber(text, v[2] * 1e3, '\n');
     }
-    out << "</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
-    finish(out, path);
+    text += "</DataArray>\n</Points>\n<Polys>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
+    for (const auto& t : mesh.triangles)
+        text += std::to_string(t[0]) + ' ' + std::to_string(t[1]) + ' ' + std::to_string(t[2]) + '\n';
+    text += "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
+    for (int e = 1; e <= mesh.getNumElements(); ++e) text += std::to_string(3 * e) + '\n';
+    text += "</DataArray>\n</Polys>\n<CellData>\n";
+    for (const auto& [name, values] : cellData) {
+        text += "<DataArray type=\"Float64\" Name=\"" + name + "\" format=\"ascii\">\n";
+        for (double v : values) appendNumber(text, v, '\n');
+        text += "</DataArray>\n";
+    }
+    text += "</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+    writeTextFile(path, text);
 }
 
 void writePvd(const std::string& path, const std::vector<std::pair<double, std::string>>& series) {
