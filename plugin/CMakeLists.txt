@@ -24,6 +24,7 @@ add_library(kneewear
   machine/quasi_static_equilibrium.cc
   machine/knee_kinematics.cc
   machine/restraint_spring.cc
+  machine/tibial_axes.cc
   mesh/implant_geometry.cc
   contact/elastic_foundation_contact.cc
 )

@@ -4,32 +4,10 @@
 #include <stdexcept>
 
 #include "machine/quasi_static_equilibrium.h"
+#include "machine/tibial_axes.h"
 #include "machine/waveform_axis.h"
 
 namespace kneewear {
-
-const char* getName(AmtiAxis axis) {
-    static const char* names[] = {"ap", "ml", "si", "ie", "vv"};
-    return names[static_cast<int>(axis)];
-}
-
-namespace {
-
-bool isRotational(AmtiAxis axis) { return axis == AmtiAxis::Ie || axis == AmtiAxis::Vv; }
-
-// Mobilizer frame whose x (sliders) or z (pins) is the given ground axis.
-SimTK::Transform getAxisFrame(AmtiAxis axis) {
-    switch (axis) {
-    case AmtiAxis::Ap: return SimTK::Transform();
-    case AmtiAxis::Ml: return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(0, 1, 0), SimTK::XAxis));
-    case AmtiAxis::Si: return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(0, 0, 1), SimTK::XAxis));
-    case AmtiAxis::Ie: return SimTK::Transform();
-    case AmtiAxis::Vv: return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(1, 0, 0), SimTK::ZAxis));
-    }
-    return SimTK::Transform();
-}
-
-}  // namespace
 
 void AmtiStationSpec::setDisplacementControl(PeriodicSpline ap, PeriodicSpline ie, PeriodicSpline axial) {
     axes[static_cast<int>(AmtiAxis::Ap)].control = AxisControl::Motion;
@@ -74,13 +52,8 @@ AmtiStation::AmtiStation(AmtiStationSpec spec) : m_spec(std::move(spec)), m_mode
     SimTK::MobilizedBody parent = m.matter.updGround();
     for (int k = 0; k < kNumAmtiAxes; ++k) {
         const AmtiAxis axis = AmtiAxis(k);
-        const SimTK::Transform X_axis = getAxisFrame(axis);
-        const SimTK::Transform X_inboard = k == 0 ? m_spec.X_GI0 * X_axis : X_axis;
         const double mass = m_spec.axes[k].mass + (k == kNumAmtiAxes - 1 ? m_spec.insertMass : 0);
-        const SimTK::Body::Rigid body(inertia(mass));
-        SimTK::MobilizedBody mobod =
-            isRotational(axis) ? SimTK::MobilizedBody(SimTK::MobilizedBody::Pin(parent, X_inboard, body, X_axis))
-                               : SimTK::MobilizedBody(SimTK::MobilizedBody::Slider(parent, X_inboard, body, X_axis));
+        SimTK::MobilizedBody mobod = addTibialAxis(parent, axis, m_spec.X_GI0, SimTK::Body::Rigid(inertia(mass)));
         const AmtiAxisSpec& a = m_spec.axes[k];
         if (a.control == AxisControl::Motion) WaveformMotion(mobod, *a.waveform);
         if (a.control == AxisControl::Load) WaveformMobilityForce(m.forces, mobod, 0, *a.waveform);

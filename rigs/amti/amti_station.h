@@ -26,13 +26,13 @@
 #include "io/periodic_spline.h"
 #include "machine/knee_implant.h"
 #include "machine/knee_kinematics.h"
+#include "machine/tibial_axes.h"
 
 namespace kneewear {
 
-/// The tibial axes, in chain order.
-enum class AmtiAxis { Ap = 0, Ml, Si, Ie, Vv };
-constexpr int kNumAmtiAxes = 5;
-const char* getName(AmtiAxis axis);
+/// The tibial axes, in chain order (machine/tibial_axes.h).
+using AmtiAxis = TibialAxis;
+constexpr int kNumAmtiAxes = kNumTibialAxes;
 
 enum class AxisControl { Motion, Load, Free };
 

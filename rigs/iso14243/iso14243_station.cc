@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "machine/quasi_static_equilibrium.h"
+#include "machine/tibial_axes.h"
 #include "machine/waveform_axis.h"
 
 namespace kneewear {
@@ -18,19 +19,7 @@ Iso14243Restraints getIso14243Restraints(int edition) {
 
 namespace {
 
-enum Axis { Ap = 0, Ml, Si, Ie, Vv, kNumAxes };
-const char* kAxisNames[kNumAxes] = {"ap", "ml", "si", "ie", "vv"};
-bool isRotational(int axis) { return axis == Ie || axis == Vv; }
-
-// Mobilizer frame whose x (sliders) or z (pins) is the ground axis.
-SimTK::Transform getAxisFrame(int axis) {
-    switch (axis) {
-    case Ml: return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(0, 1, 0), SimTK::XAxis));
-    case Si: return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(0, 0, 1), SimTK::XAxis));
-    case Vv: return SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(1, 0, 0), SimTK::ZAxis));
-    default: return SimTK::Transform();  // ap slides along x, ie turns about z
-    }
-}
+enum Axis { Ap = 0, Ml, Si, Ie, Vv, kNumAxes };  // TibialAxis, as indices
 
 }  // namespace
 
@@ -55,13 +44,7 @@ Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
     WaveformMotion(m.flexion, m_spec.flexion);
 
     SimTK::MobilizedBody parent = m.matter.updGround();
-    for (int k = 0; k < kNumAxes; ++k) {
-        const SimTK::Transform X_axis = getAxisFrame(k);
-        const SimTK::Transform X_inboard = k == 0 ? m_spec.X_GI0 * X_axis : X_axis;
-        m.axes[k] = isRotational(k) ? SimTK::MobilizedBody(SimTK::MobilizedBody::Pin(parent, X_inboard, body, X_axis))
-                                    : SimTK::MobilizedBody(SimTK::MobilizedBody::Slider(parent, X_inboard, body, X_axis));
-        parent = m.axes[k];
-    }
+    for (int k = 0; k < kNumAxes; ++k) parent = m.axes[k] = addTibialAxis(parent, TibialAxis(k), m_spec.X_GI0, body);
     WaveformMobilityForce(m.forces, m.axes[Si], 0, m_spec.axialForce);
     WaveformMobilityForce(m.forces, m.axes[Ap], 0, m_spec.apForce);
     WaveformMobilityForce(m.forces, m.axes[Ie], 0, m_spec.ieTorque);
@@ -86,7 +69,7 @@ Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
                                                                &m_spec.ieTorque, nullptr};
     std::vector<EquilibriumAxis> unknowns;
     for (int k = 0; k < kNumAxes; ++k) {
-        EquilibriumAxis a{m.axes[k], kAxisNames[k], isRotational(k), trust[k], {}};
+        EquilibriumAxis a{m.axes[k], kneewear::getName(TibialAxis(k)), isRotational(TibialAxis(k)), trust[k], {}};
         if (const PeriodicSpline* w = loads[k])
             a.calcAppliedLoad = [w](const SimTK::State& s) { return w->calcValue(s.getTime()); };
         unknowns.push_back(std::move(a));
