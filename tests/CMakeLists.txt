@@ -77,3 +77,4 @@ add_test(NAME kneewear_run_output_folder_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_folder.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/output_folder)
 set_tests_properties(kneewear_run_output_folder_errors PROPERTIES LABELS unit TIMEOUT 300)
+kneewear_add_test(tibial_axes_test machine/tibial_axes_test.cc)
