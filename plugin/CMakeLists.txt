@@ -25,6 +25,7 @@ add_library(kneewear
   machine/knee_kinematics.cc
   machine/restraint_spring.cc
   machine/tibial_axes.cc
+  machine/knee_implant.cc
   mesh/implant_geometry.cc
   contact/elastic_foundation_contact.cc
 )

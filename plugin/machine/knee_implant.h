@@ -1,7 +1,9 @@
 // The implant of a knee-simulator station: what every knee rig's spec holds
-// (each station spec derives from it).
+// (each station spec derives from it), and the contact element between its
+// two surfaces.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "contact/elastic_foundation_contact.h"
@@ -16,6 +18,18 @@ struct KneeImplant {
     SimTK::Transform X_GI0;                   ///< pose of I in G with every tibial axis at zero
     FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();
     ContactRegions regions;                   ///< e.g. medial/lateral
+
+    /// Pose of I in F at the zero pose (the measurement joint's reference).
+    SimTK::Transform calcX_FI0() const { return ~X_GF0 * X_GI0; }
 };
+
+/// The elastic-foundation contact between the femoral surface on `femur`
+/// (rigid) and the insert surface on `insert` (the layer), with the
+/// implant's thickness, material and regions, reading `damage`.
+std::unique_ptr<ElasticFoundationContact> makeKneeContact(SimTK::GeneralForceSubsystem& forces,
+                                                          const SimTK::MobilizedBody& femur,
+                                                          const SimTK::MobilizedBody& insert,
+                                                          const KneeImplant& implant,
+                                                          std::shared_ptr<const DamageField> damage);
 
 }  // namespace kneewear

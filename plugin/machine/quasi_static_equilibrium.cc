@@ -47,10 +47,12 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
     if (!local) return solve(s, false, false);
     // Reusing the Jacobian is about twice as fast; where it fails (it can
     // wander off on a worn surface), the fresh-Jacobian solve decides.
-    const SimTK::State start = s;
+    // Only the unknowns' q change in a solve: restoring them restores the start.
+    std::vector<double> q0;
+    for (const EquilibriumAxis& a : m_unknowns) q0.push_back(a.mobod.getOneQ(s, 0));
     if (solve(s, true, true)) return true;
     m_jacobian.clear();
-    s = start;
+    for (size_t i = 0; i < q0.size(); ++i) m_unknowns[i].mobod.setOneQ(s, 0, q0[i]);
     return solve(s, true, false);
 }
 

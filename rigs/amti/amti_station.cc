@@ -28,7 +28,6 @@ struct AmtiStation::Model {
     std::array<SimTK::MobilizedBody, kNumAmtiAxes> axes;
     std::unique_ptr<ElasticFoundationContact> contact;
     std::unique_ptr<QuasiStaticEquilibrium> equilibrium;  // over the non-motion axes
-    SimTK::Transform X_FI0;  // insert in femoral frame at the zero pose
 };
 
 AmtiStation::AmtiStation(AmtiStationSpec spec) : m_spec(std::move(spec)), m_model(std::make_unique<Model>()) {
@@ -62,14 +61,7 @@ AmtiStation::AmtiStation(AmtiStationSpec spec) : m_spec(std::move(spec)), m_mode
         parent = mobod;
     }
     m_damage = std::make_shared<DamageField>(m_spec.insertInI.getNumElements());
-    ElasticFoundationParameters params;
-    params.material = m_spec.material;
-    params.thickness = m_spec.thickness;
-    params.regions = m_spec.regions;
-    params.damage = m_damage;
-    m.contact = std::make_unique<ElasticFoundationContact>(m.forces, m.flexion, m_spec.femoralInF,
-                                                           m.axes.back(), m_spec.insertInI, std::move(params));
-    m.X_FI0 = ~m_spec.X_GF0 * m_spec.X_GI0;
+    m.contact = makeKneeContact(m.forces, m.flexion, m.axes.back(), m_spec, m_damage);
     m.system.realizeTopology();
 
     // Trust regions of one quasi-static frame: 1 mm, 3 mm on si (the layer's
@@ -103,17 +95,13 @@ double AmtiStation::calcAppliedLoad(const SimTK::State& s, AmtiAxis axis) const 
 
 KneeKinematics AmtiStation::calcKinematics(const SimTK::State& s) const {
     const Model& m = *m_model;
-    return calcKneeKinematics(m.flexion.getBodyTransform(s), m.axes.back().getBodyTransform(s), m.X_FI0);
+    return calcKneeKinematics(m.flexion.getBodyTransform(s), m.axes.back().getBodyTransform(s), m_spec.calcX_FI0());
 }
 
 std::vector<FrameOutput> AmtiStation::calcFrameOutputs(const SimTK::State& s) const {
     std::vector<FrameOutput> out = getFrameOutputs(calcKinematics(s));
     out.push_back({"axial_load_N", calcAppliedLoad(s, AmtiAxis::Si)});
     return out;
-}
-
-std::vector<double> AmtiStation::calcResiduals(const SimTK::State& s) const {
-    return m_model->equilibrium->calcResiduals(s);
 }
 
 SimTK::State AmtiStation::findStaticPose() { return m_model->equilibrium->findStaticPose(); }

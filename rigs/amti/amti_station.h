@@ -79,8 +79,6 @@ public:
     KneeKinematics calcKinematics(const SimTK::State& s) const;
     /// Applied load (N or N m) of a load-controlled axis at the state's time; 0 otherwise.
     double calcAppliedLoad(const SimTK::State& s, AmtiAxis axis) const;
-    /// Generalized force residual (contact + applied) on each non-motion axis.
-    std::vector<double> calcResiduals(const SimTK::State& s) const;
 
 private:
     struct Model;

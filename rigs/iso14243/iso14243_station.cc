@@ -31,7 +31,6 @@ struct Iso14243Station::Model {
     std::array<SimTK::MobilizedBody, kNumAxes> axes;
     std::unique_ptr<ElasticFoundationContact> contact;
     std::unique_ptr<QuasiStaticEquilibrium> equilibrium;
-    SimTK::Transform X_FI0;
 };
 
 Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
@@ -52,14 +51,7 @@ Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
     RestraintSpring(m.forces, m.axes[Ie], m_spec.restraints.ie);
 
     m_damage = std::make_shared<DamageField>(m_spec.insertInI.getNumElements());
-    ElasticFoundationParameters params;
-    params.material = m_spec.material;
-    params.thickness = m_spec.thickness;
-    params.regions = m_spec.regions;
-    params.damage = m_damage;
-    m.contact = std::make_unique<ElasticFoundationContact>(m.forces, m.flexion, m_spec.femoralInF, m.axes[Vv],
-                                                           m_spec.insertInI, std::move(params));
-    m.X_FI0 = ~m_spec.X_GF0 * m_spec.X_GI0;
+    m.contact = makeKneeContact(m.forces, m.flexion, m.axes[Vv], m_spec, m_damage);
     m.system.realizeTopology();
 
     // All five tibial axes are unknowns. Trust regions per frame: AP moves
@@ -97,7 +89,7 @@ std::vector<double> Iso14243Station::calcResiduals(const SimTK::State& s) const 
 
 KneeKinematics Iso14243Station::calcKinematics(const SimTK::State& s) const {
     const Model& m = *m_model;
-    return calcKneeKinematics(m.flexion.getBodyTransform(s), m.axes[Vv].getBodyTransform(s), m.X_FI0);
+    return calcKneeKinematics(m.flexion.getBodyTransform(s), m.axes[Vv].getBodyTransform(s), m_spec.calcX_FI0());
 }
 
 std::vector<FrameOutput> Iso14243Station::calcFrameOutputs(const SimTK::State& s) const {
