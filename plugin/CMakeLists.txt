@@ -1,4 +1,5 @@
 add_library(kneewear
+  common/fork_join.cc
   common/root_finding.cc
   units/units.cc
   mesh/surface_mesh.cc

@@ -22,6 +22,7 @@ endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
 kneewear_add_test(ndebug_guard_test common/ndebug_guard_test.cc)
+kneewear_add_test(fork_join_test common/fork_join_test.cc)
 kneewear_add_test(root_finding_test common/root_finding_test.cc)
 kneewear_add_test(units_test units/units_test.cc)
 kneewear_add_test(surface_mesh_test mesh/surface_mesh_test.cc)

@@ -18,7 +18,9 @@ int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 int runCycleBench(bool json, double secondsPerCase, std::ostream& out);
 
 /// Full damage prediction of a study into `outDir` (resuming from its checkpoint).
-int runStudy(const std::string& studyPath, const std::string& outDir, bool resume, std::ostream& out);
+/// `threads`: per contact evaluation, 0 for one per processor (Study::threads).
+int runStudy(const std::string& studyPath, const std::string& outDir, bool resume, int threads,
+             std::ostream& out);
 
 /// Lists the registered rigs, one line each, with their example studies.
 int runListRigs(std::ostream& out);

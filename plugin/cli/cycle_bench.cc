@@ -1,9 +1,11 @@
 // `kneewear bench cycle`: cost of one simulated cycle of the AMTI station
 // (static pose + 50 quasi-static frames) and of one contact evaluation, on
 // the default implant geometry with inserts of about 4k, 16k and 64k
-// elements (the femoral mesh as shipped), with peak memory.
+// elements (the femoral mesh as shipped), with peak memory, on one thread
+// and on all processors side by side.
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <nlohmann/json.hpp>
@@ -20,18 +22,55 @@ double getSeconds(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+// One cycle (static pose + frames) and one contact evaluation at the frame of
+// peak load, on `threads` threads per evaluation.
+struct CycleTiming {
+    double cycleSeconds = 0, staticSeconds = 0, evaluationSeconds = 0, inContact = 0;
+};
+
+CycleTiming timeCycle(AmtiStationSpec spec, int threads, int frames, double secondsPerCase) {
+    spec.contactThreads = threads;
+    AmtiStation station(spec);
+    CycleTiming t;
+    auto start = std::chrono::steady_clock::now();
+    const SimTK::State pose = station.findStaticPose();
+    t.staticSeconds = getSeconds(start);
+    start = std::chrono::steady_clock::now();
+    const std::vector<SimTK::State> cycle = station.simulateCycle(pose, frames);
+    t.cycleSeconds = getSeconds(start) + t.staticSeconds;
+    for (const SimTK::State& s : cycle) t.inContact += station.getContact().getContactReport(s).total.numInContact;
+    t.inContact /= frames;
+
+    // q nudged so the cache is recomputed at every evaluation.
+    SimTK::State s = cycle[frames * 13 / 100];
+    const double q0 = s.getQ()[0];  // the flexion angle: moves the femur against the insert
+    int evaluations = 0;
+    start = std::chrono::steady_clock::now();
+    do {
+        s.updQ()[0] = q0 + (evaluations % 2 ? 1e-7 : -1e-7);
+        station.getSystem().realize(s, SimTK::Stage::Dynamics);
+        ++evaluations;
+    } while (getSeconds(start) < secondsPerCase);
+    t.evaluationSeconds = getSeconds(start) / evaluations;
+    return t;
+}
+
 }  // namespace
 
 int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
     const Study study = readStudy(KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml");
     const AmtiStationSpec base = makeAmtiStationSpec(study);
     const int frames = 50;
+    const int threads = std::max(2, SimTK::ParallelExecutor::getNumProcessors());
     if (!json)
         out << "kneewear bench cycle: AMTI station, default implant geometry and waveforms, " << frames
-            << " quasi-static frames; one evaluation = set q + realize(Dynamics)\n"
-            << std::setw(10) << "elements" << std::setw(12) << "in_contact" << std::setw(12) << "cycle_s"
-            << std::setw(12) << "static_s" << std::setw(12) << "eval_us" << std::setw(16) << "us_per_contact"
-            << std::setw(14) << "evals/cycle" << std::setw(14) << "peak_rss_MB" << '\n';
+            << " quasi-static frames; one evaluation = set q + realize(Dynamics); 1 vs " << threads
+            << " threads per evaluation\n"
+            << std::setw(10) << "elements" << std::setw(12) << "in_contact" << std::setw(12) << "cycle_s_1"
+            << std::setw(12) << "cycle_s_" + std::to_string(threads) << std::setw(12) << "static_s"
+            << std::setw(12) << "eval_us_1" << std::setw(12) << "eval_us_" + std::to_string(threads)
+            << std::setw(10) << "speedup" << std::setw(16) << "us_per_contact" << std::setw(14)
+            << "peak_rss_MB" << '\n';
     for (const int cellsMl : {56, 110, 220}) {
         CruciateRetainingImplantSpec implant;
         implant.insertCellsMl = cellsMl;
@@ -42,48 +81,35 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
         spec.thickness = calcThicknessToBacking(meshes.insertSurface, meshes.insertBacking);
         spec.regions = ContactRegions::splitByPlane(meshes.insertSurface, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0),
                                                     "medial", "lateral");
-        AmtiStation station(spec);
-
-        auto start = std::chrono::steady_clock::now();
-        const SimTK::State pose = station.findStaticPose();
-        const double staticSeconds = getSeconds(start);
-        start = std::chrono::steady_clock::now();
-        const std::vector<SimTK::State> cycle = station.simulateCycle(pose, frames);
-        const double cycleSeconds = getSeconds(start) + staticSeconds;
-        double inContact = 0;
-        for (const SimTK::State& s : cycle) inContact += station.getContact().getContactReport(s).total.numInContact;
-        inContact /= frames;
-
-        // One evaluation at the frame of peak load, q nudged so the cache is recomputed.
-        SimTK::State s = cycle[frames * 13 / 100];
-        const double q0 = s.getQ()[0];  // the flexion angle: moves the femur against the insert
-        int evaluations = 0;
-        start = std::chrono::steady_clock::now();
-        do {
-            s.updQ()[0] = q0 + (evaluations % 2 ? 1e-7 : -1e-7);
-            station.getSystem().realize(s, SimTK::Stage::Dynamics);
-            ++evaluations;
-        } while (getSeconds(start) < secondsPerCase);
-        const double evalSeconds = getSeconds(start) / evaluations;
+        const CycleTiming one = timeCycle(spec, 1, frames, secondsPerCase);
+        const CycleTiming many = timeCycle(spec, threads, frames, secondsPerCase);
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
         const double peakMb = usage.ru_maxrss / 1024.0;
         const int elements = meshes.insertSurface.getNumElements();
+        const double speedup = one.evaluationSeconds / many.evaluationSeconds;
         if (json) {
-            out << nlohmann::json{{"elements", elements},           {"in_contact_mean", inContact},
-                                  {"cycle_seconds", cycleSeconds},  {"static_seconds", staticSeconds},
-                                  {"evaluation_us", evalSeconds * 1e6},
-                                  {"us_per_element_in_contact", evalSeconds * 1e6 / inContact},
-                                  {"evaluations_per_cycle", cycleSeconds / evalSeconds},
+            out << nlohmann::json{{"elements", elements},
+                                  {"in_contact_mean", one.inContact},
+                                  {"threads", threads},
+                                  {"cycle_seconds_1_thread", one.cycleSeconds},
+                                  {"cycle_seconds_threads", many.cycleSeconds},
+                                  {"static_seconds", one.staticSeconds},
+                                  {"evaluation_us_1_thread", one.evaluationSeconds * 1e6},
+                                  {"evaluation_us_threads", many.evaluationSeconds * 1e6},
+                                  {"evaluation_speedup", speedup},
+                                  {"us_per_element_in_contact", one.evaluationSeconds * 1e6 / one.inContact},
                                   {"peak_rss_MB", peakMb}}
                        .dump()
                 << '\n';
         } else {
-            out << std::fixed << std::setw(10) << elements << std::setw(12) << std::setprecision(0) << inContact
-                << std::setw(12) << std::setprecision(3) << cycleSeconds << std::setw(12) << staticSeconds
-                << std::setw(12) << std::setprecision(0) << evalSeconds * 1e6 << std::setw(16)
-                << std::setprecision(3) << evalSeconds * 1e6 / inContact << std::setw(14) << std::setprecision(0)
-                << cycleSeconds / evalSeconds << std::setw(14) << std::setprecision(1) << peakMb << '\n';
+            out << std::fixed << std::setw(10) << elements << std::setw(12) << std::setprecision(0) << one.inContact
+                << std::setw(12) << std::setprecision(3) << one.cycleSeconds << std::setw(12) << many.cycleSeconds
+                << std::setw(12) << one.staticSeconds << std::setw(12) << std::setprecision(0)
+                << one.evaluationSeconds * 1e6 << std::setw(12) << many.evaluationSeconds * 1e6 << std::setw(10)
+                << std::setprecision(2) << speedup << std::setw(16) << std::setprecision(3)
+                << one.evaluationSeconds * 1e6 / one.inContact << std::setw(14) << std::setprecision(1) << peakMb
+                << '\n';
         }
     }
     return 0;

@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
     run->add_option("study", study, "Study file (.toml or .json)");
     run->add_option("--out", runOut, "Output folder (created)");
     run->add_flag("--resume", resume, "Continue from the folder's checkpoint");
+    int threads = 0;
+    run->add_option("--threads", threads, "Threads per contact evaluation (0: one per processor); results do not depend on it")
+        ->check(CLI::Range(0, 256));
 
     CLI::App* rigs = app.add_subcommand("rigs", "Lists the simulator machines a study can name (its `rig` field)");
 
@@ -69,7 +72,7 @@ int main(int argc, char** argv) {
 
     CLI11_PARSE(app, argc, argv);
     try {
-        if (run->parsed()) return kneewear::cli::runStudy(study, runOut, resume, std::cout);
+        if (run->parsed()) return kneewear::cli::runStudy(study, runOut, resume, threads, std::cout);
         if (rigs->parsed()) return kneewear::cli::runListRigs(std::cout);
         if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);

@@ -76,9 +76,11 @@ void writeSimulationFrames(const std::string& base, const Rig& rig, const Simula
 
 }  // namespace
 
-int runStudy(const std::string& studyPath, const std::string& outDir, bool resume, std::ostream& out) {
+int runStudy(const std::string& studyPath, const std::string& outDir, bool resume, int threads,
+             std::ostream& out) {
     const auto start = std::chrono::steady_clock::now();
-    const Study study = readStudy(studyPath);
+    Study study = readStudy(studyPath);
+    study.threads = threads;
     checkOutputFolder(outDir);
     std::vector<std::string> warnings;
     const std::unique_ptr<Rig> owner = makeRig(study, &warnings);

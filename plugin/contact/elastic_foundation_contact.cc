@@ -1,10 +1,13 @@
 #include "contact/elastic_foundation_contact.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
+#include "common/fork_join.h"
 #include "mesh/triangle_bvh.h"
 
 namespace kneewear {
@@ -32,25 +35,70 @@ const ElementContact* ContactReport::findElement(int element) const {
 
 namespace {
 
-// Per-state scratch of the proximity search, sized once at topology. Only
-// entries of elements touched by the broad phase are written and reset, so
-// an evaluation costs what the contact costs, not what the mesh does.
-struct ProximityWorkspace {
+// Layer subtrees the threads share out: enough for an even split whichever
+// part of the insert is in contact.
+constexpr int kNumLayerSubtrees = 64;
+
+// Scratch of one proximity search, sized once. Only entries of elements
+// touched by the broad phase are written and reset, so an evaluation costs
+// what the contact costs, not what the mesh does. It lives in the force
+// element, not the state: states are copied often and need only the hints.
+struct SearchScratch {
     struct Ray {
         SimTK::Vec3 origin, dir, invDir;  // in A
         RayHit best;
-        int hint = -1;        // warm start: last triangle hit
         bool touched = false;
     };
-    std::vector<Ray> rays;
-    std::vector<int> touched;
-    std::vector<std::pair<int, int>> stack;
-    std::vector<std::pair<int, RayHit>> hits;  // (element, hit), reused between evaluations
-    // Rigid tree boxes re-bounded in B, computed once per evaluation on first use.
-    std::vector<Aabb> rigidBoxInB;
-    std::vector<std::uint32_t> rigidBoxStamp;
-    std::uint32_t stamp = 0;
+    // What one worker thread writes: its own traversal stack, its own cache of
+    // rigid tree boxes re-bounded in B (filled on first use per evaluation)
+    // and the elements it found. Rays are shared: each belongs to one layer
+    // subtree, so to one worker at a time.
+    struct alignas(128) Worker {  // own cache lines: no false sharing between threads
+        std::vector<std::pair<int, int>> stack;
+        std::vector<int> touched;
+        std::vector<Aabb> rigidBoxInB;
+        std::vector<std::uint32_t> rigidBoxStamp;
+        std::uint32_t stamp = 0;
+        std::vector<ElementContact> found;
+    };
+    std::vector<Ray> rays;        // per slot of the layer tree's order
+    std::vector<Worker> workers;
+    std::atomic<int> nextSubtree{0};
+
+    SearchScratch(int numElements, int numRigidNodes, int numWorkers)
+        : rays(numElements), workers(numWorkers) {
+        for (Worker& w : workers) {
+            w.rigidBoxInB.resize(numRigidNodes);
+            w.rigidBoxStamp.assign(numRigidNodes, 0);
+        }
+    }
 };
+
+// The layer tree cut into disjoint subtrees (node indices): the units of work
+// the threads share. The largest is split until there are `count`, so work
+// spreads evenly however the contact is placed.
+std::vector<int> findLayerSubtrees(const AabbTree& tree, int count) {
+    const auto& nodes = tree.getNodes();
+    if (nodes.empty()) return {};
+    auto size = [&](int i) {  // items under node i: pre-order, so the next sibling bounds them
+        int n = 0, j = i, end = i + 1;
+        for (; j < end; ++j)
+            if (nodes[j].count > 0) n += nodes[j].count;
+            else end = std::max(end, nodes[j].first + 1);
+        return n;
+    };
+    std::vector<int> roots{0};
+    while (static_cast<int>(roots.size()) < count) {
+        auto largest = std::max_element(roots.begin(), roots.end(),
+                                        [&](int a, int b) { return size(a) < size(b); });
+        if (nodes[*largest].count > 0) break;  // every subtree is a leaf
+        const int i = *largest;
+        *largest = i + 1;
+        roots.push_back(nodes[i].first);
+    }
+    std::sort(roots.begin(), roots.end());
+    return roots;
+}
 
 }  // namespace
 
@@ -66,22 +114,23 @@ public:
           m_layer(std::move(layer)),
           m_params(withDefaultRegions(std::move(params), m_layer)),
           m_bvh(m_rigid),
-          m_layerTree(calcValidSegmentBoxes(), 1e-9 * std::max(m_layer.calcExtent(), 1e-3)) {}
+          m_layerTree(calcValidSegmentBoxes(), 1e-9 * std::max(m_layer.calcExtent(), 1e-3)),
+          m_layerSubtrees(findLayerSubtrees(m_layerTree, kNumLayerSubtrees)),
+          m_numThreads(m_params.numThreads > 0 ? m_params.numThreads
+                                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {}
 
     void realizeTopology(SimTK::State& s) const override {
         m_reportIndex =
             s.allocateLazyCacheEntry(m_forces, SimTK::Stage::Velocity,
                                      new SimTK::Value<ContactReport>());
-        // Warm-start hints live in the state, never in the force element, so
-        // copies of a state do not share them. They may be updated at any
-        // stage: they change speed, not results.
-        ProximityWorkspace workspace;
-        workspace.rays.resize(m_layer.getNumElements());
-        workspace.rigidBoxInB.resize(m_bvh.getTree().getNodes().size());
-        workspace.rigidBoxStamp.assign(m_bvh.getTree().getNodes().size(), 0);
-        m_workspaceIndex = s.allocateCacheEntry(m_forces, SimTK::Stage::Topology,
-                                                SimTK::Stage::Infinity,
-                                                new SimTK::Value<ProximityWorkspace>(workspace));
+        // Warm-start hints (per slot of the layer tree's order, the last rigid
+        // triangle hit, or -1)
+        // live in the state, never in the force element, so copies of a state
+        // do not share them. They may be updated at any stage: they change
+        // speed, not results.
+        m_hintsIndex = s.allocateCacheEntry(
+            m_forces, SimTK::Stage::Topology, SimTK::Stage::Infinity,
+            new SimTK::Value<std::vector<int>>(std::vector<int>(m_layer.getNumElements(), -1)));
     }
 
     const ContactReport& getReport(const SimTK::State& s) const {
@@ -90,10 +139,10 @@ public:
                            .upd();
         if (!s.isCacheValueRealized(m_forces, m_reportIndex) ||
             report.damageRevision != getDamageRevision()) {
-            auto& workspace = SimTK::Value<ProximityWorkspace>::updDowncast(
-                                  s.updCacheEntry(m_forces, m_workspaceIndex))
-                                  .upd();
-            calcReport(s, &workspace, report);
+            auto& hints = SimTK::Value<std::vector<int>>::updDowncast(
+                              s.updCacheEntry(m_forces, m_hintsIndex))
+                              .upd();
+            calcReport(s, &hints, report);
             s.markCacheValueRealized(m_forces, m_reportIndex);
         }
         return report;
@@ -146,6 +195,9 @@ private:
                 fail("parameters.thickness[" + std::to_string(e) + "] = " +
                      std::to_string(m_params.thickness[e]) + " m; expected > 0");
         if (!(m_params.reach > 0)) fail("parameters.reach must be > 0 m");
+        if (m_params.numThreads < 0)
+            fail("parameters.numThreads = " + std::to_string(m_params.numThreads) +
+                 "; expected >= 0 (0: one per processor)");
         if (!(m_params.dampingCoefficient >= 0)) fail("parameters.dampingCoefficient must be >= 0 s/m");
         if (!(m_params.frictionCoefficient >= 0)) fail("parameters.frictionCoefficient must be >= 0");
         if (!(m_params.frictionTransitionSpeed > 0))
@@ -183,11 +235,24 @@ private:
     }
     double getRayStart(int e) const { return -(m_params.thickness[e] + m_params.reach); }
 
-    void findHitsBroadPhase(const SimTK::Transform& X_AB, ProximityWorkspace& w,
-                            std::vector<std::pair<int, RayHit>>& hits) const;
-    void findHitsBruteForce(const SimTK::Transform& X_AB,
-                            std::vector<std::pair<int, RayHit>>& hits) const;
-    void calcReport(const SimTK::State& s, ProximityWorkspace* workspace, ContactReport& r) const;
+    // Poses and velocities of A and B in G, and of B in A, at one state.
+    struct RelativePose {
+        SimTK::Transform X_GA, X_GB, X_AB;
+        SimTK::SpatialVec V_GA, V_GB;
+    };
+
+    std::unique_ptr<SearchScratch> makeSearchScratch(int numWorkers) const {
+        return std::make_unique<SearchScratch>(
+            m_layer.getNumElements(), static_cast<int>(m_bvh.getTree().getNodes().size()), numWorkers);
+    }
+    void traverseSubtree(int layerRoot, const RelativePose& k, SearchScratch& ws,
+                         SearchScratch::Worker& w, std::vector<int>& hints) const;
+    void findContactsBroadPhase(const RelativePose& k, std::vector<int>& hints,
+                                std::vector<ElementContact>& found) const;
+    void findContactsBruteForce(const RelativePose& k, std::vector<ElementContact>& found) const;
+    ElementContact calcElementContact(int e, const RayHit& hit, const RelativePose& k) const;
+    /// hints null: the reference search (brute force, no warm starts).
+    void calcReport(const SimTK::State& s, std::vector<int>* hints, ContactReport& r) const;
 
     SimTK::SubsystemIndex m_forces;
     SimTK::MobilizedBody m_rigidBody, m_layerBody;
@@ -195,29 +260,32 @@ private:
     ElasticFoundationParameters m_params;
     TriangleBvh m_bvh;
     AabbTree m_layerTree;  // over element ray segments, in B
-    mutable SimTK::CacheEntryIndex m_reportIndex, m_workspaceIndex;
+    std::vector<int> m_layerSubtrees;  // work units of the threads
+    int m_numThreads;
+    // The search scratch and threads, for one evaluation at a time; started on
+    // first use. An evaluation that finds them busy (a second state realized
+    // concurrently) searches alone with its own scratch, to the same result.
+    mutable std::unique_ptr<SearchScratch> m_scratch;
+    mutable std::unique_ptr<ForkJoinPool> m_pool;
+    mutable std::mutex m_scratchMutex;
+    mutable SimTK::CacheEntryIndex m_reportIndex, m_hintsIndex;
 };
 
-// Dual traversal of the layer's segment tree (in B) and the rigid triangle
-// tree (in A, boxes re-bounded in B): only element rays whose segment box
-// overlaps a rigid leaf are cast, and only against that leaf's triangles.
-// Every triangle a segment hits lies in an overlapping leaf, so the minimum
-// (t, triangle) is the one the brute-force search finds.
-void ElasticFoundationContact::Impl::findHitsBroadPhase(
-    const SimTK::Transform& X_AB, ProximityWorkspace& w,
-    std::vector<std::pair<int, RayHit>>& hits) const {
-    const SimTK::Transform X_BA = ~X_AB;
+// Dual traversal of the layer's segment tree (in B) from `layerRoot` and the
+// rigid triangle tree (in A, boxes re-bounded in B): only element rays whose
+// segment box overlaps a rigid leaf are cast, and only against that leaf's
+// triangles. Every triangle a segment hits lies in an overlapping leaf, so
+// the minimum (t, triangle) is the one the brute-force search finds.
+void ElasticFoundationContact::Impl::traverseSubtree(int layerRoot, const RelativePose& k,
+                                                     SearchScratch& ws, SearchScratch::Worker& w,
+                                                     std::vector<int>& hints) const {
+    const SimTK::Transform X_BA = ~k.X_AB;
     const SimTK::Mat33 absR_BA = X_BA.R().asMat33().abs();
     const auto& layerNodes = m_layerTree.getNodes();
     const auto& layerOrder = m_layerTree.getOrder();
     const auto& rigidNodes = m_bvh.getTree().getNodes();
     const auto& rigidOrder = m_bvh.getTree().getOrder();
-    if (layerNodes.empty() || rigidNodes.empty()) return;
 
-    if (++w.stamp == 0) {  // wrapped: forget every stamp
-        std::fill(w.rigidBoxStamp.begin(), w.rigidBoxStamp.end(), 0);
-        w.stamp = 1;
-    }
     auto overlaps = [&](const Aabb& layerBox, int rigidNode) {
         Aabb& r = w.rigidBoxInB[rigidNode];
         if (w.rigidBoxStamp[rigidNode] != w.stamp) {
@@ -225,33 +293,37 @@ void ElasticFoundationContact::Impl::findHitsBroadPhase(
             r.centre = X_BA * rigidNodes[rigidNode].box.centre;
             r.half = absR_BA * rigidNodes[rigidNode].box.half;
         }
-        for (int k = 0; k < 3; ++k)
-            if (std::abs(r.centre[k] - layerBox.centre[k]) > r.half[k] + layerBox.half[k])
+        for (int i = 0; i < 3; ++i)
+            if (std::abs(r.centre[i] - layerBox.centre[i]) > r.half[i] + layerBox.half[i])
                 return false;
         return true;
     };
-    auto touch = [&](int e) -> ProximityWorkspace::Ray& {
-        ProximityWorkspace::Ray& ray = w.rays[e];
+    // Rays and hints are indexed by position in the layer tree's order (slot),
+    // not by element: a subtree's slots are contiguous, so two threads never
+    // write the same cache line but at the ends of their subtrees.
+    auto touch = [&](int slot, int e) -> SearchScratch::Ray& {
+        SearchScratch::Ray& ray = ws.rays[slot];
         if (ray.touched) return ray;
         ray.touched = true;
-        w.touched.push_back(e);
-        ray.origin = X_AB * m_layer.centroids[e];
-        ray.dir = X_AB.R() * SimTK::Vec3(m_layer.normals[e]);
-        for (int k = 0; k < 3; ++k)
-            ray.invDir[k] = ray.dir[k] != 0 ? 1 / ray.dir[k] : SimTK::Infinity;
+        w.touched.push_back(slot);
+        ray.origin = k.X_AB * m_layer.centroids[e];
+        ray.dir = k.X_AB.R() * SimTK::Vec3(m_layer.normals[e]);
+        for (int i = 0; i < 3; ++i)
+            ray.invDir[i] = ray.dir[i] != 0 ? 1 / ray.dir[i] : SimTK::Infinity;
         ray.best = RayHit{};
         ray.best.t = m_params.reach;
         double t;  // warm start: the last hit usually still holds and bounds the search
-        if (ray.hint >= 0 && m_bvh.intersectTriangle(ray.hint, ray.origin, ray.dir, getRayStart(e),
-                                                     ray.best.t, RayFacing::Opposing, &t)) {
-            ray.best.triangle = ray.hint;
+        const int hint = hints[slot];
+        if (hint >= 0 && m_bvh.intersectTriangle(hint, ray.origin, ray.dir, getRayStart(e),
+                                                 ray.best.t, RayFacing::Opposing, &t)) {
+            ray.best.triangle = hint;
             ray.best.t = t;
         }
         return ray;
     };
 
     w.stack.clear();
-    w.stack.emplace_back(0, 0);
+    w.stack.emplace_back(layerRoot, 0);
     while (!w.stack.empty()) {
         const auto [li, ri] = w.stack.back();
         w.stack.pop_back();
@@ -262,7 +334,7 @@ void ElasticFoundationContact::Impl::findHitsBroadPhase(
         if (layerLeaf && rigidLeaf) {
             for (int i = L.first; i < L.first + L.count; ++i) {
                 const int e = layerOrder[i];
-                ProximityWorkspace::Ray& ray = touch(e);
+                SearchScratch::Ray& ray = touch(i, e);
                 const double tMin = getRayStart(e);
                 if (TriangleBvh::enterBox(R.box, ray.origin, ray.dir, ray.invDir, tMin, ray.best.t) ==
                     SimTK::Infinity)
@@ -291,117 +363,158 @@ void ElasticFoundationContact::Impl::findHitsBroadPhase(
             w.stack.emplace_back(li, ri + 1);
         }
     }
-    for (int e : w.touched) {
-        ProximityWorkspace::Ray& ray = w.rays[e];
+    for (int slot : w.touched) {
+        SearchScratch::Ray& ray = ws.rays[slot];
         ray.touched = false;
         if (ray.best.triangle >= 0) {
-            ray.hint = ray.best.triangle;
-            hits.emplace_back(e, ray.best);
+            hints[slot] = ray.best.triangle;
+            w.found.push_back(calcElementContact(layerOrder[slot], ray.best, k));
         }
     }
     w.touched.clear();
-    std::sort(hits.begin(), hits.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
 }
 
-void ElasticFoundationContact::Impl::findHitsBruteForce(
-    const SimTK::Transform& X_AB, std::vector<std::pair<int, RayHit>>& hits) const {
+void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& k,
+                                                            std::vector<int>& hints,
+                                                            std::vector<ElementContact>& found) const {
+    if (m_layerSubtrees.empty() || m_bvh.getTree().getNodes().empty()) return;
+    std::unique_lock<std::mutex> lock(m_scratchMutex, std::try_to_lock);
+    std::unique_ptr<SearchScratch> own;
+    if (lock.owns_lock() && !m_scratch) {
+        m_scratch = makeSearchScratch(m_numThreads);
+        if (m_numThreads > 1) m_pool = std::make_unique<ForkJoinPool>(m_numThreads);
+    }
+    if (!lock.owns_lock()) own = makeSearchScratch(1);
+    SearchScratch& ws = own ? *own : *m_scratch;
+
+    ws.nextSubtree = 0;
+    // One worker: takes layer subtrees from the shared counter until none is left.
+    auto search = [&](int worker) {
+        SearchScratch::Worker& w = ws.workers[worker];
+        w.found.clear();
+        if (++w.stamp == 0) {  // wrapped: forget every stamp
+            std::fill(w.rigidBoxStamp.begin(), w.rigidBoxStamp.end(), 0);
+            w.stamp = 1;
+        }
+        for (int i; (i = ws.nextSubtree.fetch_add(1)) < static_cast<int>(m_layerSubtrees.size());)
+            traverseSubtree(m_layerSubtrees[i], k, ws, w, hints);
+    };
+    if (!own && m_pool) m_pool->run(search);
+    else search(0);
+    for (SearchScratch::Worker& w : ws.workers)
+        found.insert(found.end(), w.found.begin(), w.found.end());
+    // Which worker found an element depends on timing; the report's order must not.
+    std::sort(found.begin(), found.end(),
+              [](const ElementContact& a, const ElementContact& b) { return a.element < b.element; });
+}
+
+void ElasticFoundationContact::Impl::findContactsBruteForce(const RelativePose& k,
+                                                            std::vector<ElementContact>& found) const {
     for (int e = 0; e < m_layer.getNumElements(); ++e) {
         RayHit hit;
-        if (m_bvh.findFirstHit(X_AB * m_layer.centroids[e],
-                               X_AB.R() * SimTK::Vec3(m_layer.normals[e]), getRayStart(e),
+        if (m_bvh.findFirstHit(k.X_AB * m_layer.centroids[e],
+                               k.X_AB.R() * SimTK::Vec3(m_layer.normals[e]), getRayStart(e),
                                m_params.reach, RayFacing::Opposing, -1, &hit))
-            hits.emplace_back(e, hit);
+            found.push_back(calcElementContact(e, hit, k));
     }
 }
 
-void ElasticFoundationContact::Impl::calcReport(const SimTK::State& s,
-                                                ProximityWorkspace* workspace,
-                                                ContactReport& r) const {
-    const SimTK::Transform& X_GA = m_rigidBody.getBodyTransform(s);
-    const SimTK::Transform& X_GB = m_layerBody.getBodyTransform(s);
-    const SimTK::Transform X_AB = ~X_GA * X_GB;
-    const SimTK::SpatialVec& V_GA = m_rigidBody.getBodyVelocity(s);
-    const SimTK::SpatialVec& V_GB = m_layerBody.getBodyVelocity(s);
-    const std::vector<double>* damage =
-        m_params.damage ? &m_params.damage->getDamageDepths() : nullptr;
-    const FoundationMaterial& mat = m_params.material;
+ElementContact ElasticFoundationContact::Impl::calcElementContact(int e, const RayHit& hit,
+                                                                  const RelativePose& k) const {
+    ElementContact c;
+    c.element = e;
+    c.triangle = hit.triangle;
+    c.deflection = -hit.t;
+    const double h = m_params.thickness[e];
+    const double delta = m_params.damage ? m_params.damage->getDamageDepths()[e] : 0.0;
+    const double d = c.deflection;
+    const SimTK::Vec3 n_G = k.X_GB.R() * SimTK::Vec3(m_layer.normals[e]);
+    c.contactPointInG = k.X_GB * m_layer.centroids[e] + hit.t * n_G;
+    if (d <= delta) return c;
 
-    std::vector<std::pair<int, RayHit>> ownHits;
-    std::vector<std::pair<int, RayHit>>& hits = workspace ? workspace->hits : ownHits;
-    hits.clear();
-    if (workspace) findHitsBroadPhase(X_AB, *workspace, hits);
-    else findHitsBruteForce(X_AB, hits);
+    const FoundationMaterial& mat = m_params.material;
+    const double strain = calcLayerStrain(d, delta, h);
+    double p = calcPressureFromLayerStrain(mat, strain);
+    const SimTK::Vec3& p_GQ = c.contactPointInG;
+    const SimTK::Vec3 v_GQA = k.V_GA[1] + SimTK::cross(k.V_GA[0], p_GQ - k.X_GA.p());
+    const SimTK::Vec3 v_GQB = k.V_GB[1] + SimTK::cross(k.V_GB[0], p_GQ - k.X_GB.p());
+    const SimTK::Vec3 v_rel = v_GQA - v_GQB;
+    const double v_n = SimTK::dot(v_rel, n_G);
+    // Slip is tangent to the rigid surface: in contact the layer is pressed
+    // into the rigid shape, so the interface is the rigid surface.
+    const SimTK::Vec3 nRigid_G = k.X_GA.R() * SimTK::Vec3(m_rigid.normals[hit.triangle]);
+    const SimTK::Vec3 v_t = v_rel - SimTK::dot(v_rel, nRigid_G) * nRigid_G;
+    if (m_params.dampingCoefficient > 0)
+        p = std::max(0.0, p * (1 - m_params.dampingCoefficient * v_n));
+    if (p <= 0) return c;
+
+    const double area = m_layer.areas[e];
+    SimTK::Vec3 F = -p * area * n_G;
+    const double speed = v_t.norm();
+    if (m_params.frictionCoefficient > 0 && speed > 0)
+        F += (m_params.frictionCoefficient * p * area *
+              std::tanh(speed / m_params.frictionTransitionSpeed) / speed) *
+             v_t;
+    c.pressure = p;
+    c.slipVelocityInB = ~k.X_GB.R() * v_t;
+    c.forceOnLayerInG = F;
+    c.strainEnergy = calcStrainEnergyDensity(mat, strain) * area * (h - delta);
+    return c;
+}
+
+void ElasticFoundationContact::Impl::calcReport(const SimTK::State& s,
+                                                std::vector<int>* hints,
+                                                ContactReport& r) const {
+    RelativePose k;
+    k.X_GA = m_rigidBody.getBodyTransform(s);
+    k.X_GB = m_layerBody.getBodyTransform(s);
+    k.X_AB = ~k.X_GA * k.X_GB;
+    k.V_GA = m_rigidBody.getBodyVelocity(s);
+    k.V_GB = m_layerBody.getBodyVelocity(s);
 
     r.damageRevision = getDamageRevision();
     r.proximity.clear();
-    r.proximity.reserve(hits.size());
+    if (hints) findContactsBroadPhase(k, *hints, r.proximity);
+    else findContactsBruteForce(k, r.proximity);
+
+    // Sums in element order, on one thread: the totals do not depend on threads.
     r.numOverPenetrated = 0;
     r.total = ContactSummary{};
     r.regions.assign(m_params.regions.names.size(), ContactSummary{});
     std::vector<SimTK::Vec3> weightedPoint(r.regions.size() + 1, SimTK::Vec3(0));
     std::vector<double> weight(r.regions.size() + 1, 0.0);
-
-    for (const auto& [e, hit] : hits) {
-        ElementContact& c = r.proximity.emplace_back();
-        c.element = e;
-        c.triangle = hit.triangle;
-        c.deflection = -hit.t;
-        const double h = m_params.thickness[e];
-        const double delta = damage ? (*damage)[e] : 0.0;
-        const double d = c.deflection;
-        const SimTK::Vec3 n_G = X_GB.R() * SimTK::Vec3(m_layer.normals[e]);
-        c.contactPointInG = X_GB * m_layer.centroids[e] + hit.t * n_G;
-        if (d <= delta) continue;
-        if (d >= h) ++r.numOverPenetrated;  // strain (d - delta) / (h - delta) >= 1: through the layer
-
-        const double strain = calcLayerStrain(d, delta, h);
-        double p = calcPressureFromLayerStrain(mat, strain);
-        const SimTK::Vec3& p_GQ = c.contactPointInG;
-        const SimTK::Vec3 v_GQA = V_GA[1] + SimTK::cross(V_GA[0], p_GQ - X_GA.p());
-        const SimTK::Vec3 v_GQB = V_GB[1] + SimTK::cross(V_GB[0], p_GQ - X_GB.p());
-        const SimTK::Vec3 v_rel = v_GQA - v_GQB;
-        const double v_n = SimTK::dot(v_rel, n_G);
-        // Slip is tangent to the rigid surface: in contact the layer is pressed
-        // into the rigid shape, so the interface is the rigid surface.
-        const SimTK::Vec3 nRigid_G = X_GA.R() * SimTK::Vec3(m_rigid.normals[hit.triangle]);
-        const SimTK::Vec3 v_t = v_rel - SimTK::dot(v_rel, nRigid_G) * nRigid_G;
-        if (m_params.dampingCoefficient > 0)
-            p = std::max(0.0, p * (1 - m_params.dampingCoefficient * v_n));
-        if (p <= 0) continue;
-
+    const std::vector<double>* damage =
+        m_params.damage ? &m_params.damage->getDamageDepths() : nullptr;
+    for (const ElementContact& c : r.proximity) {
+        const int e = c.element;
+        // strain (d - delta) / (h - delta) >= 1: pressed through what is left of the layer
+        if (c.deflection > (damage ? (*damage)[e] : 0.0) && c.deflection >= m_params.thickness[e])
+            ++r.numOverPenetrated;
+        if (!c.isInContact()) continue;
         const double area = m_layer.areas[e];
-        SimTK::Vec3 F = -p * area * n_G;
-        const double speed = v_t.norm();
-        if (m_params.frictionCoefficient > 0 && speed > 0)
-            F += (m_params.frictionCoefficient * p * area *
-                  std::tanh(speed / m_params.frictionTransitionSpeed) / speed) *
-                 v_t;
-        c.pressure = p;
-        c.slipVelocityInB = ~X_GB.R() * v_t;
-        c.forceOnLayerInG = F;
-
-        const double energy = calcStrainEnergyDensity(mat, strain) * area * (h - delta);
+        const double p = c.pressure;
+        const SimTK::Vec3& F = c.forceOnLayerInG;
+        const SimTK::Vec3& p_GQ = c.contactPointInG;
         const int region = m_params.regions.labels[e];
-        for (int k : {region, -1}) {
-            ContactSummary& sum = k < 0 ? r.total : r.regions[k];
-            const size_t wi = k < 0 ? r.regions.size() : static_cast<size_t>(k);
+        for (int j : {region, -1}) {
+            ContactSummary& sum = j < 0 ? r.total : r.regions[j];
+            const size_t wi = j < 0 ? r.regions.size() : static_cast<size_t>(j);
             sum.forceOnLayerInG += F;
             sum.momentOnLayerInG += SimTK::cross(p_GQ, F);
             sum.contactArea += area;
             sum.peakPressure = std::max(sum.peakPressure, p);
             sum.meanPressure += p * area;  // normalised below
             ++sum.numInContact;
-            sum.strainEnergy += energy;
+            sum.strainEnergy += c.strainEnergy;
             weightedPoint[wi] += p * area * p_GQ;
             weight[wi] += p * area;
         }
     }
-    for (size_t k = 0; k <= r.regions.size(); ++k) {
-        ContactSummary& sum = k < r.regions.size() ? r.regions[k] : r.total;
+    for (size_t j = 0; j <= r.regions.size(); ++j) {
+        ContactSummary& sum = j < r.regions.size() ? r.regions[j] : r.total;
         if (sum.contactArea > 0) {
             sum.meanPressure /= sum.contactArea;
-            sum.centreOfPressureInG = weightedPoint[k] / weight[k];
+            sum.centreOfPressureInG = weightedPoint[j] / weight[j];
         }
     }
 }

@@ -51,6 +51,7 @@ struct ElasticFoundationParameters {
     double frictionTransitionSpeed = 1e-3;///< v_s (m/s) of the tanh regularisation, > 0
     ContactRegions regions;               ///< empty: one region "all"
     std::shared_ptr<const DamageField> damage;  ///< null: undamaged
+    int numThreads = 0;                   ///< threads sharing one evaluation (0: one per processor); results do not depend on it
 };
 
 /// Aggregates over a set of elements, at one state. Ground frame G.
@@ -74,6 +75,7 @@ struct ElementContact {
     SimTK::Vec3 slipVelocityInB{0};      ///< velocity of the rigid surface point relative to the element, tangent to the rigid surface, in B (m/s)
     SimTK::Vec3 forceOnLayerInG{0};      ///< element force on B (N)
     SimTK::Vec3 contactPointInG{0};      ///< Q = ray hit, where the element force acts (m)
+    double strainEnergy = 0;             ///< elastic energy of the layer under the element (J)
     bool isInContact() const { return pressure > 0; }
 };
 

@@ -53,6 +53,11 @@ struct Study {
     int framesPerCycle = 50;
     bool dynamic = false;                 ///< forward analysis: "dynamic" or "quasi-static"
     double detectionThreshold = 1e-5;     ///< m (CMM accuracy 0.01 mm)
+
+    /// Threads per contact evaluation (0: one per processor). A run option
+    /// (`kneewear run --threads`), never read from the file or fingerprinted:
+    /// results do not depend on it.
+    int threads = 0;
 };
 
 /// Reads a .toml or .json study. Throws InputError naming the file and field.

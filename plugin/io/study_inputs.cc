@@ -22,6 +22,7 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
     implant.X_GF0 = study.femoralPose;
     implant.X_GI0 = study.insertPose;
     implant.material = study.material;
+    implant.contactThreads = study.threads;
     const bool medialNegative = study.medialSide == "-y";
     implant.regions = ContactRegions::splitByPlane(implant.insertInI, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0),
                                                    medialNegative ? "medial" : "lateral",

@@ -12,6 +12,7 @@ std::unique_ptr<ElasticFoundationContact> makeKneeContact(SimTK::GeneralForceSub
     params.thickness = implant.thickness;
     params.regions = implant.regions;
     params.damage = std::move(damage);
+    params.numThreads = implant.contactThreads;
     return std::make_unique<ElasticFoundationContact>(forces, femur, implant.femoralInF, insert, implant.insertInI,
                                                       std::move(params));
 }

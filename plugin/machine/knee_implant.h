@@ -18,6 +18,7 @@ struct KneeImplant {
     SimTK::Transform X_GI0;                   ///< pose of I in G with every tibial axis at zero
     FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();
     ContactRegions regions;                   ///< e.g. medial/lateral
+    int contactThreads = 0;                   ///< threads per contact evaluation (0: one per processor); speed only
 
     /// Pose of I in F at the zero pose (the measurement joint's reference).
     SimTK::Transform calcX_FI0() const { return ~X_GF0 * X_GI0; }

@@ -2,7 +2,8 @@
 # `kneewear run` killed with SIGKILL partway, then resumed, ends with the same
 # result files as an uninterrupted run of the same study (summary.json
 # compared without its wall time and peak memory). That also shows two runs
-# of one study write identical results.
+# of one study write identical results, on one thread or two per contact
+# evaluation (the uninterrupted run uses one, the killed and resumed two).
 # Usage: kill_resume.sh KNEEWEAR SOURCE_DIR WORK_DIR
 set -euo pipefail
 kneewear=$1 src=$2 work=$3
@@ -16,9 +17,9 @@ for edit in '^interval_Mc = 0.1 ' '^method = "fixed"' '^cycles_Mc = 1.0 ' '^fram
   grep -q "$edit" "$work/study.toml" || { echo "study edit '$edit' did not take"; exit 1; }
 done
 
-"$kneewear" run "$work/study.toml" --out "$work/whole" > /dev/null 2>&1
+"$kneewear" run "$work/study.toml" --out "$work/whole" --threads 1 > /dev/null 2>&1
 
-"$kneewear" run "$work/study.toml" --out "$work/killed" > /dev/null 2>&1 &
+"$kneewear" run "$work/study.toml" --out "$work/killed" --threads 2 > /dev/null 2>&1 &
 pid=$!
 simulations() {  # committed simulations in the killed run's checkpoint (0 before the first)
   /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['state']['simulations'])" \
@@ -35,7 +36,7 @@ killed_at=$(simulations)
 echo "killed after simulation $killed_at of 10"
 [ "$killed_at" -lt 10 ] || { echo "the run finished before the kill"; exit 1; }
 
-"$kneewear" run "$work/study.toml" --out "$work/killed" --resume > /dev/null 2>&1
+"$kneewear" run "$work/study.toml" --out "$work/killed" --resume --threads 2 > /dev/null 2>&1
 
 status=0
 for f in "$work/whole"/*; do

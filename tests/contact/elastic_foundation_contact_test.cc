@@ -215,35 +215,45 @@ TEST(ElasticFoundationContact, SpinningCylinderSlipsAtOmegaR) {
     }
 }
 
-TEST(ElasticFoundationContact, CachedSearchEqualsUncachedSearch) {
-    // The broad phase and warm starts must not change a single bit.
+TEST(ElasticFoundationContact, CachedSearchOnAnyThreadsEqualsUncachedSearch) {
+    // The broad phase, warm starts and threads must not change a single bit.
     const SurfaceMesh layer = makeRectangleMesh(0.03, 0.03, 50, 50);
-    FreeBodiesRig rig(makeIcosphereMesh(0.02, 5), layer, makeParams(layer, 0.006));
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> u(-1, 1);
-    SimTK::State s = rig.system.getDefaultState();
-    int compared = 0;
-    for (int i = 0; i < 40; ++i) {
-        // A small random walk, so warm-start hints are mostly, not always, right.
-        const SimTK::Transform X(SimTK::Rotation(0.05 * u(rng), SimTK::UnitVec3(u(rng), u(rng), 1)),
-                                 SimTK::Vec3(0.004 * u(rng), 0.004 * u(rng), 0.02 - 3e-4 * (1 + u(rng))));
-        rig.rigid.setQToFitTransform(s, X);
-        rig.system.realize(s, SimTK::Stage::Dynamics);
-        const ContactReport& cached = rig.contact->getContactReport(s);
-        const ContactReport fresh = rig.contact->calcContactReportUncached(s);
-        ASSERT_EQ(cached.proximity.size(), fresh.proximity.size());
-        for (size_t k = 0; k < fresh.proximity.size(); ++k) {
-            const ElementContact &a = cached.proximity[k], &b = fresh.proximity[k];
-            ASSERT_EQ(a.element, b.element);
-            ASSERT_EQ(a.triangle, b.triangle);
-            ASSERT_EQ(a.deflection, b.deflection);
-            ASSERT_EQ(a.pressure, b.pressure);
-            ASSERT_EQ(a.forceOnLayerInG, b.forceOnLayerInG);
+    for (int threads : {1, 2, 3}) {
+        ElasticFoundationParameters p = makeParams(layer, 0.006, FoundationMaterial::nonlinearUhmwpe());
+        p.numThreads = threads;
+        FreeBodiesRig rig(makeIcosphereMesh(0.02, 5), layer, p);
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<double> u(-1, 1);
+        SimTK::State s = rig.system.getDefaultState();
+        int compared = 0;
+        for (int i = 0; i < 40; ++i) {
+            // A small random walk, so warm-start hints are mostly, not always, right.
+            const SimTK::Transform X(SimTK::Rotation(0.05 * u(rng), SimTK::UnitVec3(u(rng), u(rng), 1)),
+                                     SimTK::Vec3(0.004 * u(rng), 0.004 * u(rng), 0.02 - 3e-4 * (1 + u(rng))));
+            rig.rigid.setQToFitTransform(s, X);
+            rig.rigid.setUToFitVelocity(s, SimTK::SpatialVec(SimTK::Vec3(u(rng), u(rng), u(rng)),
+                                                              SimTK::Vec3(u(rng), u(rng), u(rng))));
+            rig.system.realize(s, SimTK::Stage::Dynamics);
+            const ContactReport& cached = rig.contact->getContactReport(s);
+            const ContactReport fresh = rig.contact->calcContactReportUncached(s);
+            ASSERT_EQ(cached.proximity.size(), fresh.proximity.size()) << threads << " threads";
+            for (size_t k = 0; k < fresh.proximity.size(); ++k) {
+                const ElementContact &a = cached.proximity[k], &b = fresh.proximity[k];
+                ASSERT_EQ(a.element, b.element);
+                ASSERT_EQ(a.triangle, b.triangle);
+                ASSERT_EQ(a.deflection, b.deflection);
+                ASSERT_EQ(a.pressure, b.pressure);
+                ASSERT_EQ(a.forceOnLayerInG, b.forceOnLayerInG);
+                ASSERT_EQ(a.slipVelocityInB, b.slipVelocityInB);
+                ASSERT_EQ(a.strainEnergy, b.strainEnergy);
+            }
+            ASSERT_EQ(cached.total.forceOnLayerInG, fresh.total.forceOnLayerInG);
+            ASSERT_EQ(cached.total.momentOnLayerInG, fresh.total.momentOnLayerInG);
+            ASSERT_EQ(cached.total.strainEnergy, fresh.total.strainEnergy);
+            compared += cached.total.numInContact;
         }
-        ASSERT_EQ(cached.total.forceOnLayerInG, fresh.total.forceOnLayerInG);
-        compared += cached.total.numInContact;
+        EXPECT_GT(compared, 2000);
     }
-    EXPECT_GT(compared, 2000);
 }
 
 TEST(ElasticFoundationContact, DampingAndFriction) {
@@ -307,6 +317,9 @@ TEST(ElasticFoundationContact, InvalidParametersNameTheField) {
     p = makeParams(layer, 0.006);
     p.reach = 0;
     expectMessage(p, "parameters.reach");
+    p = makeParams(layer, 0.006);
+    p.numThreads = -1;
+    expectMessage(p, "parameters.numThreads = -1");
     p = makeParams(layer, 0.006);
     p.regions = {{"a"}, std::vector<int>(8, 1)};
     expectMessage(p, "label 1");

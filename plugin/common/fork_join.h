@@ -1,0 +1,47 @@
+// A fork-join pool for short parallel sections (one contact evaluation:
+// 0.1-5 ms). The caller runs part 0 itself; helper threads spin briefly
+// between sections before sleeping, so a hand-off costs about a microsecond
+// when sections come back to back, where SimTK::ParallelExecutor's
+// condition-variable wake-up costs tens (`kneewear bench cycle` prints both).
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace kneewear {
+
+class ForkJoinPool {
+public:
+    /// `numThreads` >= 1 threads in all, the caller's included.
+    explicit ForkJoinPool(int numThreads);
+    ~ForkJoinPool();
+    ForkJoinPool(const ForkJoinPool&) = delete;
+    ForkJoinPool& operator=(const ForkJoinPool&) = delete;
+
+    int getNumThreads() const { return static_cast<int>(m_helpers.size()) + 1; }
+
+    /// Calls part(i) once for every i in [0, getNumThreads()), part(0) on the
+    /// calling thread, and returns when all have returned. The first exception
+    /// thrown by a part is rethrown here. One caller at a time.
+    void run(const std::function<void(int part)>& part);
+
+private:
+    void runHelper(int part);
+
+    std::vector<std::thread> m_helpers;
+    const std::function<void(int)>* m_part = nullptr;
+    std::atomic<std::uint64_t> m_generation{0};  // one per run(): helpers wait for it to change
+    std::atomic<int> m_pending{0};                // helpers still running the current section
+    std::atomic<bool> m_stop{false};
+    std::mutex m_mutex;                           // guards sleeping and m_error
+    std::condition_variable m_wake;
+    std::exception_ptr m_error;
+};
+
+}  // namespace kneewear
