@@ -6,11 +6,13 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 
 #include "amti/amti_study.h"
+#include "common/fork_join.h"
 #include "cli/commands.h"
 #include "mesh/implant_geometry.h"
 #include "mesh/layer_thickness.h"
@@ -55,6 +57,34 @@ CycleTiming timeCycle(AmtiStationSpec spec, int threads, int frames, double seco
     return t;
 }
 
+// Mean cost (us) of handing an empty section to `threads` threads and back,
+// with kneewear's pool and with Simbody's ParallelExecutor.
+struct HandOffTiming {
+    double pool_us = 0, simbody_us = 0;
+};
+
+HandOffTiming timeHandOff(int threads) {
+    constexpr int kSections = 20000;
+    std::atomic<int> sink{0};
+    ForkJoinPool pool(threads);
+    auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < kSections; ++i) pool.run([&](int part) { sink += part; });
+    HandOffTiming t;
+    t.pool_us = getSeconds(start) * 1e6 / kSections;
+
+    struct Empty : SimTK::ParallelExecutor::Task {
+        std::atomic<int>& sink;
+        explicit Empty(std::atomic<int>& s) : sink(s) {}
+        void execute(int part) override { sink += part; }
+    } task(sink);
+    SimTK::ParallelExecutor executor(threads);
+    executor.execute(task, threads);  // starts its threads
+    start = std::chrono::steady_clock::now();
+    for (int i = 0; i < kSections; ++i) executor.execute(task, threads);
+    t.simbody_us = getSeconds(start) * 1e6 / kSections;
+    return t;
+}
+
 }  // namespace
 
 int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
@@ -62,6 +92,17 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
     const AmtiStationSpec base = makeAmtiStationSpec(study);
     const int frames = 50;
     const int threads = std::max(2, SimTK::ParallelExecutor::getNumProcessors());
+    const HandOffTiming handOff = timeHandOff(threads);
+    if (json)
+        out << nlohmann::json{{"threads", threads},
+                              {"hand_off_us_kneewear_pool", handOff.pool_us},
+                              {"hand_off_us_simbody_parallel_executor", handOff.simbody_us}}
+                   .dump()
+            << '\n';
+    else
+        out << "hand-off of an empty section to " << threads << " threads and back: ForkJoinPool "
+            << std::setprecision(3) << handOff.pool_us << " us, SimTK::ParallelExecutor " << handOff.simbody_us
+            << " us\n";
     if (!json)
         out << "kneewear bench cycle: AMTI station, default implant geometry and waveforms, " << frames
             << " quasi-static frames; one evaluation = set q + realize(Dynamics); 1 vs " << threads
