@@ -27,6 +27,7 @@ add_library(kneewear
   machine/restraint_spring.cc
   machine/tibial_axes.cc
   machine/knee_implant.cc
+  mesh/closed_solid.cc
   mesh/implant_geometry.cc
   contact/elastic_foundation_contact.cc
 )

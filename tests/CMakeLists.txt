@@ -30,6 +30,7 @@ kneewear_add_test(ply_header_test mesh/ply_header_test.cc)
 kneewear_add_test(mesh_generators_test mesh/mesh_generators_test.cc)
 kneewear_add_test(triangle_bvh_test mesh/triangle_bvh_test.cc)
 kneewear_add_test(layer_thickness_test mesh/layer_thickness_test.cc)
+kneewear_add_test(closed_solid_test mesh/closed_solid_test.cc)
 kneewear_add_test(foundation_material_test material/foundation_material_test.cc)
 kneewear_add_test(damage_field_test damage/damage_field_test.cc)
 kneewear_add_test(archard_wear_test damage/archard_wear_test.cc)
@@ -79,3 +80,9 @@ add_test(NAME kneewear_run_output_folder_errors
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/output_folder)
 set_tests_properties(kneewear_run_output_folder_errors PROPERTIES LABELS unit TIMEOUT 300)
 kneewear_add_test(tibial_axes_test machine/tibial_axes_test.cc)
+
+# Simbody's ElasticFoundationForce and kneewear's contact, on the sphere and
+# on the default implant: the bench stops if their forces differ by > 3 %.
+add_test(NAME kneewear_bench_contact_matches_simbody
+  COMMAND $<TARGET_FILE:kneewear_cli> bench contact --json --seconds 0.001)
+set_tests_properties(kneewear_bench_contact_matches_simbody PROPERTIES LABELS unit TIMEOUT 600)

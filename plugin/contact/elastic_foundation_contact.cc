@@ -175,6 +175,8 @@ public:
     const SurfaceMesh& getLayer() const { return m_layer; }
     const SurfaceMesh& getRigid() const { return m_rigid; }
     const ElasticFoundationParameters& getParams() const { return m_params; }
+    const SimTK::MobilizedBody& getRigidBody() const { return m_rigidBody; }
+    const SimTK::MobilizedBody& getLayerBody() const { return m_layerBody; }
 
 private:
     std::uint64_t getDamageRevision() const {
@@ -541,6 +543,8 @@ const SurfaceMesh& ElasticFoundationContact::getRigidSurface() const { return ge
 const ElasticFoundationParameters& ElasticFoundationContact::getParameters() const {
     return getImpl().getParams();
 }
+const SimTK::MobilizedBody& ElasticFoundationContact::getRigidBody() const { return getImpl().getRigidBody(); }
+const SimTK::MobilizedBody& ElasticFoundationContact::getLayerBody() const { return getImpl().getLayerBody(); }
 const ContactReport& ElasticFoundationContact::getContactReport(const SimTK::State& s) const {
     return getImpl().getReport(s);
 }

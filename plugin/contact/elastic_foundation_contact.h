@@ -109,6 +109,10 @@ public:
     const SurfaceMesh& getLayerSurface() const;
     const SurfaceMesh& getRigidSurface() const;
     const ElasticFoundationParameters& getParameters() const;
+    /// Body A, which carries the rigid surface.
+    const SimTK::MobilizedBody& getRigidBody() const;
+    /// Body B, which carries the layer.
+    const SimTK::MobilizedBody& getLayerBody() const;
 
     /// Per-element outputs; state realized to Velocity. Computed once per
     /// state (cached) with warm-started ray casts; recomputed if the damage
