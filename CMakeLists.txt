@@ -23,6 +23,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(KNEEWEAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KNEEWEAR_TSAN "Build with ThreadSanitizer (the threaded contact search)" OFF)
 option(KNEEWEAR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(KNEEWEAR_FUZZ "Build only the library and the libFuzzer targets (clang; scripts/fuzz)" OFF)
 
@@ -30,6 +31,11 @@ if(KNEEWEAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(KNEEWEAR_TSAN)
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
 endif()
 
 if(KNEEWEAR_FUZZ)
