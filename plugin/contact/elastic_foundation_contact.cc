@@ -6,6 +6,7 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "common/fork_join.h"
 #include "mesh/triangle_bvh.h"
@@ -39,6 +40,12 @@ namespace {
 // part of the insert is in contact.
 constexpr int kNumLayerSubtrees = 64;
 
+// Below this many elements in reach (at the previous evaluation) one thread
+// is faster: the hand-off and the second cache outweigh the split work
+// (`kneewear bench contact`: at 26 elements in contact two threads were
+// slower, at 108 faster).
+constexpr int kMinElementsInReachForThreads = 64;
+
 // Scratch of one proximity search, sized once. Only entries of elements
 // touched by the broad phase are written and reset, so an evaluation costs
 // what the contact costs, not what the mesh does. It lives in the force
@@ -64,6 +71,7 @@ struct SearchScratch {
     std::vector<Ray> rays;        // per slot of the layer tree's order
     std::vector<Worker> workers;
     std::atomic<int> nextSubtree{0};
+    int lastNumInReach = 0;       // elements found by the previous search
 
     SearchScratch(int numElements, int numRigidNodes, int numWorkers)
         : rays(numElements), workers(numWorkers) {
@@ -123,11 +131,10 @@ public:
         m_reportIndex =
             s.allocateLazyCacheEntry(m_forces, SimTK::Stage::Velocity,
                                      new SimTK::Value<ContactReport>());
-        // Warm-start hints (per slot of the layer tree's order, the last rigid
-        // triangle hit, or -1)
-        // live in the state, never in the force element, so copies of a state
-        // do not share them. They may be updated at any stage: they change
-        // speed, not results.
+        // Warm-start hints (per slot of the layer tree's order: the last rigid
+        // triangle hit, or -1) live in the state, never in the force element,
+        // so copies of a state do not share them. They may be updated at any
+        // stage: they change speed, not results.
         m_hintsIndex = s.allocateCacheEntry(
             m_forces, SimTK::Stage::Topology, SimTK::Stage::Infinity,
             new SimTK::Value<std::vector<int>>(std::vector<int>(m_layer.getNumElements(), -1)));
@@ -401,10 +408,15 @@ void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& 
         for (int i; (i = ws.nextSubtree.fetch_add(1)) < static_cast<int>(m_layerSubtrees.size());)
             traverseSubtree(m_layerSubtrees[i], k, ws, w, hints);
     };
-    if (!own && m_pool) m_pool->run(search);
-    else search(0);
+    if (!own && m_pool && ws.lastNumInReach >= kMinElementsInReachForThreads) {
+        m_pool->run(search);
+    } else {
+        for (SearchScratch::Worker& w : ws.workers) w.found.clear();
+        search(0);
+    }
     for (SearchScratch::Worker& w : ws.workers)
         found.insert(found.end(), w.found.begin(), w.found.end());
+    ws.lastNumInReach = static_cast<int>(found.size());
     // Which worker found an element depends on timing; the report's order must not.
     std::sort(found.begin(), found.end(),
               [](const ElementContact& a, const ElementContact& b) { return a.element < b.element; });

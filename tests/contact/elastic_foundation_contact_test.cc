@@ -252,7 +252,9 @@ TEST(ElasticFoundationContact, CachedSearchOnAnyThreadsEqualsUncachedSearch) {
             ASSERT_EQ(cached.total.strainEnergy, fresh.total.strainEnergy);
             compared += cached.total.numInContact;
         }
-        EXPECT_GT(compared, 2000);
+        // About 200 elements in contact per state: enough that the search
+        // runs on the threads (64 elements in reach or more).
+        EXPECT_GT(compared, 40 * 150);
     }
 }
 
