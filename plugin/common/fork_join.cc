@@ -26,7 +26,7 @@ ForkJoinPool::ForkJoinPool(int numThreads) {
     if (numThreads < 1)
         throw std::invalid_argument("ForkJoinPool: numThreads = " + std::to_string(numThreads) +
                                     "; expected >= 1");
-    for (int part = 1; part < numThreads; ++part) m_helpers.emplace_back([this, part] { runHelper(part); });
+    for (int index = 1; index < numThreads; ++index) m_helpers.emplace_back([this, index] { runHelper(index); });
 }
 
 ForkJoinPool::~ForkJoinPool() {
@@ -39,12 +39,13 @@ ForkJoinPool::~ForkJoinPool() {
     for (std::thread& t : m_helpers) t.join();
 }
 
-void ForkJoinPool::run(const std::function<void(int)>& part) {
+void ForkJoinPool::runErased(PartFunction call, void* part) {
     if (m_helpers.empty()) {
-        part(0);
+        call(part, 0);
         return;
     }
-    m_part = &part;
+    m_call = call;
+    m_part = part;
     m_error = nullptr;
     m_pending.store(static_cast<int>(m_helpers.size()), std::memory_order_relaxed);
     {
@@ -54,7 +55,7 @@ void ForkJoinPool::run(const std::function<void(int)>& part) {
     m_wake.notify_all();
     std::exception_ptr own;
     try {
-        part(0);
+        call(part, 0);
     } catch (...) {
         own = std::current_exception();
     }
@@ -64,7 +65,7 @@ void ForkJoinPool::run(const std::function<void(int)>& part) {
     if (m_error) std::rethrow_exception(m_error);
 }
 
-void ForkJoinPool::runHelper(int part) {
+void ForkJoinPool::runHelper(int index) {
     std::uint64_t seen = 0;
     for (;;) {
         const auto spinUntil = std::chrono::steady_clock::now() + kSpinBeforeSleep;
@@ -78,7 +79,7 @@ void ForkJoinPool::runHelper(int part) {
         seen = generation;
         if (m_stop.load(std::memory_order_acquire)) return;
         try {
-            (*m_part)(part);
+            m_call(m_part, index);
         } catch (...) {
             std::lock_guard<std::mutex> lock(m_mutex);
             if (!m_error) m_error = std::current_exception();

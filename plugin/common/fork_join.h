@@ -9,9 +9,10 @@
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
-#include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace kneewear {
@@ -28,14 +29,23 @@ public:
 
     /// Calls part(i) once for every i in [0, getNumThreads()), part(0) on the
     /// calling thread, and returns when all have returned. The first exception
-    /// thrown by a part is rethrown here. One caller at a time.
-    void run(const std::function<void(int part)>& part);
+    /// thrown by a part is rethrown here. One caller at a time. `part` is
+    /// called by reference, never copied: a section allocates nothing.
+    template <class Part>
+    void run(Part&& part) {
+        using P = std::remove_reference_t<Part>;
+        runErased([](void* p, int i) { (*static_cast<P*>(p))(i); },
+                  const_cast<void*>(static_cast<const void*>(std::addressof(part))));
+    }
 
 private:
-    void runHelper(int part);
+    using PartFunction = void (*)(void* part, int index);
+    void runErased(PartFunction call, void* part);
+    void runHelper(int index);
 
     std::vector<std::thread> m_helpers;
-    const std::function<void(int)>* m_part = nullptr;
+    PartFunction m_call = nullptr;   // the current section's part, type-erased
+    void* m_part = nullptr;
     std::atomic<std::uint64_t> m_generation{0};  // one per run(): helpers wait for it to change
     std::atomic<int> m_pending{0};                // helpers still running the current section
     std::atomic<bool> m_stop{false};

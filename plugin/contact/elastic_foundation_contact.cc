@@ -495,8 +495,9 @@ void ElasticFoundationContact::Impl::calcReport(const SimTK::State& s,
     r.numOverPenetrated = 0;
     r.total = ContactSummary{};
     r.regions.assign(m_params.regions.names.size(), ContactSummary{});
-    std::vector<SimTK::Vec3> weightedPoint(r.regions.size() + 1, SimTK::Vec3(0));
-    std::vector<double> weight(r.regions.size() + 1, 0.0);
+    // Accumulated as sums of p A Q and p A, normalised below.
+    r.total.centreOfPressureInG = SimTK::Vec3(0);
+    for (ContactSummary& sum : r.regions) sum.centreOfPressureInG = SimTK::Vec3(0);
     const std::vector<double>* damage =
         m_params.damage ? &m_params.damage->getDamageDepths() : nullptr;
     for (const ElementContact& c : r.proximity) {
@@ -512,23 +513,23 @@ void ElasticFoundationContact::Impl::calcReport(const SimTK::State& s,
         const int region = m_params.regions.labels[e];
         for (int j : {region, -1}) {
             ContactSummary& sum = j < 0 ? r.total : r.regions[j];
-            const size_t wi = j < 0 ? r.regions.size() : static_cast<size_t>(j);
             sum.forceOnLayerInG += F;
             sum.momentOnLayerInG += SimTK::cross(p_GQ, F);
             sum.contactArea += area;
             sum.peakPressure = std::max(sum.peakPressure, p);
-            sum.meanPressure += p * area;  // normalised below
+            sum.meanPressure += p * area;
             ++sum.numInContact;
             sum.strainEnergy += c.strainEnergy;
-            weightedPoint[wi] += p * area * p_GQ;
-            weight[wi] += p * area;
+            sum.centreOfPressureInG += p * area * p_GQ;
         }
     }
     for (size_t j = 0; j <= r.regions.size(); ++j) {
         ContactSummary& sum = j < r.regions.size() ? r.regions[j] : r.total;
         if (sum.contactArea > 0) {
+            sum.centreOfPressureInG /= sum.meanPressure;  // still sum p A here
             sum.meanPressure /= sum.contactArea;
-            sum.centreOfPressureInG = weightedPoint[j] / weight[j];
+        } else {
+            sum.centreOfPressureInG = SimTK::Vec3(SimTK::NaN);
         }
     }
 }

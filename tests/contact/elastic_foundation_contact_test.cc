@@ -2,13 +2,36 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <random>
 #include <stdexcept>
 
 #include "indenter/sphere_indenter.h"
 #include "mesh/layer_thickness.h"
 #include "mesh/mesh_generators.h"
+
+// Every allocation in this test binary is counted, on any thread.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+void* operator new(std::size_t n) {
+    ++g_allocations;
+    if (void* p = std::malloc(n ? n : 1)) return p;
+    throw std::bad_alloc();
+}
+void* operator new(std::size_t n, std::align_val_t a) {
+    ++g_allocations;
+    const std::size_t align = static_cast<std::size_t>(a);
+    if (void* p = std::aligned_alloc(align, (n + align - 1) / align * align)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace kneewear {
 namespace {
@@ -255,6 +278,35 @@ TEST(ElasticFoundationContact, CachedSearchOnAnyThreadsEqualsUncachedSearch) {
         // About 200 elements in contact per state: enough that the search
         // runs on the threads (64 elements in reach or more).
         EXPECT_GT(compared, 40 * 150);
+    }
+}
+
+TEST(ElasticFoundationContact, AWarmEvaluationAllocatesNothing) {
+    // Once its buffers have grown to the contact, an evaluation (search,
+    // per-element physics on the threads, sums per region) allocates nothing.
+    const SurfaceMesh layer = makeRectangleMesh(0.03, 0.03, 50, 50);
+    for (int threads : {1, 2}) {
+        ElasticFoundationParameters p = makeParams(layer, 0.006, FoundationMaterial::nonlinearUhmwpe());
+        p.numThreads = threads;
+        p.regions = ContactRegions::splitByPlane(layer, SimTK::Vec3(0), SimTK::UnitVec3(1, 0, 0), "medial", "lateral");
+        p.damage = std::make_shared<DamageField>(layer.getNumElements());
+        FreeBodiesRig rig(makeIcosphereMesh(0.02, 5), layer, p);
+        SimTK::State s = rig.system.getDefaultState();
+        auto moveTo = [&](int i) {  // two poses 1 nm apart
+            rig.rigid.setQToFitTransform(s, SimTK::Transform(SimTK::Vec3(0.001, 0, 0.02 - 4e-4 - 1e-9 * (i % 2))));
+            rig.system.realize(s, SimTK::Stage::Velocity);
+        };
+        for (int i = 0; i < 4; ++i) {
+            moveTo(i);
+            rig.contact->getContactReport(s);
+        }
+        moveTo(5);
+        const long before = g_allocations;
+        const ContactReport& r = rig.contact->getContactReport(s);
+        EXPECT_EQ(g_allocations - before, 0) << threads << " threads";
+        EXPECT_GT(r.total.numInContact, 200);  // large enough for the threads
+        EXPECT_GT(r.regions[0].numInContact, 0);
+        EXPECT_GT(r.regions[1].numInContact, 0);
     }
 }
 
