@@ -417,6 +417,18 @@ void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& 
     for (SearchScratch::Worker& w : ws.workers)
         found.insert(found.end(), w.found.begin(), w.found.end());
     ws.lastNumInReach = static_cast<int>(found.size());
+    // Which worker takes which subtree depends on timing, so give each room
+    // for all of a search like this one: then a warm search never allocates.
+    size_t stack = 0, touched = 0;
+    for (const SearchScratch::Worker& w : ws.workers) {
+        stack = std::max(stack, w.stack.capacity());      // per subtree
+        touched = std::max(touched, w.touched.capacity());// per subtree
+    }
+    for (SearchScratch::Worker& w : ws.workers) {
+        w.stack.reserve(stack);
+        w.touched.reserve(touched);
+        w.found.reserve(found.size());  // over all subtrees
+    }
     // Which worker found an element depends on timing; the report's order must not.
     std::sort(found.begin(), found.end(),
               [](const ElementContact& a, const ElementContact& b) { return a.element < b.element; });
