@@ -5,15 +5,15 @@
 //   - the default implant (meshes/default) at the AMTI station's pose of
 //     peak axial load in the default study.
 // Simbody's model is linear with one thickness, so both run that law here.
-#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
-#include <thread>
 
 #include "amti/amti_study.h"
+#include "cli/bench_timing.h"
 #include "cli/commands.h"
+#include "common/fork_join.h"
 #include "mesh/closed_solid.h"
 #include "mesh/layer_thickness.h"
 #include "mesh/mesh_generators.h"
@@ -104,22 +104,12 @@ private:
     SimTK::GeneralContactSubsystem m_contacts{m_system};
 };
 
-// Mean wall time (us) of one position change + realize(Dynamics), which runs
-// the contact evaluation once. Alternating q by 1 nm invalidates every cache.
-double timeEvaluation(const SliderContact& model, double q0, double seconds) {
-    using Clock = std::chrono::steady_clock;
+// Mean wall time (us) of one contact evaluation with the slider at q (m),
+// alternating by 1 nm.
+double timeSliderEvaluation(const SliderContact& model, double q, double seconds) {
     SimTK::State s = model.getSystem().getDefaultState();
-    long count = 0;
-    const auto start = Clock::now();
-    double elapsed = 0;
-    while (elapsed < seconds || count < 5) {
-        for (int i = 0; i < 4; ++i, ++count) {
-            model.getSlider().setQ(s, q0 + (count % 2) * 1e-9);
-            model.getSystem().realize(s, SimTK::Stage::Dynamics);
-        }
-        elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    }
-    return 1e6 * elapsed / count;
+    model.getSlider().setQ(s, q);
+    return timeEvaluation(model.getSystem(), s, model.getSlider().getFirstQIndex(s), 1e-9, seconds);
 }
 
 struct BenchCase {
@@ -175,7 +165,7 @@ BenchCase makeImplantCase() {
 }  // namespace
 
 int runContactBench(bool json, double seconds, std::ostream& out) {
-    const int threads = std::max(2, static_cast<int>(std::thread::hardware_concurrency()));
+    const int threads = std::max(2, ForkJoinPool::getNumProcessors());
     const std::string many = std::to_string(threads);
     if (!json)
         out << "kneewear bench contact: one evaluation = set q + realize(Dynamics); linear UHMWPE, one thickness "
@@ -208,9 +198,9 @@ int runContactBench(bool json, double seconds, std::ostream& out) {
                                      std::to_string(fOurs) + " N, Simbody " + std::to_string(fTheirs) +
                                      " N (tolerance 3 %)");
 
-        const double usOne = timeEvaluation(oneThread, c.q, seconds);
-        const double usAll = timeEvaluation(allThreads, c.q, seconds);
-        const double usTheirs = timeEvaluation(theirs, c.q, seconds);
+        const double usOne = timeSliderEvaluation(oneThread, c.q, seconds);
+        const double usAll = timeSliderEvaluation(allThreads, c.q, seconds);
+        const double usTheirs = timeSliderEvaluation(theirs, c.q, seconds);
         const int elements = c.layerInG.getNumElements();
         if (json) {
             out << nlohmann::json{{"case", c.name},

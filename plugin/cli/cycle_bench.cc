@@ -12,17 +12,14 @@
 #include <nlohmann/json.hpp>
 
 #include "amti/amti_study.h"
-#include "common/fork_join.h"
+#include "cli/bench_timing.h"
 #include "cli/commands.h"
+#include "common/fork_join.h"
 #include "mesh/implant_geometry.h"
 #include "mesh/layer_thickness.h"
 
 namespace kneewear::cli {
 namespace {
-
-double getSeconds(std::chrono::steady_clock::time_point since) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
 
 // One cycle (static pose + frames) and one contact evaluation at the frame of
 // peak load, on `threads` threads per evaluation.
@@ -43,24 +40,15 @@ CycleTiming timeCycle(AmtiStationSpec spec, int threads, int frames, double seco
     for (const SimTK::State& s : cycle) t.inContact += station.getContact().getContactReport(s).total.numInContact;
     t.inContact /= frames;
 
-    // q nudged so the cache is recomputed at every evaluation.
-    SimTK::State s = cycle[frames * 13 / 100];
-    const double q0 = s.getQ()[0];  // the flexion angle: moves the femur against the insert
-    int evaluations = 0;
-    start = std::chrono::steady_clock::now();
-    do {
-        s.updQ()[0] = q0 + (evaluations % 2 ? 1e-7 : -1e-7);
-        station.getSystem().realize(s, SimTK::Stage::Dynamics);
-        ++evaluations;
-    } while (getSeconds(start) < secondsPerCase);
-    t.evaluationSeconds = getSeconds(start) / evaluations;
+    // q[0] is the flexion angle: nudging it moves the femur against the insert.
+    t.evaluationSeconds = 1e-6 * timeEvaluation(station.getSystem(), cycle[frames * 13 / 100], 0, 2e-7, secondsPerCase);
     return t;
 }
 
 // Mean cost (us) of handing an empty section to `threads` threads and back,
 // with kneewear's pool and with Simbody's ParallelExecutor.
 struct HandOffTiming {
-    double pool_us = 0, simbody_us = 0;
+    double poolMicroseconds = 0, simbodyMicroseconds = 0;
 };
 
 HandOffTiming timeHandOff(int threads) {
@@ -70,7 +58,7 @@ HandOffTiming timeHandOff(int threads) {
     auto start = std::chrono::steady_clock::now();
     for (int i = 0; i < kSections; ++i) pool.run([&](int part) { sink += part; });
     HandOffTiming t;
-    t.pool_us = getSeconds(start) * 1e6 / kSections;
+    t.poolMicroseconds = getSeconds(start) * 1e6 / kSections;
 
     struct Empty : SimTK::ParallelExecutor::Task {
         std::atomic<int>& sink;
@@ -81,7 +69,7 @@ HandOffTiming timeHandOff(int threads) {
     executor.execute(task, threads);  // starts its threads
     start = std::chrono::steady_clock::now();
     for (int i = 0; i < kSections; ++i) executor.execute(task, threads);
-    t.simbody_us = getSeconds(start) * 1e6 / kSections;
+    t.simbodyMicroseconds = getSeconds(start) * 1e6 / kSections;
     return t;
 }
 
@@ -91,17 +79,17 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
     const Study study = readStudy(KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml");
     const AmtiStationSpec base = makeAmtiStationSpec(study);
     const int frames = 50;
-    const int threads = std::max(2, SimTK::ParallelExecutor::getNumProcessors());
+    const int threads = std::max(2, ForkJoinPool::getNumProcessors());
     const HandOffTiming handOff = timeHandOff(threads);
     if (json)
         out << nlohmann::json{{"threads", threads},
-                              {"hand_off_us_kneewear_pool", handOff.pool_us},
-                              {"hand_off_us_simbody_parallel_executor", handOff.simbody_us}}
+                              {"hand_off_us_kneewear_pool", handOff.poolMicroseconds},
+                              {"hand_off_us_simbody_parallel_executor", handOff.simbodyMicroseconds}}
                    .dump()
             << '\n';
     else
         out << "hand-off of an empty section to " << threads << " threads and back: ForkJoinPool "
-            << std::setprecision(3) << handOff.pool_us << " us, SimTK::ParallelExecutor " << handOff.simbody_us
+            << std::setprecision(3) << handOff.poolMicroseconds << " us, SimTK::ParallelExecutor " << handOff.simbodyMicroseconds
             << " us\n";
     if (!json)
         out << "kneewear bench cycle: AMTI station, default implant geometry and waveforms, " << frames

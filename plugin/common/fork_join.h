@@ -5,6 +5,7 @@
 // condition-variable wake-up costs tens (`kneewear bench cycle` prints both).
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -26,6 +27,8 @@ public:
     ForkJoinPool& operator=(const ForkJoinPool&) = delete;
 
     int getNumThreads() const { return static_cast<int>(m_helpers.size()) + 1; }
+    /// Processors on this machine (at least 1): the default thread count.
+    static int getNumProcessors() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
     /// Calls part(i) once for every i in [0, getNumThreads()), part(0) on the
     /// calling thread, and returns when all have returned. The first exception

@@ -6,7 +6,6 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "common/fork_join.h"
 #include "mesh/triangle_bvh.h"
@@ -125,7 +124,7 @@ public:
           m_layerTree(calcValidSegmentBoxes(), 1e-9 * std::max(m_layer.calcExtent(), 1e-3)),
           m_layerSubtrees(findLayerSubtrees(m_layerTree, kNumLayerSubtrees)),
           m_numThreads(m_params.numThreads > 0 ? m_params.numThreads
-                                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {}
+                                               : ForkJoinPool::getNumProcessors()) {}
 
     void realizeTopology(SimTK::State& s) const override {
         m_reportIndex =
@@ -397,10 +396,10 @@ void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& 
     SearchScratch& ws = own ? *own : *m_scratch;
 
     ws.nextSubtree = 0;
+    for (SearchScratch::Worker& w : ws.workers) w.found.clear();
     // One worker: takes layer subtrees from the shared counter until none is left.
     auto search = [&](int worker) {
         SearchScratch::Worker& w = ws.workers[worker];
-        w.found.clear();
         if (++w.stamp == 0) {  // wrapped: forget every stamp
             std::fill(w.rigidBoxStamp.begin(), w.rigidBoxStamp.end(), 0);
             w.stamp = 1;
@@ -408,12 +407,8 @@ void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& 
         for (int i; (i = ws.nextSubtree.fetch_add(1)) < static_cast<int>(m_layerSubtrees.size());)
             traverseSubtree(m_layerSubtrees[i], k, ws, w, hints);
     };
-    if (!own && m_pool && ws.lastNumInReach >= kMinElementsInReachForThreads) {
-        m_pool->run(search);
-    } else {
-        for (SearchScratch::Worker& w : ws.workers) w.found.clear();
-        search(0);
-    }
+    if (!own && m_pool && ws.lastNumInReach >= kMinElementsInReachForThreads) m_pool->run(search);
+    else search(0);
     for (SearchScratch::Worker& w : ws.workers)
         found.insert(found.end(), w.found.begin(), w.found.end());
     ws.lastNumInReach = static_cast<int>(found.size());
