@@ -55,11 +55,19 @@ void checkPlyHeader(const std::string& path) {
         ++lineNumber;
         if (lineNumber > 10000 || in.tellg() > (1 << 20)) fail(lineNumber, "no end_header in the first MiB");
         if (!line.empty() && line.back() == '\r') line.pop_back();
+        // Header lines are printable ASCII: a control byte such as a vertical
+        // tab would end a word for this parser but not a line for assimp's,
+        // which then hangs reading the body.
+        for (const char c : line)
+            if (c != '\t' && (c < 0x20 || c > 0x7e))
+                fail(lineNumber, "byte " + std::to_string(static_cast<unsigned char>(c)) +
+                                     " is not printable ASCII (header lines end with a newline)");
         std::istringstream words(line);
-        std::string keyword;
+        std::string keyword, extra;
         words >> keyword;
         if (keyword == "comment" || keyword == "obj_info") continue;
         if (keyword == "end_header") {
+            if (words >> extra) fail(lineNumber, "'" + line + "' is not 'end_header'");
             ended = true;
         } else if (keyword == "format") {
             std::string version, extra;

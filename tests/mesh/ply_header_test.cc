@@ -39,6 +39,18 @@ TEST(PlyHeader, TheFuzzFoundHangIsAnErrorNamingTheLine) {
                      {"hang.ply", "PLY header line 5", "floa ty", "unknown property type"});
 }
 
+TEST(PlyHeader, AControlByteInTheHeaderIsAnError) {
+    // Found by tests/fuzz/fuzz_mesh_loader: "end_header" ended by a vertical
+    // tab instead of a newline made assimp 5.2 hang (libFuzzer timeout).
+    std::string vt = kHeader;
+    vt.replace(vt.find("end_header\n"), 11, "end_header\v");
+    const std::string path = writeTestFile("vtab.ply", vt + kBody);
+    expectInputError([&] { loadSurfaceMesh(path, {LengthUnit::Millimetre, {}}); },
+                     {"vtab.ply", "PLY header line 10", "byte 11", "printable ASCII"});
+    expectInputError([&] { checkPlyHeader(writeTestFile("extra.ply", kHeader.substr(0, kHeader.size() - 1) + " x\n" + kBody)); },
+                     {"extra.ply", "line 10", "is not 'end_header'"});
+}
+
 TEST(PlyHeader, CountsBeyondTheFileAndBadLinesAreErrors) {
     std::string huge = kHeader;
     huge.replace(huge.find("vertex 4"), 8, "vertex 400000000");
