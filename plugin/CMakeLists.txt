@@ -1,6 +1,11 @@
+include(GNUInstallDirs)  # before CMAKE_INSTALL_INCLUDEDIR is used below
+
 add_library(kneewear
   common/fork_join.cc
   common/root_finding.cc
+  common/fnv1a.cc
+  common/subprocess.cc
+  common/installation.cc
   units/units.cc
   mesh/surface_mesh.cc
   mesh/ply_header.cc
@@ -40,8 +45,9 @@ target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon nlohman
 # type adds (the option follows the flags on the command line, so it wins).
 target_compile_options(kneewear PUBLIC -UNDEBUG)
 target_compile_options(kneewear PRIVATE -Wall -Wextra)
+set_source_files_properties(common/installation.cc PROPERTIES COMPILE_DEFINITIONS
+  "KNEEWEAR_VERSION=\"${PROJECT_VERSION}\";KNEEWEAR_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/kneewear\";KNEEWEAR_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
-include(GNUInstallDirs)
 install(TARGETS kneewear EXPORT kneewearTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "amti/amti_study.h"
+#include "common/installation.h"
 #include "common/input_error.h"
 #include "iso14243/iso14243_study.h"
 
@@ -12,13 +13,13 @@ namespace {
 std::vector<RigType>& updRigTypes() {
     static std::vector<RigType> types = {
         {"amti", "AMTI knee-simulator station in displacement control (ISO 14243-3): flexion, AP and IE motion, axial force",
-         KNEEWEAR_RIGS_DIR "/amti/default.toml",
+         getDataDirectory() + "/rigs/amti/default.toml",
          [](const Study& s, std::vector<std::string>* w) -> std::unique_ptr<Rig> {
              return std::make_unique<AmtiStation>(makeAmtiStationSpec(s, w));
          }},
         {"iso14243-1",
          "Force-controlled station (ISO 14243-1): flexion motion; axial force, AP force, IE torque; soft-tissue springs",
-         KNEEWEAR_RIGS_DIR "/iso14243/default.toml",
+         getDataDirectory() + "/rigs/iso14243/default.toml",
          [](const Study& s, std::vector<std::string>* w) -> std::unique_ptr<Rig> {
              return std::make_unique<Iso14243Station>(makeIso14243StationSpec(s, w));
          }},

@@ -16,7 +16,7 @@ namespace kneewear {
 struct RigType {
     std::string name;          ///< the study's `rig` value, e.g. "amti"
     std::string description;   ///< one line for `kneewear rigs`
-    std::string exampleStudy;  ///< a documented example study (path), "" if none
+    std::string exampleStudy;  ///< a documented example study (path; the built-in rigs' are in getDataDirectory()), "" if none
     /// Builds the rig of a study; throws InputError naming the file and field.
     /// Mesh and input warnings are appended to `warnings`.
     std::function<std::unique_ptr<Rig>(const Study& study, std::vector<std::string>* warnings)> make;

@@ -17,10 +17,25 @@ int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 /// about 4k, 16k and 64k elements, with peak memory.
 int runCycleBench(bool json, double secondsPerCase, std::ostream& out);
 
-/// Full damage prediction of a study into `outDir` (resuming from its checkpoint).
-/// `threads`: per contact evaluation, 0 for one per processor (Study::threads).
-int runStudy(const std::string& studyPath, const std::string& outDir, bool resume, int threads,
+/// Options of `kneewear run`.
+struct RunOptions {
+    bool resume = false;       ///< continue from the folder's checkpoint
+    bool overwrite = false;    ///< remove an earlier run's result files first
+    bool skipFigures = false;  ///< write no PNG figures
+    int threads = 0;           ///< per contact evaluation, 0 for one per processor (Study::threads)
+};
+
+/// Full damage prediction of a study into `outDir`. A stopped run (failed
+/// simulation, worn-through insert) still writes what it finished
+/// (summary.json with "complete": false, evolution.csv, figures) and
+/// returns 1; figures asked for and not made also return 1.
+int runStudy(const std::string& studyPath, const std::string& outDir, const RunOptions& options,
              std::ostream& out);
+
+/// Runs /usr/bin/python3 on scripts/`script` (in getDataDirectory()) with
+/// `outDir` as its argument, without a shell. Throws std::runtime_error with
+/// the script's exit status and the end of its output if it fails.
+void makeFigures(const std::string& script, const std::string& outDir);
 
 /// Lists the registered rigs, one line each, with their example studies.
 int runListRigs(std::ostream& out);

@@ -14,6 +14,7 @@
 #include "cli/bench_timing.h"
 #include "cli/commands.h"
 #include "common/fork_join.h"
+#include "common/installation.h"
 #include "mesh/closed_solid.h"
 #include "mesh/layer_thickness.h"
 #include "mesh/mesh_generators.h"
@@ -137,7 +138,7 @@ BenchCase makeSphereCase(int cells) {
 // The default implant, insert fixed in G, femur where the AMTI station puts
 // it at the peak axial load of the default study (13 % of the cycle).
 BenchCase makeImplantCase() {
-    const AmtiStationSpec spec = makeAmtiStationSpec(readStudy(KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml"));
+    const AmtiStationSpec spec = makeAmtiStationSpec(readStudy(getDataDirectory() + "/rigs/amti/default.toml"));
     AmtiStation station(spec);
     const int frames = 50;
     SimTK::State s = station.simulateCycle(station.findStaticPose(), frames)[frames * 13 / 100];

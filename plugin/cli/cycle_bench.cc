@@ -15,6 +15,7 @@
 #include "cli/bench_timing.h"
 #include "cli/commands.h"
 #include "common/fork_join.h"
+#include "common/installation.h"
 #include "mesh/implant_geometry.h"
 #include "mesh/layer_thickness.h"
 
@@ -76,7 +77,7 @@ HandOffTiming timeHandOff(int threads) {
 }  // namespace
 
 int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
-    const Study study = readStudy(KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml");
+    const Study study = readStudy(getDataDirectory() + "/rigs/amti/default.toml");
     const AmtiStationSpec base = makeAmtiStationSpec(study);
     const int frames = 50;
     const int threads = std::max(2, ForkJoinPool::getNumProcessors());

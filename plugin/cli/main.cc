@@ -1,32 +1,74 @@
 // kneewear command-line tool.
+//
+// Exit codes: 0 success; 1 the run failed (a simulation could not be
+// completed, the insert wore through, figures asked for were not made);
+// 2 bad input or usage (files, fields, values, options). Nothing else.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <exception>
 #include <iostream>
+#include <set>
+#include <sstream>
 
 #include "cli/commands.h"
 #include "common/input_error.h"
+#include "common/installation.h"
+
+namespace {
+
+constexpr int kExitFailure = 1, kExitBadInput = 2;
+
+// A number > 0 and at most `max`, with a message in the option's terms
+// (CLI11's PositiveNumber prints DBL_MAX with all its digits).
+CLI::Validator positiveUpTo(double max) {
+    return CLI::Validator(
+        [max](std::string& text) -> std::string {
+            double x = 0;
+            std::istringstream in(text);
+            if (!(in >> x) || !in.eof()) return "'" + text + "' is not a number";
+            std::ostringstream limit;
+            limit << max;
+            if (!(x > 0 && x <= max)) return "must be > 0 and <= " + limit.str() + ", not " + text;
+            return "";
+        },
+        "> 0");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"kneewear: wear and creep prediction for knee-implant inserts"};
+    app.option_defaults()->always_capture_default();
     app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("kneewear ") + kneewear::getVersion() + "\ndata directory " +
+                                          kneewear::getDataDirectory());
+    app.footer("Exit codes: 0 success; 1 the run failed (simulation failure, insert worn through, figures not "
+               "made); 2 bad input or usage.");
 
     CLI::App* run = app.add_subcommand("run", "Predicts wear and creep of a study (default: the AMTI default case)");
-    std::string study = KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml", runOut = "kneewear-out";
-    bool resume = false;
+    std::string study = kneewear::getDataDirectory() + "/rigs/amti/default.toml", runOut = "kneewear-out";
+    kneewear::cli::RunOptions runOptions;
     run->add_option("study", study, "Study file (.toml or .json)");
     run->add_option("--out", runOut, "Output folder (created)");
-    run->add_flag("--resume", resume, "Continue from the folder's checkpoint");
-    int threads = 0;
-    run->add_option("--threads", threads, "Threads per contact evaluation (0: one per processor); results do not depend on it")
+    run->add_flag("--resume", runOptions.resume, "Continue from the folder's checkpoint");
+    run->add_flag("--overwrite", runOptions.overwrite,
+                  "Remove an earlier run's result files from the folder first (without it such a folder is refused)");
+    run->add_flag("--no-figures", runOptions.skipFigures, "Write no PNG figures (scripts/plot_knee.py can make them later)");
+    run->add_option("--threads", runOptions.threads,
+                    "Threads per contact evaluation (0: one per processor); results do not depend on it")
         ->check(CLI::Range(0, 256));
+    run->callback([&] {
+        if (runOptions.resume && runOptions.overwrite)
+            throw CLI::ValidationError("--resume and --overwrite", "cannot be combined: resume continues the folder's run");
+    });
 
     CLI::App* rigs = app.add_subcommand("rigs", "Lists the simulator machines a study can name (its `rig` field)");
 
     CLI::App* mesh = app.add_subcommand("mesh", "Writes generated meshes");
     mesh->require_subcommand(1);
     CLI::App* meshImplant = mesh->add_subcommand("implant", "The default parametric cruciate-retaining implant");
-    std::string meshOut = KNEEWEAR_SOURCE_DIR "/meshes/default";
-    meshImplant->add_option("--out", meshOut, "Folder for the STL files");
+    std::string meshOut;
+    meshImplant->add_option("--out", meshOut, "Folder for the STL files (created)")->required();
 
     CLI::App* demo = app.add_subcommand("demo", "Runs a demonstration");
     CLI::App* demoContact = demo->add_subcommand(
@@ -34,7 +76,7 @@ int main(int argc, char** argv) {
     demo->require_subcommand(1);
     double load = 1000;
     int cells = 120;
-    demoContact->add_option("--load", load, "Axial load (N)")->check(CLI::PositiveNumber);
+    demoContact->add_option("--load", load, "Axial load (N)")->check(positiveUpTo(1e5));
     demoContact->add_option("--cells", cells, "Layer cells per side (2 triangles each)")
         ->check(CLI::Range(4, 2000));
 
@@ -45,8 +87,7 @@ int main(int argc, char** argv) {
     bool json = false;
     double seconds = 0.5;
     benchContact->add_flag("--json", json, "Print one JSON object per size");
-    benchContact->add_option("--seconds", seconds, "Timing budget per case (s)")
-        ->check(CLI::PositiveNumber);
+    benchContact->add_option("--seconds", seconds, "Timing budget per case (s)")->check(positiveUpTo(3600));
 
     CLI::App* benchCylinder = bench->add_subcommand(
         "cylinder", "Wall time of one 5 Mc cylinder-on-plate run (0.5 % variable, 0.25 Mc fixed)");
@@ -58,21 +99,41 @@ int main(int argc, char** argv) {
     CLI::App* benchCycle = bench->add_subcommand(
         "cycle", "One simulated cycle and one contact evaluation of the AMTI station, inserts of 4k/16k/64k elements");
     benchCycle->add_flag("--json", json, "Print one JSON object per size");
-    benchCycle->add_option("--seconds", seconds, "Timing budget per evaluation case (s)")
-        ->check(CLI::PositiveNumber);
+    benchCycle->add_option("--seconds", seconds, "Timing budget per evaluation case (s)")->check(positiveUpTo(3600));
 
     CLI::App* validate = app.add_subcommand("validate", "Runs a validation against a closed form");
     validate->require_subcommand(1);
     CLI::App* validateCylinder = validate->add_subcommand(
-        "cylinder", "Cylinder-on-plate wear: 12 evolution criteria against A1-A6 (method.md 6)");
+        "cylinder", "Cylinder-on-plate wear: 12 evolution criteria against A1-A6 (method.md 6); exit 1 if any "
+                    "misses its bound");
     bool validateJson = false;
     std::string outDir;
     validateCylinder->add_flag("--json", validateJson, "Print the table as JSON");
-    validateCylinder->add_option("--out", outDir, "Folder for CSV files and PNG plots");
+    validateCylinder->add_option("--out", outDir, "Folder for CSV files and PNG plots (none if not given)");
 
-    CLI11_PARSE(app, argc, argv);
+    // An unknown command is named as such (CLI11 alone says "A subcommand is required").
+    if (argc > 1 && argv[1][0] != '-') {
+        std::string known;
+        bool found = false;
+        for (const CLI::App* sub : app.get_subcommands({})) {
+            found = found || sub->get_name() == argv[1];
+            known += (known.empty() ? "" : ", ") + sub->get_name();
+        }
+        if (!found) {
+            std::cerr << "kneewear: error: unknown command '" << argv[1] << "'; commands: " << known
+                      << " (kneewear --help)\n";
+            return kExitBadInput;
+        }
+    }
     try {
-        if (run->parsed()) return kneewear::cli::runStudy(study, runOut, resume, threads, std::cout);
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+        std::cerr << "kneewear: error: " << e.what() << " (kneewear --help)\n";
+        return kExitBadInput;
+    }
+    try {
+        if (run->parsed()) return kneewear::cli::runStudy(study, runOut, runOptions, std::cout);
         if (rigs->parsed()) return kneewear::cli::runListRigs(std::cout);
         if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
@@ -83,10 +144,10 @@ int main(int argc, char** argv) {
             return kneewear::cli::runCylinderValidation(validateJson, outDir, std::cout);
     } catch (const kneewear::InputError& e) {
         std::cerr << "kneewear: error: " << e.what() << '\n';
-        return 2;
+        return kExitBadInput;
     } catch (const std::exception& e) {
         std::cerr << "kneewear: error: " << e.what() << '\n';
-        return 1;
+        return kExitFailure;
     }
     return 0;
 }

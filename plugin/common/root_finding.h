@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace kneewear {
@@ -23,5 +24,22 @@ struct RootOptions {
 /// values if the signs do not differ or the iteration limit is reached.
 double findRoot(const std::function<double(double)>& f, double lo, double hi,
                 const std::string& what, const RootOptions& options = {});
+
+/// A bracket of a sign change: f(below) < 0 <= f(above).
+struct RootBracket {
+    double below = 0, above = 0;
+};
+
+/// The first sign change of f on (lo, hi] from f(lo) < 0, for f that need
+/// not be monotone (a creep term that recovers): f is sampled at
+/// lo + (hi - lo) 2^-k, k = numSamples..0, so a crossing at a tiny fraction
+/// of the range is found; the first sample with f >= 0 and the one before it
+/// are then narrowed by TOMS 748 to `options`' tolerance. A crossing and
+/// return both between two samples (a factor 2 apart) is not seen.
+/// Returns nullopt when no sample reaches f >= 0. Throws std::runtime_error
+/// naming `what` if f(lo) >= 0, a value is NaN or the iteration limit is hit.
+std::optional<RootBracket> findFirstCrossing(const std::function<double(double)>& f, double lo, double hi,
+                                             const std::string& what, const RootOptions& options = {},
+                                             int numSamples = 48);
 
 }  // namespace kneewear

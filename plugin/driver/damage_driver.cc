@@ -1,10 +1,12 @@
 #include "driver/damage_driver.h"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/input_error.h"
+#include "common/root_finding.h"
 #include "io/checkpoint.h"
 
 namespace kneewear {
@@ -43,6 +45,28 @@ std::string describeCheckpoint(const std::string& path, int simulations) {
            "; fix the cause and run again with --resume";
 }
 
+// Largest damage relative to the layer thickness, minus one: >= 0 where
+// some element is worn (or crept) through.
+double calcWearThroughExcess(const DamageState& state, const std::vector<double>& h) {
+    double worst = -SimTK::Infinity;
+    for (int e = 0; e < state.getNumElements(); ++e) worst = std::max(worst, state.getDamageDepth(e) / h[e]);
+    return worst - 1;
+}
+
+// The worn-through elements (damage >= thickness), the first five listed.
+std::string describeWornThrough(const DamageState& state, const std::vector<double>& h, const SurfaceMesh& layer) {
+    std::ostringstream msg;
+    int count = 0;
+    for (int e = 0; e < state.getNumElements(); ++e) {
+        if (state.getDamageDepth(e) < h[e]) continue;
+        if (++count > 5) continue;
+        const SimTK::Vec3 p = layer.centroids[e] * 1e3;
+        msg << (count > 1 ? "; " : "") << "element " << e << " at (" << p[0] << ", " << p[1] << ", " << p[2]
+            << ") mm, damage " << state.getDamageDepth(e) * 1e3 << " mm of " << h[e] * 1e3 << " mm";
+    }
+    return std::to_string(count) + (count == 1 ? " element: " : " elements (first five): ") + msg.str();
+}
+
 }  // namespace
 
 SimulationError::SimulationError(int simulation, double startCycles, const std::string& cause,
@@ -51,6 +75,13 @@ SimulationError::SimulationError(int simulation, double startCycles, const std::
                          std::to_string(startCycles / 1e6) + " Mc) failed: " + cause + ". " +
                          describeCheckpoint(checkpointPath, simulation - 1)),
       m_simulation(simulation) {}
+
+WearThroughError::WearThroughError(int simulation, double cycles, const std::string& elements)
+    : SimulationError(simulation, "the insert is worn through at " + std::to_string(cycles / 1e6) +
+                                      " Mc (in simulation " + std::to_string(simulation) +
+                                      "): damage reached the layer thickness at " + elements +
+                                      ". The test ends there physically; results up to that cycle count are kept"),
+      m_cycles(cycles) {}
 
 DamageDriver::DamageDriver(Rig& rig, DriverSettings settings)
     : m_rig(rig), m_settings(std::move(settings)) {
@@ -68,54 +99,76 @@ DamageDriver::DamageDriver(Rig& rig, DriverSettings settings)
 }
 
 DriverResult DamageDriver::run(bool resume,
-                               const std::function<void(const StepRecord&, const SimulationView&)>& onStep) {
+                               const std::function<void(const StepRecord&, const SimulationView&)>& onStep,
+                               const std::function<void(int, double)>& onStart) {
     const ElasticFoundationContact& contact = m_rig.getContact();
     const SurfaceMesh& layer = contact.getLayerSurface();
     const ContactRegions& regions = contact.getParameters().regions;
     const std::vector<double>& thickness = contact.getParameters().thickness;
     DamageField& field = m_rig.updDamageField();
     const double total = m_settings.totalCycles;
+    const std::string& checkpointPath = m_settings.checkpointPath;
 
-    DriverResult result;
+    m_result = DriverResult();
+    DriverResult& result = m_result;
     if (resume) {
-        Checkpoint c = readCheckpoint(m_settings.checkpointPath);
+        Checkpoint c = readCheckpoint(
+            checkpointPath, {field.getNumElements(), static_cast<int>(regions.names.size()) + 1, total});
         if (c.fingerprint != m_settings.fingerprint)
-            throw InputError(m_settings.checkpointPath,
-                             "was written by a different run (fingerprint '" + c.fingerprint +
-                                 "', this run '" + m_settings.fingerprint + "')",
-                             "Resume with the study that wrote it, or run without --resume");
-        if (c.state.getNumElements() != field.getNumElements())
-            throw InputError(m_settings.checkpointPath,
-                             "has " + std::to_string(c.state.getNumElements()) +
-                                 " elements; this run's layer has " + std::to_string(field.getNumElements()),
-                             "Resume with the meshes that wrote it");
+            throw InputError(checkpointPath,
+                             "was written by a different run: " +
+                                 describeFingerprintDifference(c.fingerprint, m_settings.fingerprint),
+                             "Resume with the study and input files that wrote it, or run without --resume");
         field.commit(std::move(c.state));
         result.steps = std::move(c.steps);
         result.probes = std::move(c.probes);
+        result.earlierWallSeconds = c.wallSeconds;
     }
+    result.finalState = field.getState();
 
     while (field.getState().cycles < total) {
         const DamageState& current = field.getState();
+        const int simulation = current.simulations + 1;
+        if (calcWearThroughExcess(current, thickness) >= 0)  // a resumed worn-through run
+            throw WearThroughError(current.simulations, current.cycles,
+                                   describeWornThrough(current, thickness, layer));
+        if (onStart) onStart(simulation, current.cycles);
         std::vector<SimTK::State> frames;
+        CycleLoading loading;
+        double cycles = 0;
+        const double remaining = total - current.cycles;
         try {
             const SimTK::State start = m_rig.findStaticPose();                          // 1 static
             frames = m_rig.simulateCycle(start, m_settings.framesPerCycle);              // 2 forward
             checkPenetration(contact, frames, field);
+            loading = calcCycleLoading(contact, frames, m_rig.getCycleDuration());       // 3 inverse
+            cycles = findEvolutionInterval(m_settings.evolution, current, loading, m_settings.laws, thickness,
+                                           remaining);
         } catch (const InputError&) {
             throw;
         } catch (const std::exception& e) {
-            throw SimulationError(current.simulations + 1, current.cycles, e.what(), m_settings.checkpointPath);
+            throw SimulationError(simulation, current.cycles, e.what(), checkpointPath);
         }
-        const CycleLoading loading =
-            calcCycleLoading(contact, frames, m_rig.getCycleDuration());                 // 3 inverse
         std::vector<ContactReport> reports;  // as the simulation saw them, for the callback
         if (onStep)
             for (const SimTK::State& s : frames) reports.push_back(contact.getContactReport(s));
-        const double remaining = total - current.cycles;
-        double cycles = findEvolutionInterval(m_settings.evolution, current, loading,
-                                              m_settings.laws, thickness, remaining);
         // Land exactly on the total rather than a round-off short of it.
         if (cycles >= remaining * (1 - 1e-12)) cycles = remaining;
+        // Wearing through ends the test: stop at the first cycle count where
+        // some element's damage reaches its thickness.
+        const auto wearThroughExcess = [&](double n) {
+            return calcWearThroughExcess(calcDamageCandidate(current, loading, n, m_settings.laws, thickness),
+                                         thickness);
+        };
+        bool wornThrough = false;
+        if (wearThroughExcess(cycles) >= 0) {
+            RootOptions options;
+            options.relTolerance = 1e-12;
+            const std::optional<RootBracket> at =
+                findFirstCrossing(wearThroughExcess, 0, cycles, "wear-through cycle count", options);
+            cycles = at->above;
+            wornThrough = true;
+        }
 
         for (double probe : m_settings.probeCycles)                                      // 4 damage
             if (probe > current.cycles && probe <= current.cycles + cycles)
@@ -130,14 +183,20 @@ DriverResult DamageDriver::run(bool resume,
                         calcDamageMeasures(next, layer, regions, m_settings.detectionThreshold)};
         field.commit(std::move(next));                                                   // 5 evolution
         result.steps.push_back(step);
+        result.finalState = field.getState();
         // The checkpoint last: a run killed before it redoes this simulation,
         // outputs included, instead of resuming with them half written.
         if (onStep) onStep(step, SimulationView{frames, reports, loading});
-        if (!m_settings.checkpointPath.empty())
-            writeCheckpoint(m_settings.checkpointPath,
-                            {m_settings.fingerprint, field.getState(), result.steps, result.probes});
+        if (!checkpointPath.empty()) {
+            const double wall =
+                result.earlierWallSeconds +
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - m_settings.startTime).count();
+            writeCheckpoint(checkpointPath, {m_settings.fingerprint, wall, field.getState(), result.steps, result.probes});
+        }
+        if (wornThrough)
+            throw WearThroughError(step.simulation, field.getState().cycles,
+                                   describeWornThrough(field.getState(), thickness, layer));
     }
-    result.finalState = field.getState();
     return result;
 }
 

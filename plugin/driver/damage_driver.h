@@ -3,6 +3,7 @@
 // with a checkpoint after every simulation.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -22,9 +23,13 @@ struct DriverSettings {
     double detectionThreshold = 0;     ///< depth (m) above which an element counts toward areas
     std::vector<double> probeCycles;   ///< also report measures at these cycle counts
     std::string checkpointPath;        ///< written after every simulation; empty: none
-    /// Identifies the run (study, meshes, settings); a checkpoint written for
-    /// another fingerprint is refused on resume.
+    /// Identifies the run (study, input files' contents, settings); a
+    /// checkpoint written for another fingerprint is refused on resume. When
+    /// both are JSON objects the refusal names the fields that differ.
     std::string fingerprint;
+    /// When this process's part of the run started: the checkpoint's wall
+    /// time adds this process's time since then to the earlier parts'.
+    std::chrono::steady_clock::time_point startTime = std::chrono::steady_clock::now();
 };
 
 /// One simulation: damage went from startCycles to startCycles + cycles.
@@ -55,6 +60,9 @@ struct DriverResult {
     std::vector<StepRecord> steps;
     std::vector<ProbeRecord> probes;
     DamageState finalState;
+    /// Wall time of the earlier processes of a resumed run (s), from its
+    /// checkpoint; 0 for a run started afresh.
+    double earlierWallSeconds = 0;
 };
 
 /// A simulation could not be completed (no equilibrium, integrator failure,
@@ -67,8 +75,27 @@ public:
     SimulationError(int simulation, double startCycles, const std::string& cause, const std::string& checkpointPath);
     int getSimulation() const { return m_simulation; }
 
+protected:
+    SimulationError(int simulation, const std::string& message) : std::runtime_error(message), m_simulation(simulation) {}
+
 private:
     int m_simulation;
+};
+
+/// The insert wore through: some element's damage reached its layer
+/// thickness, a physical end of the test (the femoral component would meet
+/// the tibial tray). The run is stopped at the first cycle count where that
+/// happens: the damage up to there is committed as the last simulation, so
+/// its results and checkpoint are complete up to the wear-through; resuming
+/// stops again with this error. The message names the elements (up to
+/// five, with positions, damage and thickness) and the cycle count.
+class WearThroughError : public SimulationError {
+public:
+    WearThroughError(int simulation, double cycles, const std::string& elements);
+    double getCycles() const { return m_cycles; }
+
+private:
+    double m_cycles;
 };
 
 class DamageDriver {
@@ -82,13 +109,21 @@ public:
     /// checkpoint is written, so what it writes is part of what a resumed
     /// run finds done (a run stopped inside it redoes that simulation).
     /// Throws SimulationError when a simulation fails; what was committed
-    /// before it stays in the checkpoint.
+    /// before it stays in the checkpoint and in getResult(). `onStart` (if
+    /// set) is called before each simulation with its number and starting
+    /// cycle count (progress).
     DriverResult run(bool resume = false,
-                     const std::function<void(const StepRecord&, const SimulationView&)>& onStep = {});
+                     const std::function<void(const StepRecord&, const SimulationView&)>& onStep = {},
+                     const std::function<void(int simulation, double startCycles)>& onStart = {});
+
+    /// What run() committed so far (earlier parts of a resumed run
+    /// included): after a SimulationError, everything up to the failure.
+    const DriverResult& getResult() const { return m_result; }
 
 private:
     Rig& m_rig;
     DriverSettings m_settings;
+    DriverResult m_result;
 };
 
 }  // namespace kneewear

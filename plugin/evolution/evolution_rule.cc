@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "common/root_finding.h"
@@ -47,7 +48,15 @@ double findEvolutionInterval(const EvolutionRule& rule, const DamageState& curre
     case EvolutionRule::Method::Variable: break;
     }
     const int n = current.getNumElements();
-    // Largest surface change relative to the current thickness, minus threshold.
+    for (int e = 0; e < n; ++e)
+        if (!(thickness[e] - current.getDamageDepth(e) > 0))
+            throw std::domain_error("findEvolutionInterval(variable step): element " + std::to_string(e) +
+                                    " has no layer left (thickness " + std::to_string(thickness[e]) +
+                                    " m, damage " + std::to_string(current.getDamageDepth(e)) +
+                                    " m); the insert is worn through there");
+    // Largest surface change relative to the current thickness, minus the
+    // threshold. Not monotone in N when creep recovers, so the step is its
+    // first crossing, not any root.
     const auto excess = [&](double cycles) {
         const DamageState next = calcDamageCandidate(current, loading, cycles, laws, thickness);
         double worst = 0;
@@ -57,10 +66,26 @@ double findEvolutionInterval(const EvolutionRule& rule, const DamageState& curre
         }
         return worst - rule.threshold;
     };
-    if (excess(remaining) <= 0) return remaining;
     RootOptions options;
     options.relTolerance = 1e-12;
-    return findRoot(excess, 0, remaining, "findEvolutionInterval(variable step)", options);
+    const std::optional<RootBracket> first =
+        findFirstCrossing(excess, 0, remaining, "findEvolutionInterval(variable step)", options);
+    return first ? first->below : remaining;
+}
+
+int estimateRemainingSimulations(const EvolutionRule& rule, double previousCycles, double lastCycles,
+                                 double remaining) {
+    if (!(remaining > 0)) return 0;
+    switch (rule.method) {
+    case EvolutionRule::Method::None: return 0;
+    case EvolutionRule::Method::Fixed: return static_cast<int>(std::ceil(remaining / rule.interval - 1e-9));
+    case EvolutionRule::Method::Variable: break;
+    }
+    if (!(lastCycles > 0)) return 1;
+    const double r = previousCycles > 0 ? std::clamp(lastCycles / previousCycles, 1.0, 10.0) : 2.0;
+    const double m = r - 1 < 1e-6 ? remaining / lastCycles
+                                  : std::log1p(remaining * (r - 1) / (lastCycles * r)) / std::log(r);
+    return static_cast<int>(std::min(std::ceil(m - 1e-9), 1e6));
 }
 
 }  // namespace kneewear

@@ -7,8 +7,10 @@
 //             |delta_wear increment + delta_creep increment| reaches
 //             `threshold` times its current thickness h_e - delta_damage,e;
 //             creep is nonlinear in N_m, so N_m is the root of
-//             g(N) = max_e |change_e(N)| / (h_e - delta_e) - threshold,
-//             found with TOMS 748 on [0, remaining]; never past the total.
+//             g(N) = max_e |change_e(N)| / (h_e - delta_e) - threshold:
+//             its first crossing (g need not be monotone when creep
+//             recovers), bracketed by geometric sampling and narrowed by
+//             TOMS 748 (findFirstCrossing); never past the total.
 #pragma once
 
 #include <string>
@@ -33,9 +35,21 @@ EvolutionRule::Method parseEvolutionMethod(const std::string& text);
 const char* getName(EvolutionRule::Method method);
 
 /// N_m (cycles) for the next evolution step from `current` at the loading of
-/// the last simulated cycle; at most `remainingCycles` (> 0).
+/// the last simulated cycle; at most `remainingCycles` (> 0). Throws
+/// std::domain_error (variable step) if an element has no layer left
+/// (damage >= thickness): the driver stops a worn-through run before this.
 double findEvolutionInterval(const EvolutionRule& rule, const DamageState& current,
                              const CycleLoading& loading, const DamageLaws& laws,
                              const std::vector<double>& thickness, double remainingCycles);
+
+/// How many more simulations a run needs, for a progress estimate: none 0;
+/// fixed ceil(remaining / interval); variable steps grow about
+/// geometrically, so with ratio r = lastCycles / previousCycles (clamped to
+/// [1, 10]; 2 before there are two steps, previousCycles <= 0) the count m
+/// solves lastCycles (r + r^2 + ... + r^m) = remaining:
+///     m = ceil( ln(1 + remaining (r - 1) / (lastCycles r)) / ln r ),
+/// or remaining / lastCycles at r = 1. An estimate, not a bound.
+int estimateRemainingSimulations(const EvolutionRule& rule, double previousCycles, double lastCycles,
+                                 double remainingCycles);
 
 }  // namespace kneewear

@@ -1,12 +1,13 @@
 #include "io/checkpoint.h"
 
-#include <cstdint>
-#include <cstdio>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/fnv1a.h"
 #include "common/input_error.h"
 
 namespace kneewear {
@@ -14,16 +15,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string calcChecksum(const std::string& text) {
-    std::uint64_t h = 14695981039346656037ULL;
-    for (unsigned char c : text) {
-        h ^= c;
-        h *= 1099511628211ULL;
-    }
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-    return hex;
-}
+constexpr int kVersion = 2;
 
 json toJson(const std::vector<DamageMeasures>& measures) {
     json a = json::array();
@@ -37,14 +29,83 @@ json toJson(const std::vector<DamageMeasures>& measures) {
     return a;
 }
 
-std::vector<DamageMeasures> measuresFromJson(const json& a) {
-    std::vector<DamageMeasures> out;
-    for (const json& m : a)
-        out.push_back({m.at("wear_volume_m3").get<double>(), m.at("damage_volume_m3").get<double>(),
-                       m.at("wear_depth_m").get<double>(), m.at("damage_depth_m").get<double>(),
-                       m.at("wear_area_m2").get<double>(), m.at("damage_area_m2").get<double>()});
-    return out;
-}
+// Reads fields of the checkpoint, each failure naming the file and the
+// field's JSON path.
+class Reader {
+public:
+    Reader(std::string path) : m_path(std::move(path)) {}
+
+    [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+        const std::string name = field.size() > 1 && field[0] == '.' ? field.substr(1) : field;  // top level
+        throw InputError(m_path, "field '" + name + "' " + problem,
+                         "The checkpoint is damaged or not this run's; delete it and run without --resume");
+    }
+    const json& at(const json& object, const std::string& key, const std::string& field) const {
+        if (!object.is_object()) fail(field, "is not an object");
+        const auto it = object.find(key);
+        if (it == object.end()) fail(field + "." + key, "is missing");
+        return *it;
+    }
+    double number(const json& object, const std::string& key, const std::string& field, double min,
+                  double max) const {
+        const json& v = at(object, key, field);
+        if (!v.is_number()) fail(field + "." + key, "must be a number, not " + std::string(v.type_name()));
+        const double x = v.get<double>();
+        if (!(x >= min && x <= max)) {
+            std::ostringstream range;
+            range << "= " << v.dump() << " is outside [" << min << ", " << max << "]";
+            fail(field + "." + key, range.str());
+        }
+        return x;
+    }
+    long long integer(const json& object, const std::string& key, const std::string& field, long long min,
+                      long long max) const {
+        const json& v = at(object, key, field);
+        if (!v.is_number_integer())
+            fail(field + "." + key, "must be an integer, not " + (v.is_number() ? v.dump() : v.type_name()));
+        const long long x = v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(max)
+                                ? max + 1
+                                : v.get<long long>();
+        if (x < min || x > max)
+            fail(field + "." + key, "= " + v.dump() + " is outside [" + std::to_string(min) + ", " +
+                                        std::to_string(max) + "]");
+        return x;
+    }
+    // An array of exactly `size` finite numbers >= min (checked before copying).
+    std::vector<double> numbers(const json& object, const std::string& key, const std::string& field, size_t size,
+                                double min) const {
+        const json& a = at(object, key, field);
+        if (!a.is_array()) fail(field + "." + key, "must be an array");
+        if (a.size() != size)
+            fail(field + "." + key, "has " + std::to_string(a.size()) + " entries; expected " + std::to_string(size));
+        std::vector<double> out;
+        out.reserve(size);
+        for (size_t i = 0; i < size; ++i) {
+            if (!a[i].is_number() || !std::isfinite(a[i].get<double>()) || a[i].get<double>() < min)
+                fail(field + "." + key + "[" + std::to_string(i) + "]",
+                     "= " + a[i].dump() + " is not a finite number >= " + std::to_string(min));
+            out.push_back(a[i].get<double>());
+        }
+        return out;
+    }
+    std::vector<DamageMeasures> measures(const json& object, const std::string& field, int count) const {
+        const json& a = at(object, "measures", field);
+        if (!a.is_array() || static_cast<int>(a.size()) != count)
+            fail(field + ".measures", "must hold " + std::to_string(count) + " regions' measures (regions, then total)");
+        std::vector<DamageMeasures> out;
+        const double inf = std::numeric_limits<double>::max();
+        for (size_t i = 0; i < a.size(); ++i) {
+            const std::string f = field + ".measures[" + std::to_string(i) + "]";
+            out.push_back({number(a[i], "wear_volume_m3", f, 0, inf), number(a[i], "damage_volume_m3", f, -inf, inf),
+                           number(a[i], "wear_depth_m", f, 0, inf), number(a[i], "damage_depth_m", f, -inf, inf),
+                           number(a[i], "wear_area_m2", f, 0, inf), number(a[i], "damage_area_m2", f, 0, inf)});
+        }
+        return out;
+    }
+
+private:
+    std::string m_path;
+};
 
 }  // namespace
 
@@ -58,9 +119,10 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     for (const ProbeRecord& p : c.probes)
         probes.push_back({{"cycles", p.cycles}, {"measures", toJson(p.measures)}});
     json j = {{"format", "kneewear-checkpoint"},
-              {"version", 1},
+              {"version", kVersion},
               {"fingerprint", c.fingerprint},
               {"elements", c.state.getNumElements()},
+              {"wall_seconds", c.wallSeconds},
               {"state",
                {{"cycles", c.state.cycles},
                 {"simulations", c.state.simulations},
@@ -69,13 +131,13 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
                 {"pressure_cycle_sum_Pa_cycles", c.state.pressureCycleSum}}},
               {"steps", steps},
               {"probes", probes}};
-    j["checksum"] = calcChecksum(j.dump());
+    j["checksum"] = calcFnv1aHex(j.dump());
 
     const std::string tmp = path + ".tmp";
     {
         std::ofstream out(tmp, std::ios::trunc);
         out << j.dump() << '\n';
-        out.flush();
+        out.close();  // the last buffered bytes are written here: check after
         if (!out)
             throw InputError(tmp, "cannot write the checkpoint (disk full or folder not writable?)",
                              "Free space or choose another output folder; the previous checkpoint is kept");
@@ -87,11 +149,17 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
                          "Check the output folder's permissions");
 }
 
-Checkpoint readCheckpoint(const std::string& path) {
-    std::ifstream in(path);
-    if (!in)
+Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::exists(path, ec))
         throw InputError(path, "no checkpoint to resume from",
                          "Run without --resume to start a new run, or point --out at the folder of the interrupted run");
+    if (!fs::is_regular_file(path, ec))
+        throw InputError(path, "is not a regular file (a directory?), so it cannot be a checkpoint",
+                         "Remove it, or point --out at the folder of the interrupted run");
+    std::ifstream in(path);
+    if (!in) throw InputError(path, "cannot be opened", "Check its permissions");
     json j;
     try {
         j = json::parse(in);
@@ -99,41 +167,94 @@ Checkpoint readCheckpoint(const std::string& path) {
         throw InputError(path, std::string("is not a valid checkpoint (") + e.what() + ")",
                          "The file is damaged; delete it and run without --resume");
     }
-    try {
-        if (j.value("format", "") != "kneewear-checkpoint" || j.value("version", 0) != 1)
-            throw InputError(path, "is not a kneewear checkpoint of version 1",
-                             "Run without --resume to start anew");
-        const std::string stored = j.at("checksum").get<std::string>();
-        json body = j;
-        body.erase("checksum");
-        if (calcChecksum(body.dump()) != stored)
-            throw InputError(path, "checksum mismatch: the checkpoint is corrupt",
-                             "Delete it and run without --resume; results are not trustworthy from it");
-        Checkpoint c;
-        c.fingerprint = j.at("fingerprint").get<std::string>();
-        const int n = j.at("elements").get<int>();
-        const json& s = j.at("state");
-        c.state = DamageState(n);
-        c.state.cycles = s.at("cycles").get<double>();
-        c.state.simulations = s.at("simulations").get<int>();
-        c.state.wearDepth = s.at("wear_depth_m").get<std::vector<double>>();
-        c.state.creepDepth = s.at("creep_depth_m").get<std::vector<double>>();
-        c.state.pressureCycleSum = s.at("pressure_cycle_sum_Pa_cycles").get<std::vector<double>>();
-        if (static_cast<int>(c.state.wearDepth.size()) != n ||
-            static_cast<int>(c.state.creepDepth.size()) != n ||
-            static_cast<int>(c.state.pressureCycleSum.size()) != n)
-            throw InputError(path, "state arrays do not have " + std::to_string(n) + " elements",
-                             "The file is damaged; delete it and run without --resume");
-        for (const json& st : j.at("steps"))
-            c.steps.push_back({st.at("simulation").get<int>(), st.at("start_cycles").get<double>(),
-                               st.at("cycles").get<double>(), measuresFromJson(st.at("measures"))});
-        for (const json& p : j.at("probes"))
-            c.probes.push_back({p.at("cycles").get<double>(), measuresFromJson(p.at("measures"))});
-        return c;
-    } catch (const json::exception& e) {
-        throw InputError(path, std::string("is missing a field or has a wrong type (") + e.what() + ")",
-                         "The file is damaged; delete it and run without --resume");
+    const Reader r(path);
+    if (!j.is_object() || j.value("format", json()) != "kneewear-checkpoint")
+        throw InputError(path, "is not a kneewear checkpoint (field 'format')", "Run without --resume to start anew");
+    if (j.value("version", json()) != kVersion)
+        throw InputError(path, "field 'version' = " + j.value("version", json()).dump() + "; this kneewear reads version " +
+                                   std::to_string(kVersion),
+                         "Run without --resume to start anew");
+    const json& stored = r.at(j, "checksum", "");
+    json body = j;
+    body.erase("checksum");
+    if (!stored.is_string() || calcFnv1aHex(body.dump()) != stored.get<std::string>())
+        throw InputError(path, "checksum mismatch: the checkpoint is corrupt",
+                         "Delete it and run without --resume; results are not trustworthy from it");
+
+    Checkpoint c;
+    const json& fingerprint = r.at(j, "fingerprint", "");
+    if (!fingerprint.is_string()) r.fail("fingerprint", "must be a string");
+    c.fingerprint = fingerprint.get<std::string>();
+    const long long n = r.integer(j, "elements", "", 0, std::numeric_limits<int>::max());
+    if (n != shape.elements)
+        r.fail("elements", "= " + std::to_string(n) + ", but this run's layer has " + std::to_string(shape.elements) +
+                               " elements");
+    c.wallSeconds = r.number(j, "wall_seconds", "", 0, 1e12);
+    const json& s = r.at(j, "state", "");
+    const double total = shape.totalCycles;
+    c.state.cycles = r.number(s, "cycles", "state", 0, total);
+    c.state.simulations = static_cast<int>(r.integer(s, "simulations", "state", 0, std::numeric_limits<int>::max()));
+    const double lowest = -std::numeric_limits<double>::max();
+    c.state.wearDepth = r.numbers(s, "wear_depth_m", "state", n, 0);
+    c.state.creepDepth = r.numbers(s, "creep_depth_m", "state", n, lowest);
+    c.state.pressureCycleSum = r.numbers(s, "pressure_cycle_sum_Pa_cycles", "state", n, 0);
+
+    const json& steps = r.at(j, "steps", "");
+    if (!steps.is_array() || steps.size() != static_cast<size_t>(c.state.simulations))
+        r.fail("steps", "must hold one record per committed simulation (state.simulations = " +
+                            std::to_string(c.state.simulations) + "), not " +
+                            (steps.is_array() ? std::to_string(steps.size()) : std::string("a ") + steps.type_name()));
+    // Steps follow each other without gaps up to the state's cycle count;
+    // the tolerance is round-off of summing doubles.
+    const double slack = 1e-9 * std::max(total, 1.0);
+    double end = 0;
+    for (size_t i = 0; i < steps.size(); ++i) {
+        const std::string f = "steps[" + std::to_string(i) + "]";
+        StepRecord st;
+        st.simulation = static_cast<int>(r.integer(steps[i], "simulation", f, i + 1, i + 1));
+        st.startCycles = r.number(steps[i], "start_cycles", f, end - slack, end + slack);
+        st.cycles = r.number(steps[i], "cycles", f, 0, total);
+        st.measures = r.measures(steps[i], f, shape.measuresPerRecord);
+        end = st.startCycles + st.cycles;
+        c.steps.push_back(std::move(st));
     }
+    if (std::abs(end - c.state.cycles) > slack)
+        r.fail("state.cycles", "= " + std::to_string(c.state.cycles) + " does not match the steps, which end at " +
+                                   std::to_string(end));
+    const json& probes = r.at(j, "probes", "");
+    if (!probes.is_array()) r.fail("probes", "must be an array");
+    for (size_t i = 0; i < probes.size(); ++i) {
+        const std::string f = "probes[" + std::to_string(i) + "]";
+        c.probes.push_back({r.number(probes[i], "cycles", f, 0, c.state.cycles),
+                            r.measures(probes[i], f, shape.measuresPerRecord)});
+    }
+    return c;
+}
+
+std::string describeFingerprintDifference(const std::string& checkpoint, const std::string& current) {
+    const json a = json::parse(checkpoint, nullptr, false), b = json::parse(current, nullptr, false);
+    const auto shorten = [](const std::string& t) { return t.size() > 80 ? t.substr(0, 77) + "..." : t; };
+    if (!a.is_object() || !b.is_object())
+        return "its fingerprint is '" + shorten(checkpoint) + "', this run's '" + shorten(current) + "'";
+    const json fa = a.flatten(), fb = b.flatten();
+    std::vector<std::string> fields;
+    for (const auto& [key, value] : fa.items())
+        if (!fb.contains(key) || fb[key] != value) fields.push_back(key);
+    for (const auto& [key, value] : fb.items())
+        if (!fa.contains(key)) fields.push_back(key);
+    if (fields.empty()) return "its fingerprint differs only in layout";
+    std::ostringstream msg;
+    for (size_t i = 0; i < fields.size() && i < 3; ++i) {
+        std::string name = fields[i].substr(1);  // a JSON pointer: "/inputs/implant.insert"
+        for (char& ch : name)
+            if (ch == '/') ch = '.';
+        const auto show = [&](const json& flat) {
+            return flat.contains(fields[i]) ? shorten(flat[fields[i]].dump()) : std::string("(absent)");
+        };
+        msg << (i ? "; " : "") << "'" << name << "' was " << show(fa) << ", is now " << show(fb);
+    }
+    if (fields.size() > 3) msg << "; and " << fields.size() - 3 << " more";
+    return msg.str();
 }
 
 }  // namespace kneewear

@@ -1,20 +1,27 @@
 // Checkpoint of a damage run: the whole damage state and history after a
 // simulation, so an interrupted run resumes to bit-identical results.
 //
-// Format (JSON, one object; doubles printed with 17 significant digits, so
-// they read back exactly):
-//   format       "kneewear-checkpoint"      version   1
-//   fingerprint  string identifying the run (study, meshes, settings)
-//   elements     number of layer elements
-//   state        { cycles, simulations, wear_depth_m[], creep_depth_m[],
-//                  pressure_cycle_sum_Pa_cycles[] }
-//   steps[]      { simulation, start_cycles, cycles, measures[] }
-//   probes[]     { cycles, measures[] }
-//   measures[]   { wear_volume_m3, damage_volume_m3, wear_depth_m,
-//                  damage_depth_m, wear_area_m2, damage_area_m2 } per region, then total
-//   checksum     FNV-1a 64-bit of the object's dump without this field (hex)
+// Format (JSON, one object; doubles printed by nlohmann::json's shortest
+// round-trip form, so they read back exactly):
+//   format        "kneewear-checkpoint"      version   2
+//   fingerprint   string identifying the run (the study as run and a hash
+//                 of every input file's contents)
+//   elements      number of layer elements
+//   wall_seconds  wall time of the run so far, every resumed part included (s)
+//   state         { cycles, simulations, wear_depth_m[], creep_depth_m[],
+//                   pressure_cycle_sum_Pa_cycles[] }
+//   steps[]       { simulation, start_cycles, cycles, measures[] }
+//   probes[]      { cycles, measures[] }
+//   measures[]    { wear_volume_m3, damage_volume_m3, wear_depth_m,
+//                   damage_depth_m, wear_area_m2, damage_area_m2 } per region, then total
+//   checksum      FNV-1a 64-bit of the object's dump without this field (hex)
 // Written to a temporary file and renamed over the old one, so a crash
 // leaves either the previous or the new checkpoint.
+//
+// Reading trusts nothing: every field is checked against the run that
+// resumes (CheckpointShape) before anything is allocated from it, so a
+// damaged or forged file (checksum recomputed) is an InputError naming the
+// file and the field, never a crash or a huge allocation.
 #pragma once
 
 #include <string>
@@ -25,16 +32,31 @@ namespace kneewear {
 
 struct Checkpoint {
     std::string fingerprint;
+    double wallSeconds = 0;  ///< s, the run's wall time up to this checkpoint
     DamageState state;
     std::vector<StepRecord> steps;
     std::vector<ProbeRecord> probes;
 };
 
+/// What the resuming run expects of a checkpoint.
+struct CheckpointShape {
+    int elements = 0;           ///< the layer's element count
+    int measuresPerRecord = 0;  ///< regions + 1 (the total)
+    double totalCycles = 0;     ///< the run's total; a checkpoint cannot be past it
+};
+
 /// Writes atomically. Throws InputError naming the path if it cannot.
 void writeCheckpoint(const std::string& path, const Checkpoint& checkpoint);
 
-/// Reads and verifies format, version, checksum and sizes. Throws InputError
-/// naming the path and what is wrong.
-Checkpoint readCheckpoint(const std::string& path);
+/// Reads and verifies format, version, checksum and every field against
+/// `shape`: element count, array sizes and finite values, non-negative wear,
+/// steps numbered 1..simulations and contiguous up to the state's cycles.
+/// Throws InputError naming the path, the field and the value.
+Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape);
+
+/// Why two fingerprints differ, for the refusal of a resume: when both are
+/// JSON objects, the first three fields that differ with both values
+/// ("field 'inputs.waveforms.file' ..."); otherwise both, shortened.
+std::string describeFingerprintDifference(const std::string& checkpoint, const std::string& current);
 
 }  // namespace kneewear

@@ -7,6 +7,7 @@
 #include <set>
 #include <toml++/toml.h>
 
+#include "common/fnv1a.h"
 #include "common/input_error.h"
 #include "io/study_section.h"
 
@@ -48,7 +49,10 @@ SimTK::Transform readPose(StudySection& parent, const std::string& key, const Si
 
 Study readStudy(const std::string& file) {
     namespace fs = std::filesystem;
-    if (!fs::exists(file)) throw InputError(file, "study file does not exist", "Check the path");
+    std::error_code ec;
+    if (!fs::exists(file, ec)) throw InputError(file, "study file does not exist", "Check the path");
+    if (!fs::is_regular_file(file, ec))
+        throw InputError(file, "is not a regular file (a directory or a device?)", "Name a .toml or .json study file");
     json root;
     const bool isJson = fs::path(file).extension() == ".json";
     try {
@@ -90,7 +94,9 @@ Study readStudy(const std::string& file) {
     implant.rejectUnknown();
     if (s.femoralMesh.empty() || s.insertMesh.empty())
         throw InputError(file, "fields 'implant.femoral' and 'implant.insert' are required",
-                         "Name the femoral and insert articular-surface mesh files");
+                         "Name the femoral and insert articular-surface mesh files (see " +
+                             std::string(root.empty() ? "an example study: the file is empty" : "rigs/amti/default.toml") +
+                             ")");
     if (s.backingMesh.empty() && !s.thickness)
         throw InputError(file, "neither 'implant.backing' nor 'implant.thickness_mm' is given",
                          "Name the insert's underside mesh, or give a constant thickness");
@@ -121,6 +127,7 @@ Study readStudy(const std::string& file) {
     s.laws.wearFactor = wearFactorSiFromMm3PerNm(wear.number("factor_mm3_per_Nm", 2.59e-7, 0, 1));
     s.wearFactorSd = wearFactorSiFromMm3PerNm(wear.number("factor_sd_mm3_per_Nm", 0.63e-7, 0, 1));
     s.laws.creepEnabled = wear.flag("creep", true);
+    s.density = kilogramsPerCubicMetreFromGramsPerCubicCentimetre(wear.number("density_g_per_cm3", 0.943, 0.1, 10));
     wear.rejectUnknown();
 
     const json evoJ = top.sub("evolution");
@@ -133,11 +140,12 @@ Study readStudy(const std::string& file) {
     const json runJ = top.sub("run");
     StudySection run(runJ, "run", file);
     s.totalCycles = run.number("cycles_Mc", 5, 1e-9, 1e6) * 1e6;
-    s.framesPerCycle = static_cast<int>(run.number("frames_per_cycle", 50, 1, 100000));
+    s.framesPerCycle = run.integer("frames_per_cycle", 50, 1, 100000);
     s.dynamic = run.text("forward", "quasi-static", {"quasi-static", "dynamic"}) == "dynamic";
     s.detectionThreshold = run.number("detection_threshold_mm", 0.01, 0, 100) * 1e-3;
     run.rejectUnknown();
     top.rejectUnknown();
+
     return s;
 }
 
@@ -149,9 +157,7 @@ std::string describeStudy(const Study& s) {
               {"implant",
                {{"femoral", s.femoralMesh},
                 {"insert", s.insertMesh},
-                {"backing", s.backingMesh},
                 {"unit", getName(s.meshUnit)},
-                {"thickness_mm", s.thickness ? *s.thickness * 1e3 : 0.0},
                 {"femoral_pose", {{"translation_mm", {fp[0], fp[1], fp[2]}}, {"rotation_deg", {fa[0], fa[1], fa[2]}}}},
                 {"insert_pose", {{"translation_mm", {ip[0], ip[1], ip[2]}}, {"rotation_deg", {ia[0], ia[1], ia[2]}}}},
                 {"medial_side", s.medialSide}}},
@@ -167,7 +173,8 @@ std::string describeStudy(const Study& s) {
               {"wear",
                {{"factor_mm3_per_Nm", wearFactorMm3PerNmFromSi(s.laws.wearFactor)},
                 {"factor_sd_mm3_per_Nm", wearFactorMm3PerNmFromSi(s.wearFactorSd)},
-                {"creep", s.laws.creepEnabled}}},
+                {"creep", s.laws.creepEnabled},
+                {"density_g_per_cm3", gramsPerCubicCentimetreFromKilogramsPerCubicMetre(s.density)}}},
               {"evolution",
                {{"method", getName(s.evolution.method)},
                 {"threshold_percent", s.evolution.threshold * 100},
@@ -177,9 +184,33 @@ std::string describeStudy(const Study& s) {
                 {"frames_per_cycle", s.framesPerCycle},
                 {"forward", s.dynamic ? "dynamic" : "quasi-static"},
                 {"detection_threshold_mm", s.detectionThreshold * 1e3}}}};
+    // Only what the run uses: a thickness or a backing, never a dummy of both.
+    if (s.thickness) j["implant"]["thickness_mm"] = *s.thickness * 1e3;
+    else j["implant"]["backing"] = s.backingMesh;
     for (const auto& [key, column] : s.columns) j["waveforms"]["columns"][key] = column;
     if (!s.station.is_null()) j["station"] = s.station;
     return j.dump();
+}
+
+void checkStudyInputFile(const Study& study, const std::string& field, const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::exists(path, ec)) return;
+    const std::string folder =
+        study.source.empty() ? std::string("the working directory") : fs::absolute(study.source).parent_path().string();
+    throw InputError(study.source.empty() ? "(study)" : study.source,
+                     "field '" + field + "' names " + path + ", which does not exist",
+                     "Paths in a study resolve against the study's own folder (" + folder + ")");
+}
+
+std::string describeRunFingerprint(const Study& s) {
+    json contents = json::object();
+    for (const auto& [field, path] : std::initializer_list<std::pair<const char*, const std::string*>>{
+             {"implant.femoral", &s.femoralMesh}, {"implant.insert", &s.insertMesh},
+             {"implant.backing", &s.backingMesh}, {"waveforms.file", &s.waveformsFile}})
+        if (!path->empty() && !(field == std::string("implant.backing") && s.thickness))
+            contents[field] = calcFileFnv1aHex(*path);
+    return json{{"study", json::parse(describeStudy(s))}, {"input_contents_fnv1a", contents}}.dump();
 }
 
 }  // namespace kneewear

@@ -48,6 +48,7 @@ struct Study {
     FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();  ///< [material]
     DamageLaws laws;                      ///< [wear]: wearFactor in SI
     double wearFactorSd = 0;              ///< one standard deviation of k (m^3/(N m))
+    double density = 943;                 ///< polyethylene density (kg/m^3), for mass loss (GUR 1050: 0.943 g/cm^3)
     EvolutionRule evolution;              ///< [evolution]
     double totalCycles = 5e6;             ///< [run]
     int framesPerCycle = 50;
@@ -65,5 +66,15 @@ Study readStudy(const std::string& path);
 
 /// The study as run, in the file's units (for summary.json and fingerprints).
 std::string describeStudy(const Study& study);
+
+/// Throws InputError naming the study, `field` (e.g. "implant.insert") and
+/// `path` if the file does not exist, saying where relative paths resolve.
+void checkStudyInputFile(const Study& study, const std::string& field, const std::string& path);
+
+/// A run's fingerprint (JSON): the study as run and an FNV-1a hash of each
+/// input file's contents, keyed by its field ("implant.insert",
+/// "waveforms.file"), so a resume notices an edited file, not only a renamed
+/// one. Throws InputError naming a file that cannot be read.
+std::string describeRunFingerprint(const Study& study);
 
 }  // namespace kneewear

@@ -10,15 +10,16 @@ namespace kneewear {
 KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnings) {
     KneeImplant implant;
     MeshBuildLog log;
-    auto load = [&](const std::string& path) {
+    auto load = [&](const std::string& field, const std::string& path) {
+        checkStudyInputFile(study, field, path);
         SurfaceMesh m = loadSurfaceMesh(path, {study.meshUnit, {}}, &log);
         if (warnings) warnings->insert(warnings->end(), log.warnings.begin(), log.warnings.end());
         return m;
     };
-    implant.femoralInF = load(study.femoralMesh);
-    implant.insertInI = load(study.insertMesh);
+    implant.femoralInF = load("implant.femoral", study.femoralMesh);
+    implant.insertInI = load("implant.insert", study.insertMesh);
     implant.thickness = study.thickness ? makeUniformThickness(implant.insertInI, *study.thickness)
-                                        : calcThicknessToBacking(implant.insertInI, load(study.backingMesh));
+                                        : calcThicknessToBacking(implant.insertInI, load("implant.backing", study.backingMesh));
     implant.X_GF0 = study.femoralPose;
     implant.X_GI0 = study.insertPose;
     implant.material = study.material;
@@ -42,6 +43,7 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
         }
         it->column = entry.second;
     }
+    checkStudyInputFile(study, "waveforms.file", study.waveformsFile);
     return Waveforms(readWaveformTable(study.waveformsFile), study.timeColumn, inputs, study.cyclePeriod);
 }
 

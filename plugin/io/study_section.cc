@@ -1,5 +1,6 @@
 #include "io/study_section.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -29,6 +30,17 @@ double StudySection::number(const std::string& key, double fallback, double min,
     const double x = v->get<double>();
     if (!(x >= min && x <= max)) fail(key, "= " + v->dump() + " is outside [" + format(min) + ", " + format(max) + "]");
     return x;
+}
+
+int StudySection::integer(const std::string& key, int fallback, int min, int max) {
+    const json* v = find(key);
+    if (!v) return fallback;
+    if (!v->is_number()) fail(key, "must be a whole number, not " + std::string(v->type_name()));
+    const double x = v->get<double>();
+    if (x != std::floor(x)) fail(key, "= " + v->dump() + " is not a whole number");
+    if (!(x >= min && x <= max))
+        fail(key, "= " + v->dump() + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    return static_cast<int>(x);
 }
 
 std::string StudySection::text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed) {

@@ -22,6 +22,8 @@ public:
 
     /// A number in [min, max], or `fallback` when absent.
     double number(const std::string& key, double fallback, double min, double max);
+    /// A whole number in [min, max] (12, or 12.0; not 12.7), or `fallback` when absent.
+    int integer(const std::string& key, int fallback, int min, int max);
     /// A string, one of `allowed` when that is not empty.
     std::string text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed = {});
     bool flag(const std::string& key, bool fallback);

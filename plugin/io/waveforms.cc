@@ -56,6 +56,7 @@ WaveformTable readWaveformTable(const std::string& path) {
     }
     while (std::getline(in, line)) {
         ++lineNo;
+        if (lineNo == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // UTF-8 byte order mark
         const size_t first = line.find_first_not_of(" \t\r");
         if (first == std::string::npos || line[first] == '#') continue;
         const std::vector<std::string> fields = splitFields(line, !storage);
@@ -87,6 +88,7 @@ WaveformTable readWaveformTable(const std::string& path) {
                                  "Waveforms must be finite numbers");
             t.data[c].push_back(v);
         }
+        t.lines.push_back(lineNo);
     }
     if (t.columns.empty() || t.data[0].empty())
         throw InputError(path, "has no header or no data rows", "Expected a header row and one row per sample");
@@ -108,14 +110,15 @@ Waveforms::Waveforms(const WaveformTable& table, const std::string& timeColumn,
     std::vector<double> t = column(timeColumn);
     for (size_t i = 0; i < t.size(); ++i) {
         if (i == 0 && t[0] < 0)
-            throw InputError(table.source, "time starts at " + std::to_string(t[0]) + " s", "Start the cycle at t >= 0");
+            throw InputError(table.locateRow(0), "time starts at " + std::to_string(t[0]) + " s", "Start the cycle at t >= 0");
         if (i > 0 && !(t[i] > t[i - 1]))
-            throw InputError(table.source, "time does not increase at row " + std::to_string(i + 1) + " (" +
-                                               std::to_string(t[i - 1]) + " s then " + std::to_string(t[i]) + " s)",
+            throw InputError(table.locateRow(i), "time does not increase (" + std::to_string(t[i - 1]) +
+                                                     " s on the line before, then " + std::to_string(t[i]) + " s)",
                              "Sort the rows by time and remove duplicates");
         if (i > 0 && t[i] - t[i - 1] > 0.1 * period * (1 + 1e-9))  // exactly a tenth passes despite rounding
-            throw InputError(table.source, "gap of " + std::to_string(t[i] - t[i - 1]) + " s between rows " +
-                                               std::to_string(i) + " and " + std::to_string(i + 1),
+            throw InputError(table.locateRow(i), "gap of " + std::to_string(t[i] - t[i - 1]) +
+                                                     " s since the previous row (line " +
+                                                     std::to_string(table.lines.at(i - 1)) + ")",
                              "Sample the cycle at least every tenth of its period");
     }
     const double end = t.front() + period;

@@ -4,9 +4,12 @@
 // CSV: '#' comment lines, then a header row of column names, then numbers.
 // Column names carry their unit: time_s, and e.g. flexion_deg, ap_mm,
 // ie_deg, axial_N. .sto/.mot: OpenSim storage (header up to "endheader",
-// then tab- or space-separated labels and rows; "inDegrees=yes" is honoured
-// by the caller's unit choice). A row at t_0 + period, if present, must repeat
-// the first row (it closes the cycle) and is dropped.
+// then tab- or space-separated labels and rows). The header is skipped,
+// "inDegrees" included: each column's unit is the rig's default for it (its
+// name says it, e.g. flexion_deg), not read from the file. A UTF-8 byte
+// order mark before the header is ignored. A row at t_0 + period, if
+// present, must repeat the first row (it closes the cycle) and is dropped.
+// Messages name rows by their line in the file (path:line).
 #pragma once
 
 #include <map>
@@ -22,6 +25,10 @@ struct WaveformTable {
     std::string source;                 ///< file path, for messages
     std::vector<std::string> columns;   ///< column names
     std::vector<std::vector<double>> data;  ///< one vector per column
+    std::vector<int> lines;             ///< each data row's line number in the file (1-based)
+
+    /// "path:line" of data row `row` (0-based), for messages.
+    std::string locateRow(size_t row) const { return source + ":" + std::to_string(lines.at(row)); }
 };
 
 /// Reads CSV, .sto or .mot. Throws InputError naming the file, line and

@@ -5,7 +5,9 @@
 
 #include <assimp/Importer.hpp>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -213,6 +215,51 @@ void appendSceneTriangles(const aiScene& scene, const aiNode& node, aiMatrix4x4 
             appendSceneTriangles(scene, *node.mChildren[c], X, depth + 1, scale, path, positions, triangles);
 }
 
+// A binary STL is an 80-byte header, a triangle count and 50 bytes per
+// triangle; assimp answers a truncated one with "Failed to determine STL
+// storage representation", which names neither the cause nor the sizes.
+void checkBinaryStlSize(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".stl") return;
+    std::ifstream in(path, std::ios::binary);
+    std::string head(84, '\0');
+    in.read(&head[0], 84);
+    head.resize(static_cast<size_t>(in.gcount()));
+    const size_t start = head.find_first_not_of(" \t\r\n");
+    if (start != std::string::npos && head.compare(start, 5, "solid") == 0 &&
+        head.find('\0') == std::string::npos)
+        return;  // ASCII STL: assimp's parser reports its own line errors
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec) return;
+    if (head.size() < 84)
+        throw InputError(path, "is " + std::to_string(size) + " bytes, too short for a binary STL (84-byte header) " +
+                                   "and not an ASCII STL (no 'solid' at the start)",
+                         "The file is truncated or not an STL; re-export it");
+    std::uint32_t count = 0;
+    for (int i = 0; i < 4; ++i) count |= static_cast<std::uint32_t>(static_cast<unsigned char>(head[80 + i])) << (8 * i);
+    const std::uintmax_t expected = 84 + 50ull * count;
+    if (size < expected)
+        throw InputError(path, "binary STL declares " + std::to_string(count) + " triangles (" +
+                                   std::to_string(expected) + " bytes) but has " + std::to_string(size) +
+                                   " bytes: it is truncated",
+                         "Re-export or re-copy the file");
+}
+
+// The file line of the first "nan" or "inf" in a text mesh file, or 0.
+int findNonFiniteLine(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    for (int lineNo = 1; std::getline(in, line); ++lineNo) {
+        if (line.find('\0') != std::string::npos) return 0;  // binary
+        std::string lower = line;
+        for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos) return lineNo;
+    }
+    return 0;
+}
+
 }  // namespace
 
 SurfaceMesh loadSurfaceMesh(const std::string& path, const MeshLoadOptions& options,
@@ -220,12 +267,13 @@ SurfaceMesh loadSurfaceMesh(const std::string& path, const MeshLoadOptions& opti
     namespace fs = std::filesystem;
     std::error_code ec;
     if (!fs::exists(path, ec))
-        throw InputError(path, "file does not exist", "Check the path (relative paths are "
-                                                      "resolved from the working directory)");
+        throw InputError(path, "file does not exist", "Check the path");
+    if (!fs::is_regular_file(path, ec)) throw InputError(path, "is not a regular file (a directory?)", "Name a mesh file");
     if (!std::ifstream(path).good())
         throw InputError(path, "file cannot be opened for reading", "Check its permissions");
 
     checkPlyHeader(path);  // before assimp, which can hang on a malformed one
+    checkBinaryStlSize(path);
     Assimp::Importer importer;
     // Only assimp's validation: its triangulation and pre-transform steps
     // abort the process on some malformed files (found by fuzzing), so
@@ -242,6 +290,11 @@ SurfaceMesh loadSurfaceMesh(const std::string& path, const MeshLoadOptions& opti
     if (triangles.empty())
         throw InputError(path, "contains no triangles",
                          "Export the surface as a triangle mesh (STL, OBJ or PLY)");
+    for (const SimTK::Vec3& p : positions)
+        if (!p.isFinite())
+            if (const int line = findNonFiniteLine(path))
+                throw InputError(path + ":" + std::to_string(line), "a vertex coordinate is not finite (NaN or Inf)",
+                                 "Re-export the mesh; NaN/Inf are not geometry");
 
     SurfaceMesh mesh = buildSurfaceMesh(positions, triangles, path, options.build, log);
 
@@ -254,8 +307,9 @@ SurfaceMesh loadSurfaceMesh(const std::string& path, const MeshLoadOptions& opti
     const std::string fix = std::string("If the file is in ") + getName(other) +
                             ", set its unit to \"" + getName(other) + "\"";
     std::ostringstream what;
-    what << "extent " << extentInFileUnits << ' ' << getName(options.unit) << " ("
-         << extent * 1e3 << " mm) for a unit of " << getName(options.unit);
+    what << "extent " << extentInFileUnits << ' ' << getName(options.unit);
+    if (options.unit != LengthUnit::Millimetre) what << " (" << extent * 1e3 << " mm)";
+    what << " for a unit of " << getName(options.unit);
     if (extent > 10.0 || extent < 1e-4)
         throw InputError(path, what.str() + " is three orders of magnitude off an implant's 40-100 mm",
                          fix);

@@ -35,5 +35,11 @@ constexpr double wearFactorMm3PerNmFromSi(double k) { return k * 1e9; }
 constexpr double secondsFromMinutes(double min) { return min * 60.0; }
 /// s -> min.
 constexpr double minutesFromSeconds(double s) { return s / 60.0; }
+/// Density: g/cm^3 -> kg/m^3 (1 g/cm^3 = 1000 kg/m^3).
+constexpr double kilogramsPerCubicMetreFromGramsPerCubicCentimetre(double rho) { return rho * 1e3; }
+/// Density: kg/m^3 -> g/cm^3.
+constexpr double gramsPerCubicCentimetreFromKilogramsPerCubicMetre(double rho) { return rho * 1e-3; }
+/// Gravimetric mass loss (mg) of a volume (m^3) of density (kg/m^3).
+constexpr double milligramsFromVolume(double volume, double density) { return volume * density * 1e6; }
 
 }  // namespace kneewear

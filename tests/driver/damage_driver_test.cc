@@ -6,7 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/input_error.h"
+#include <nlohmann/json.hpp>
+
+#include "common/test_helpers.h"
 #include "io/checkpoint.h"
 #include "cylinder/cylinder_on_plate.h"
 #include "units/units.h"
@@ -31,6 +33,27 @@ DriverSettings makeSettings(const std::string& checkpoint) {
 }
 
 struct Interrupted {};
+
+CheckpointShape makeShape(const Rig& rig, double total) {
+    return {rig.getContact().getLayerSurface().getNumElements(),
+            static_cast<int>(rig.getContact().getParameters().regions.names.size()) + 1, total};
+}
+
+// A checkpoint's text without the fields that differ between two processes
+// of one run (its wall time, and so its checksum).
+std::string readCheckpointWithoutWallTime(const std::string& path) {
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(path));
+    j.erase("wall_seconds");
+    j.erase("checksum");
+    return j.dump();
+}
+
+double getMaxDamageOverThickness(const Rig& rig, const DamageState& state) {
+    const std::vector<double>& h = rig.getContact().getParameters().thickness;
+    double worst = 0;
+    for (int e = 0; e < state.getNumElements(); ++e) worst = std::max(worst, state.getDamageDepth(e) / h[e]);
+    return worst;
+}
 
 // The cylinder rig, failing in its forward analysis from call `failAt` on.
 class FailingRig : public CylinderOnPlateRig {
@@ -61,7 +84,20 @@ TEST(DamageDriver, AFailedSimulationIsNamedAndTheLastCheckpointKept) {
                                  "failing.checkpoint.json", "--resume"})
             EXPECT_NE(what.find(part), std::string::npos) << "missing '" << part << "' in: " << what;
     }
-    EXPECT_EQ(readCheckpoint(path).steps.size(), 2u);
+    CylinderOnPlateRig fresh;
+    EXPECT_EQ(readCheckpoint(path, makeShape(fresh, 2.2e6)).steps.size(), 2u);
+}
+
+TEST(DamageDriver, AFailedRunKeepsWhatItCommitted) {
+    FailingRig rig(3);
+    DamageDriver driver(rig, makeSettings(""));
+    std::vector<int> started;
+    EXPECT_THROW(driver.run(false, {}, [&](int simulation, double) { started.push_back(simulation); }),
+                 SimulationError);
+    EXPECT_EQ(started, (std::vector<int>{1, 2, 3}));
+    ASSERT_EQ(driver.getResult().steps.size(), 2u);  // what an output writer needs after the failure
+    EXPECT_EQ(driver.getResult().finalState.cycles, 1e6);
+    EXPECT_EQ(driver.getResult().finalState.wearDepth, rig.updDamageField().getWearDepths());
 }
 
 TEST(DamageDriver, ALayerPressedThroughStopsWithTheElements) {
@@ -137,11 +173,84 @@ TEST(DamageDriver, ResumeIsBitIdenticalToAnUninterruptedRun) {
     }
     ASSERT_EQ(resumed.probes.size(), whole.probes.size());
     EXPECT_EQ(resumed.probes[0].measures.back().wearArea, whole.probes[0].measures.back().wearArea);
-    // The two checkpoints are the same file, byte for byte.
-    std::stringstream a, b;
-    a << std::ifstream(uninterruptedPath).rdbuf();
-    b << std::ifstream(interruptedPath).rdbuf();
-    EXPECT_EQ(a.str(), b.str());
+    // The two checkpoints are the same but for the wall time, which adds
+    // the earlier process's to the resumed one's.
+    EXPECT_EQ(readCheckpointWithoutWallTime(uninterruptedPath), readCheckpointWithoutWallTime(interruptedPath));
+    CylinderOnPlateRig rigC;
+    const double interruptedWall = readCheckpoint(interruptedPath, makeShape(rigC, 2.2e6)).wallSeconds;
+    EXPECT_GT(interruptedWall, resumed.earlierWallSeconds);
+    EXPECT_GT(resumed.earlierWallSeconds, 0);
+}
+
+// Issue 11: damage deeper than the layer is not a result. Without evolution
+// and creep the depth grows linearly, delta(N) = N delta(1 Mc) / 1 Mc, so
+// the plate (h = 10 mm) wears through at N* = h 1 Mc / delta(1 Mc).
+TEST(DamageDriver, WearingThroughStopsAtTheFirstCycleItHappens) {
+    DriverSettings s = makeSettings("");
+    s.evolution.method = EvolutionRule::Method::None;
+    s.probeCycles.clear();
+    s.totalCycles = 1e6;
+    CylinderOnPlateRig probe;
+    const DriverResult oneMc = DamageDriver(probe, s).run();
+    const double h = probe.getSpec().plateThickness;
+    const double expected = h * 1e6 / oneMc.steps.back().measures.back().wearDepth;
+
+    const std::string path = kTmp + "/worn_through.checkpoint.json";
+    std::remove(path.c_str());
+    s.totalCycles = 50 * expected;
+    s.checkpointPath = path;
+    CylinderOnPlateRig rig;
+    DamageDriver driver(rig, s);
+    try {
+        driver.run();
+        FAIL() << "expected WearThroughError";
+    } catch (const WearThroughError& e) {
+        EXPECT_NEAR(e.getCycles() / expected, 1, 1e-9);
+        const std::string what = e.what();
+        for (const char* part : {"worn through at", "in simulation 1", "element ", "mm of 10 mm", "results up to"})
+            EXPECT_NE(what.find(part), std::string::npos) << "missing '" << part << "' in: " << what;
+    }
+    // The run ends at the wear-through with that simulation committed.
+    ASSERT_EQ(driver.getResult().steps.size(), 1u);
+    EXPECT_NEAR(getMaxDamageOverThickness(rig, driver.getResult().finalState), 1, 1e-9);
+    EXPECT_EQ(readCheckpoint(path, makeShape(rig, s.totalCycles)).steps.size(), 1u);
+    // Resuming a worn-through run stops again, before simulating.
+    CylinderOnPlateRig again;
+    DamageDriver resumed(again, s);
+    EXPECT_THROW(resumed.run(true), WearThroughError);
+    EXPECT_EQ(resumed.getResult().steps.size(), 1u);
+}
+
+TEST(DamageDriver, FixedStepsNeverStepPastTheWearThrough) {
+    // As in the issue: 30 Mc steps, 60 Mc in all, the first step already
+    // deeper than the layer (here by a wear factor 100 times the cylinder's).
+    DriverSettings s = makeSettings("");
+    s.probeCycles.clear();
+    s.laws.wearFactor *= 100;
+    s.evolution.interval = 3e7;
+    s.totalCycles = 6e7;
+    CylinderOnPlateRig rig;
+    DamageDriver driver(rig, s);
+    EXPECT_THROW(driver.run(), WearThroughError);
+    const DriverResult& r = driver.getResult();
+    ASSERT_EQ(r.steps.size(), 1u);  // no second simulation on a worn-through insert
+    EXPECT_LT(r.steps.back().cycles, 3e7);
+    EXPECT_NEAR(getMaxDamageOverThickness(rig, r.finalState), 1, 1e-9);
+}
+
+TEST(DamageDriver, ResumeNamesTheFingerprintFieldThatDiffers) {
+    const std::string path = kTmp + "/fingerprint_field.checkpoint.json";
+    DriverSettings s = makeSettings(path);
+    s.totalCycles = 5e5;
+    s.fingerprint = R"({"study":{"run":{"cycles_Mc":0.5}},"input_contents_fnv1a":{"waveforms.file":"0123"}})";
+    {
+        CylinderOnPlateRig rig;
+        DamageDriver(rig, s).run();
+    }
+    s.fingerprint = R"({"study":{"run":{"cycles_Mc":0.5}},"input_contents_fnv1a":{"waveforms.file":"4567"}})";
+    CylinderOnPlateRig rig;
+    testing::expectInputError([&] { DamageDriver(rig, s).run(true); },
+                              {path, "different run", "'input_contents_fnv1a.waveforms.file' was \"0123\", is now \"4567\""});
 }
 
 TEST(DamageDriver, ResumeRefusesAnotherRunsCheckpoint) {

@@ -72,3 +72,71 @@ TEST(EvolutionRule, ParsingAndValidation) {
 }
 
 }  // namespace kneewear
+
+namespace kneewear {
+
+// Issue 11: when creep recovers, g(N) = max|change| / (h - delta) - threshold
+// is not monotone; the step is its first crossing. One element loaded at
+// 10 MPa for 1 Mc, now unloaded and wearing: creep falls (|change| grows),
+// wear catches up with the fall (|change| passes through 0), then wear
+// dominates. g crosses zero three times on [0, 5 Mc].
+TEST(EvolutionRule, VariableStepIsTheFirstCrossingWhenCreepRecovers) {
+    DamageLaws laws;
+    laws.wearFactor = 1e-16;
+    const std::vector<double> h = {0.01};
+    DamageState state(1);
+    state.cycles = 1e6;
+    state.pressureCycleSum = {1e6 * 10e6};
+    state.creepDepth = {calcCreepStrain(laws.creep, 1.0 * 1e6, 10e6) * h[0]};
+    const CycleLoading loading{1.0, {1e6}, {0.0}};  // k W = 1e-10 m per cycle, no pressure
+    EvolutionRule rule;
+    rule.method = EvolutionRule::Method::Variable;
+    rule.threshold = 0.005;
+    const double remaining = 5e6;
+    const auto g = [&](double n) {
+        const DamageState next = calcDamageCandidate(state, loading, n, laws, h);
+        return std::abs(next.getDamageDepth(0) - state.getDamageDepth(0)) / (h[0] - state.getDamageDepth(0)) -
+               rule.threshold;
+    };
+    // Dense scan: the crossings of g (the test's own ground truth).
+    std::vector<double> crossings;
+    const int samples = 200000;
+    for (int i = 1; i <= samples; ++i) {
+        const double a = remaining * (i - 1) / samples, b = remaining * i / samples;
+        if ((g(a) < 0) != (g(b) < 0)) crossings.push_back(b);
+    }
+    ASSERT_EQ(crossings.size(), 3u) << "the case must cross up, down and up again";
+    const double n = findEvolutionInterval(rule, state, loading, laws, h, remaining);
+    EXPECT_NEAR(n, crossings[0], remaining / samples);
+    EXPECT_NEAR(g(n), 0, 1e-9);
+}
+
+TEST(EvolutionRule, NoLayerLeftIsAnError) {
+    DamageLaws laws;
+    DamageState state(1);
+    state.wearDepth = {0.01};
+    EvolutionRule rule;
+    rule.method = EvolutionRule::Method::Variable;
+    try {
+        findEvolutionInterval(rule, state, CycleLoading{1.0, {1.0}, {1.0}}, laws, {0.01}, 1e6);
+        FAIL() << "expected std::domain_error";
+    } catch (const std::domain_error& e) {
+        EXPECT_NE(std::string(e.what()).find("element 0 has no layer left"), std::string::npos) << e.what();
+    }
+}
+
+// The ETA's count of simulations left: fixed steps exactly; variable steps
+// growing by r = 2 from 1e4 cycles: 2e4 + 4e4 + ... reaches 1e6 - 1e4 after
+// m steps where 1e4 (2^(m+1) - 2) >= 9.9e5, m = 6 (2^7 - 2 = 126 >= 99).
+TEST(EvolutionRule, RemainingSimulationsEstimate) {
+    EvolutionRule fixed{EvolutionRule::Method::Fixed, 2.5e5, 0};
+    EXPECT_EQ(estimateRemainingSimulations(fixed, 2.5e5, 2.5e5, 1e6), 4);
+    EXPECT_EQ(estimateRemainingSimulations(fixed, 2.5e5, 2.5e5, 1.1e6), 5);
+    EvolutionRule none{EvolutionRule::Method::None, 0, 0};
+    EXPECT_EQ(estimateRemainingSimulations(none, 0, 5e6, 0), 0);
+    EvolutionRule variable{EvolutionRule::Method::Variable, 0, 0.005};
+    EXPECT_EQ(estimateRemainingSimulations(variable, 5e3, 1e4, 1e6 - 1e4), 6);
+    EXPECT_EQ(estimateRemainingSimulations(variable, 1e4, 1e4, 1e5), 10);  // r = 1: remaining / last
+}
+
+}  // namespace kneewear

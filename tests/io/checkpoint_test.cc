@@ -3,28 +3,51 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "common/input_error.h"
+#include "common/fnv1a.h"
+#include "common/test_helpers.h"
 
 namespace kneewear {
 namespace {
 
-const std::string kTmp = KNEEWEAR_TEST_TMP;
+using testing::expectInputError;
+using testing::kTmp;
+using nlohmann::json;
+
+// Three elements, one region plus the total, 1 Mc in all.
+const CheckpointShape kShape{3, 2, 1e6};
 
 Checkpoint makeCheckpoint() {
     Checkpoint c;
     c.fingerprint = "cylinder fixed 0.25 Mc";
+    c.wallSeconds = 12.5;
     c.state = DamageState(3);
     c.state.wearDepth = {1.0 / 3 * 1e-4, std::nextafter(2e-4, 1.0), 0};
     c.state.creepDepth = {-1e-9, 5e-5, 0};
     c.state.pressureCycleSum = {1e12 / 7, 0, 3};
     c.state.cycles = 2.5e5;
     c.state.simulations = 1;
-    c.steps.push_back({1, 0, 2.5e5, {{1.0 / 3, 2, 3, 4, 5, 6}}});
-    c.probes.push_back({1e5, {{0.1, 0.2, 0.3, 0.4, 0.5, 0.6}}});
+    c.steps.push_back({1, 0, 2.5e5, {{1.0 / 3, 2, 3, 4, 5, 6}, {1, 2, 3, 4, 5, 6}}});
+    c.probes.push_back({1e5, {{0.1, 0.2, 0.3, 0.4, 0.5, 0.6}, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}}});
     return c;
+}
+
+// Writes the checkpoint edited by `edit`, its checksum recomputed as a
+// forger would, and returns the path.
+std::string writeForged(const std::string& name, const std::function<void(json&)>& edit) {
+    const std::string path = kTmp + "/" + name + ".checkpoint.json";
+    writeCheckpoint(path, makeCheckpoint());
+    json j = json::parse(std::ifstream(path));
+    j.erase("checksum");
+    edit(j);
+    j["checksum"] = calcFnv1aHex(j.dump());
+    std::ofstream(path) << j.dump();
+    return path;
 }
 
 }  // namespace
@@ -33,8 +56,9 @@ TEST(Checkpoint, RoundTripsEveryBit) {
     const std::string path = kTmp + "/round_trip.checkpoint.json";
     const Checkpoint c = makeCheckpoint();
     writeCheckpoint(path, c);
-    const Checkpoint r = readCheckpoint(path);
+    const Checkpoint r = readCheckpoint(path, kShape);
     EXPECT_EQ(r.fingerprint, c.fingerprint);
+    EXPECT_EQ(r.wallSeconds, 12.5);
     EXPECT_EQ(r.state.wearDepth, c.state.wearDepth);  // exact, not near
     EXPECT_EQ(r.state.creepDepth, c.state.creepDepth);
     EXPECT_EQ(r.state.pressureCycleSum, c.state.pressureCycleSum);
@@ -52,19 +76,58 @@ TEST(Checkpoint, CorruptionAndMissingFilesAreClearErrors) {
     std::stringstream text;
     text << std::ifstream(path).rdbuf();
     std::string body = text.str();
-    const size_t at = body.find("2.5e5") != std::string::npos ? body.find("2.5e5") : body.find("250000");
+    const size_t at = body.find("250000");
     ASSERT_NE(at, std::string::npos);
     body[at] = '3';  // a flipped digit in the cycle count
     std::ofstream(path) << body;
-    try {
-        readCheckpoint(path);
-        FAIL();
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
-    }
+    expectInputError([&] { readCheckpoint(path, kShape); }, {path, "checksum"});
     std::ofstream(path) << body.substr(0, body.size() / 2);  // truncated
-    EXPECT_THROW(readCheckpoint(path), InputError);
-    EXPECT_THROW(readCheckpoint(kTmp + "/none.checkpoint.json"), InputError);
+    expectInputError([&] { readCheckpoint(path, kShape); }, {path, "not a valid checkpoint"});
+    expectInputError([&] { readCheckpoint(kTmp + "/none.checkpoint.json", kShape); }, {"none.checkpoint.json", "no checkpoint"});
+    const std::string dir = kTmp + "/checkpoint_is_a_directory";
+    std::filesystem::create_directories(dir);
+    expectInputError([&] { readCheckpoint(dir, kShape); }, {dir, "not a regular file"});
+}
+
+// Issue 11: forged checkpoints (checksum recomputed) that crashed, allocated
+// 24 GB or resumed into nonsense are input errors naming the field.
+TEST(Checkpoint, ForgedFieldsAreCheckedBeforeUse) {
+    expectInputError([] { readCheckpoint(writeForged("no_steps", [](json& j) {
+                                             j["steps"] = json::array();
+                                             j["state"]["cycles"] = 1e6;
+                                         }), kShape); },
+                     {"no_steps.checkpoint.json", "field 'steps'", "state.simulations = 1"});
+    expectInputError([] { readCheckpoint(writeForged("huge", [](json& j) { j["elements"] = 2000000000; }), kShape); },
+                     {"huge.checkpoint.json", "field 'elements'", "2000000000", "this run's layer has 3"});
+    expectInputError([] { readCheckpoint(writeForged("negative", [](json& j) { j["elements"] = -1; }), kShape); },
+                     {"negative.checkpoint.json", "field 'elements'", "-1"});
+    expectInputError([] { readCheckpoint(writeForged("count", [](json& j) { j["state"]["simulations"] = 999; }), kShape); },
+                     {"count.checkpoint.json", "field 'steps'", "999"});
+    expectInputError([] { readCheckpoint(writeForged("past", [](json& j) { j["state"]["cycles"] = 5e6; }), kShape); },
+                     {"past.checkpoint.json", "field 'state.cycles'", "outside [0, 1e+06]"});
+    expectInputError([] { readCheckpoint(writeForged("gap", [](json& j) { j["steps"][0]["start_cycles"] = 1e5; }), kShape); },
+                     {"gap.checkpoint.json", "field 'steps[0].start_cycles'"});
+    expectInputError([] { readCheckpoint(writeForged("nan", [](json& j) { j["state"]["wear_depth_m"][1] = nullptr; }), kShape); },
+                     {"nan.checkpoint.json", "field 'state.wear_depth_m[1]'", "null"});
+    expectInputError([] { readCheckpoint(writeForged("short", [](json& j) { j["state"]["creep_depth_m"] = {0.0}; }), kShape); },
+                     {"short.checkpoint.json", "field 'state.creep_depth_m'", "has 1 entries; expected 3"});
+    expectInputError([] { readCheckpoint(writeForged("regions", [](json& j) { j["steps"][0]["measures"].erase(1); }), kShape); },
+                     {"regions.checkpoint.json", "field 'steps[0].measures'", "2 regions"});
+    expectInputError([] { readCheckpoint(writeForged("v1", [](json& j) { j["version"] = 1; }), kShape); },
+                     {"v1.checkpoint.json", "field 'version' = 1", "reads version 2"});
+    expectInputError([] { readCheckpoint(writeForged("number", [](json& j) { j["steps"][0]["simulation"] = 2; }), kShape); },
+                     {"number.checkpoint.json", "field 'steps[0].simulation'"});
+}
+
+TEST(Checkpoint, FingerprintDifferencesNameTheFields) {
+    const std::string a = R"({"study":{"run":{"cycles_Mc":5}},"input_contents_fnv1a":{"waveforms.file":"aa"}})";
+    const std::string b = R"({"study":{"run":{"cycles_Mc":5}},"input_contents_fnv1a":{"waveforms.file":"bb"}})";
+    const std::string d = describeFingerprintDifference(a, b);
+    EXPECT_NE(d.find("'input_contents_fnv1a.waveforms.file' was \"aa\", is now \"bb\""), std::string::npos) << d;
+    EXPECT_EQ(d.find("cycles_Mc"), std::string::npos) << d;  // only what differs
+    const std::string e = describeFingerprintDifference("old run", "new run");
+    EXPECT_NE(e.find("'old run'"), std::string::npos) << e;
+    EXPECT_NE(e.find("'new run'"), std::string::npos) << e;
 }
 
 }  // namespace kneewear

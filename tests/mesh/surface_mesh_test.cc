@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 
 #include "common/input_error.h"
 #include "common/test_helpers.h"
@@ -111,8 +112,16 @@ TEST(SurfaceMesh, ConvertsUnitAndWarnsWhenExtentLooksWrong) {
     writeSurfaceMesh(patch, mmPath, MeshFormat::Obj, LengthUnit::Millimetre);
     expectInputError([&] { loadSurfaceMesh(mmPath, {LengthUnit::Metre, {}}); },
                      {mmPath, "three orders of magnitude", "\"mm\""});
-    expectInputError([&] { loadSurfaceMesh(path, {LengthUnit::Millimetre, {}}); },
-                     {path, "three orders of magnitude", "\"m\""});
+    try {  // in mm the extent is said once, not twice ("extent 0.06 mm (0.06 mm)")
+        loadSurfaceMesh(path, {LengthUnit::Millimetre, {}});
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(path), std::string::npos) << what;
+        EXPECT_NE(what.find("three orders of magnitude"), std::string::npos) << what;
+        EXPECT_NE(what.find("\"m\""), std::string::npos) << what;
+        EXPECT_EQ(what.find(" mm ("), std::string::npos) << what;
+    }
     // A 2 mm part is merely unusual: a warning, not an error.
     const SurfaceMesh small = makeRectangleMesh(0.002, 0.002, 2, 2);
     const std::string smallPath = kTmp + "/small.obj";
@@ -136,7 +145,21 @@ TEST(SurfaceMesh, BadFilesGiveClearErrors) {
     expectInputError([&] { loadSurfaceMesh(lines, {}); }, {lines, "no triangles"});
     const std::string nan = kTmp + "/nan.obj";
     std::ofstream(nan) << "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n";
-    expectInputError([&] { loadSurfaceMesh(nan, {}); }, {nan, "non-finite"});
+    expectInputError([&] { loadSurfaceMesh(nan, {}); }, {nan + ":2", "not finite"});
+    // A binary STL cut short: the sizes, not assimp's "storage representation".
+    const std::string whole = kTmp + "/whole_binary.stl", cut = kTmp + "/truncated_binary.stl";
+    writeSurfaceMesh(makeRectangleMesh(0.01, 0.01, 2, 2), whole, MeshFormat::StlBinary, LengthUnit::Millimetre);
+    std::string bytes;
+    {
+        std::ifstream in(whole, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    ASSERT_EQ(bytes.size(), 84u + 50 * 8);
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, 84 + 50 * 5 + 7);
+    expectInputError([&] { loadSurfaceMesh(cut, {}); }, {cut, "declares 8 triangles (484 bytes) but has 341 bytes", "truncated"});
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, 40);
+    expectInputError([&] { loadSurfaceMesh(cut, {}); }, {cut, "40 bytes, too short for a binary STL"});
+    expectInputError([] { loadSurfaceMesh(kTmp, {}); }, {kTmp, "not a regular file"});
     // Found by fuzzing: a coordinate of 1e30 overflowed the weld grid's keys.
     const std::string far = kTmp + "/far.obj";
     std::ofstream(far) << "v 0 0 0\nv 1e30 0 0\nv 0 1 0\nf 1 2 3\n";

@@ -32,6 +32,14 @@ TEST(Units, WearFactorMm3PerNmToSi) {
     EXPECT_NEAR(millimetresFromMetres(depthSi), 1e-6, 1e-20);
 }
 
+TEST(Units, DensityAndMassLoss) {
+    // 1 mm^3 (1e-9 m^3) of polyethylene at 0.943 g/cm^3 weighs 0.943 mg.
+    const double rho = kilogramsPerCubicMetreFromGramsPerCubicCentimetre(0.943);
+    EXPECT_DOUBLE_EQ(rho, 943);
+    EXPECT_DOUBLE_EQ(milligramsFromVolume(1e-9, rho), 0.943);
+    EXPECT_DOUBLE_EQ(gramsPerCubicCentimetreFromKilogramsPerCubicMetre(rho), 0.943);
+}
+
 TEST(Units, PressureLengthTime) {
     EXPECT_DOUBLE_EQ(pascalsFromMegapascals(15.9), 15.9e6);
     EXPECT_DOUBLE_EQ(megapascalsFromPascals(463e6), 463);

@@ -1,0 +1,29 @@
+// Starting a helper program (the plotting scripts) without a shell: the
+// program and its arguments go to posix_spawn as a vector, so no character
+// of a user's folder name is ever interpreted (quotes, ';', '$', spaces).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace kneewear {
+
+/// How a program run by runProcess() ended.
+struct ProcessResult {
+    bool started = false;     ///< false: posix_spawn failed (startError says why)
+    int exitCode = -1;        ///< the program's exit status; -1 if it did not exit normally
+    int signal = 0;           ///< the signal that ended it, 0 if none
+    std::string output;       ///< its standard output and standard error, interleaved
+    std::string startError;   ///< why it could not be started
+
+    bool succeeded() const { return started && exitCode == 0 && signal == 0; }
+    /// "exit status 3", "killed by signal 9 (Killed)" or "could not start: ...".
+    std::string describeEnd() const;
+};
+
+/// Runs `argv[0]` (an absolute path, not searched on PATH) with arguments
+/// `argv`, waits for it, and returns its status and captured output. No
+/// shell is involved. Throws std::invalid_argument for an empty argv.
+ProcessResult runProcess(const std::vector<std::string>& argv);
+
+}  // namespace kneewear
