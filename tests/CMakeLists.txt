@@ -48,12 +48,13 @@ kneewear_add_test(result_files_test io/result_files_test.cc)
 kneewear_add_test(implant_geometry_test mesh/implant_geometry_test.cc)
 kneewear_add_test(amti_station_test rigs/amti/amti_station_test.cc slow)
 
-# The .vtp files must open in a real VTK reader (python3-vtk9).
-# result_files_test writes the file first (in this same test, so -j cannot reorder them).
+# The .vtp files must open in a real VTK reader (python3-vtk9). The test
+# reruns ResultFiles.* under its own root folder, so the discovered copy of
+# that test (ctest -j) never rewrites the file VTK reads.
 add_test(NAME vtp_reads_back_in_vtk
-  COMMAND sh -c "$<TARGET_FILE:result_files_test> --gtest_filter=ResultFiles.* > /dev/null && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/read_vtp.py ${CMAKE_CURRENT_BINARY_DIR}/tmp/vtp_reads_back_in_vtk.vtp"
+  COMMAND sh -c "$<TARGET_FILE:result_files_test> --gtest_filter=ResultFiles.* > /dev/null && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/read_vtp.py ${CMAKE_CURRENT_BINARY_DIR}/tmp/vtp_reads_back_in_vtk/ResultFiles.VtpPvdAndStoAreWellFormed/result_files_test.vtp"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(vtp_reads_back_in_vtk PROPERTIES LABELS unit ENVIRONMENT "KNEEWEAR_VTP_COPY=${CMAKE_CURRENT_BINARY_DIR}/tmp/vtp_reads_back_in_vtk.vtp")
+set_tests_properties(vtp_reads_back_in_vtk PROPERTIES LABELS unit ENVIRONMENT "KNEEWEAR_TEST_ROOT=${CMAKE_CURRENT_BINARY_DIR}/tmp/vtp_reads_back_in_vtk")
 kneewear_add_test(elastic_foundation_contact_test contact/elastic_foundation_contact_test.cc)
 
 # The NDEBUG guard itself: a translation unit that includes kneewear's
@@ -86,3 +87,10 @@ kneewear_add_test(tibial_axes_test machine/tibial_axes_test.cc)
 add_test(NAME kneewear_bench_contact_matches_simbody
   COMMAND $<TARGET_FILE:kneewear_cli> bench contact --json --seconds 0.001)
 set_tests_properties(kneewear_bench_contact_matches_simbody PROPERTIES LABELS unit TIMEOUT 600)
+add_test(NAME kneewear_run_hardening
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hardening.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/hardening)
+set_tests_properties(kneewear_run_hardening PROPERTIES LABELS unit TIMEOUT 600)
+add_test(NAME kneewear_installed_command
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/installed.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/installed)
+set_tests_properties(kneewear_installed_command PROPERTIES LABELS unit TIMEOUT 600)

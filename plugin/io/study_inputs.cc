@@ -1,6 +1,9 @@
 #include "io/study_inputs.h"
 
 #include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "common/input_error.h"
 #include "mesh/layer_thickness.h"
@@ -31,7 +34,8 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
     return implant;
 }
 
-Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> inputs) {
+Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> inputs,
+                             std::vector<std::string>* warnings) {
     for (const auto& entry : study.columns) {
         const std::string& key = entry.first;  // C++17 lambdas cannot capture structured bindings
         auto it = std::find_if(inputs.begin(), inputs.end(), [&](const WaveformChannel& c) { return c.name == key; });
@@ -44,7 +48,9 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
         it->column = entry.second;
     }
     checkStudyInputFile(study, "waveforms.file", study.waveformsFile);
-    return Waveforms(readWaveformTable(study.waveformsFile), study.timeColumn, inputs, study.cyclePeriod);
+    Waveforms waveforms(readWaveformTable(study.waveformsFile), study.timeColumn, inputs, study.cyclePeriod);
+    checkFrameSampling(study, waveforms, warnings);
+    return waveforms;
 }
 
 void checkCompressive(const Waveforms& waveforms, const std::string& name) {
@@ -56,6 +62,50 @@ void checkCompressive(const Waveforms& waveforms, const std::string& name) {
                              "column '" + waveforms.getColumn(name) + "' interpolates to " + std::to_string(f) + " N at t = " +
                                  std::to_string(t) + " s; the axial force must stay compressive (> 0)",
                              "Sample steep changes more densely (1 % steps) or raise the minimum force");
+    }
+}
+
+namespace {
+
+// Mean and total variation (sum of |changes| around the closed cycle) of a
+// periodic waveform sampled at n equally spaced times.
+std::pair<double, double> calcSampledMeanAndVariation(const PeriodicSpline& w, double period, int n) {
+    double mean = 0, variation = 0;
+    for (int i = 0; i < n; ++i) {
+        const double v = w.calcValue(period * i / n), next = w.calcValue(period * (i + 1) / n);
+        mean += v / n;
+        variation += std::abs(next - v);
+    }
+    return {mean, variation};
+}
+
+}  // namespace
+
+void checkFrameSampling(const Study& study, const Waveforms& waveforms, std::vector<std::string>* warnings) {
+    const int n = study.framesPerCycle, fine = 2000;
+    const double period = waveforms.getPeriod();
+    const std::string where = study.source.empty() ? "(study)" : study.source;
+    for (const std::string& name : waveforms.getNames()) {
+        const PeriodicSpline& w = waveforms.get(name);
+        const auto [mean, variation] = calcSampledMeanAndVariation(w, period, fine);
+        const auto [framesMean, framesVariation] = calcSampledMeanAndVariation(w, period, n);
+        double lo = SimTK::Infinity, hi = -SimTK::Infinity;
+        for (int i = 0; i < fine; ++i) {
+            lo = std::min(lo, w.calcValue(period * i / fine));
+            hi = std::max(hi, w.calcValue(period * i / fine));
+        }
+        const double range = hi - lo;
+        if (!(range > 1e-9 * std::max(std::abs(mean), 1e-300))) continue;  // constant: nothing to miss
+        const double meanOff = std::abs(framesMean - mean) / range, seen = framesVariation / variation;
+        if (meanOff <= 0.02 && seen >= 0.95) continue;
+        std::ostringstream msg;
+        msg << "field 'run.frames_per_cycle' = " << n << " samples column '" << waveforms.getColumn(name) << "' of "
+            << waveforms.getSource() << " to a mean " << std::setprecision(3) << 100 * meanOff
+            << " % of its range off the cycle's and " << 100 * seen
+            << " % of its variation (rule: required within 10 % and at least 70 %; expected within 2 % and at "
+               "least 95 %)";
+        if (meanOff > 0.1 || seen < 0.7) throw InputError(where, msg.str(), "Use more frames per cycle (the default is 50)");
+        if (warnings) warnings->push_back(where + ": " + msg.str());
     }
 }
 

@@ -20,12 +20,26 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
 /// The rig's waveforms: `inputs` are the channels it reads, each with its
 /// default column and factor to SI; [waveforms.columns] may rename any of
 /// them. Throws InputError for a column key the rig does not read (listing
-/// the ones it does) and for every Waveforms check.
-Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> inputs);
+/// the ones it does), for every Waveforms check and for too few frames per
+/// cycle (checkFrameSampling, whose warnings are appended to `warnings`).
+Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> inputs,
+                             std::vector<std::string>* warnings = nullptr);
 
 /// Throws InputError when channel `name` (a compressive force, N) is <= 0
 /// anywhere in the cycle, spline overshoot of a too-coarse table included:
 /// the contact cannot pull.
 void checkCompressive(const Waveforms& waveforms, const std::string& name);
+
+/// The inverse analysis sees the waveforms only at its n frames
+/// t_i = i T / n. Rule, for every channel against the cycle sampled at 2000
+/// points: the frames' mean within 10 % of the channel's range of the
+/// cycle's mean, and the frames' total variation (sum of |changes| around
+/// the cycle: the motion or load the frames see) at least 70 % of the
+/// cycle's; otherwise the study is refused (InputError naming
+/// run.frames_per_cycle and the column). Within 2 % and at least 95 % are
+/// expected; between the two a warning is appended. One frame of a gait
+/// cycle samples only the swing load; 6 frames see 73 % of the default
+/// axial load's variation.
+void checkFrameSampling(const Study& study, const Waveforms& waveforms, std::vector<std::string>* warnings);
 
 }  // namespace kneewear

@@ -162,6 +162,12 @@ const std::string& Waveforms::getColumn(const std::string& name) const {
     return m_columns.at(name);
 }
 
+std::vector<std::string> Waveforms::getNames() const {
+    std::vector<std::string> names;
+    for (const auto& entry : m_splines) names.push_back(entry.first);
+    return names;
+}
+
 const PeriodicSpline& Waveforms::get(const std::string& name) const {
     auto it = m_splines.find(name);
     if (it == m_splines.end())

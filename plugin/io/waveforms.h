@@ -53,6 +53,8 @@ public:
               const std::vector<WaveformChannel>& channels, double period);
 
     const PeriodicSpline& get(const std::string& name) const;
+    /// The channels' names, sorted.
+    std::vector<std::string> getNames() const;
     /// The file column channel `name` was read from.
     const std::string& getColumn(const std::string& name) const;
     double getPeriod() const { return m_period; }

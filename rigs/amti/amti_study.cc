@@ -12,7 +12,7 @@ std::vector<WaveformChannel> getAmtiInputs() {
 
 AmtiStationSpec makeAmtiStationSpec(const Study& study, std::vector<std::string>* warnings) {
     StudySection(study.station, "station", study.source).rejectUnknown();  // no station parameters yet
-    const Waveforms w = readStudyWaveforms(study, getAmtiInputs());
+    const Waveforms w = readStudyWaveforms(study, getAmtiInputs(), warnings);
     checkCompressive(w, "axial");
     AmtiStationSpec spec;
     static_cast<KneeImplant&>(spec) = loadKneeImplant(study, warnings);

@@ -29,7 +29,7 @@ Iso14243StationSpec makeIso14243StationSpec(const Study& study, std::vector<std:
     spec.restraints.ie.freeZone = deg * station.number("ie_free_zone_deg", preset.ie.freeZone / deg, 0, 90);
     station.rejectUnknown();
 
-    const Waveforms w = readStudyWaveforms(study, getIso14243Inputs());
+    const Waveforms w = readStudyWaveforms(study, getIso14243Inputs(), warnings);
     checkCompressive(w, "axial");
     static_cast<KneeImplant&>(spec) = loadKneeImplant(study, warnings);
     spec.flexion = w.get("flexion");

@@ -42,13 +42,18 @@ status=0
 for f in "$work/whole"/*; do
   name=$(basename "$f")
   case $name in
-    summary.json)
-      strip='import json,sys; d=json.load(open(sys.argv[1])); [d.pop(k) for k in ("wall_seconds","peak_memory_MB")]; print(json.dumps(d, sort_keys=True))'
+    summary.json|checkpoint.json)
+      # What differs between an uninterrupted and a resumed process: time,
+      # memory, the resumed flag, and the checkpoint's checksum over its time.
+      strip='import json,sys; d=json.load(open(sys.argv[1])); [d.pop(k, None) for k in ("wall_seconds","peak_memory_MB","resumed","checksum")]; print(json.dumps(d, sort_keys=True))'
       cmp -s <(/usr/bin/python3 -c "$strip" "$f") <(/usr/bin/python3 -c "$strip" "$work/killed/$name") ||
         { echo "differs: $name"; status=1; } ;;
     *) cmp -s "$f" "$work/killed/$name" || { echo "differs: $name"; status=1; } ;;
   esac
 done
 [ "$(ls "$work/whole" | wc -l)" -eq "$(ls "$work/killed" | wc -l)" ] || { echo "different file lists"; status=1; }
+# The resumed run's wall time counts the killed process's part too.
+/usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); c=json.load(open(sys.argv[2])); assert s['resumed'] and s['wall_seconds'] >= c['wall_seconds'] > 0" \
+  "$work/killed/summary.json" "$work/killed/checkpoint.json" || { echo "resumed wall time"; status=1; }
 [ $status -eq 0 ] && echo "resumed run identical to the uninterrupted one ($(ls "$work/whole" | wc -l) files)"
 exit $status

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <string>
@@ -14,9 +16,22 @@ namespace kneewear::testing {
 /// Folder for files the tests write.
 inline const std::string kTmp = KNEEWEAR_TEST_TMP;
 
-/// Writes `text` to kTmp/name and returns the path.
+/// A folder of the running test's own, ROOT/Suite.Test (created), so tests
+/// run in parallel (ctest -j) never share a file. ROOT is kTmp, or
+/// $KNEEWEAR_TEST_ROOT for a ctest that reruns a test beside its own run.
+inline std::string getTestDirectory() {
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const char* root = std::getenv("KNEEWEAR_TEST_ROOT");
+    const std::string base = root && *root ? std::string(root) : kTmp;
+    const std::string dir =
+        info ? base + "/" + info->test_suite_name() + "." + info->name() : base + "/no_test";
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+/// Writes `text` to getTestDirectory()/name and returns the path.
 inline std::string writeTestFile(const std::string& name, const std::string& text) {
-    const std::string path = kTmp + "/" + name;
+    const std::string path = getTestDirectory() + "/" + name;
     std::ofstream(path) << text;
     return path;
 }

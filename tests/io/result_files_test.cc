@@ -6,22 +6,20 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/test_helpers.h"
 #include "io/waveforms.h"
 #include "mesh/mesh_generators.h"
 
 namespace kneewear {
 
 TEST(ResultFiles, VtpPvdAndStoAreWellFormed) {
-    const std::string dir = KNEEWEAR_TEST_TMP;
+    const std::string dir = testing::getTestDirectory();
     const SurfaceMesh m = makeRectangleMesh(0.02, 0.01, 4, 2);  // 16 triangles
     std::vector<double> depth(16);
     for (int e = 0; e < 16; ++e) depth[e] = 0.01 * e;
     // read_vtp.py (ctest vtp_reads_back_in_vtk) opens this file with VTK's
     // XML reader and checks 16 cells, 15 points and these values.
     writeVtp(dir + "/result_files_test.vtp", m, {{"damage_depth_mm", depth}});
-    // The ctest vtp_reads_back_in_vtk names its own copy, so parallel runs of
-    // this test never hand VTK a half-written file.
-    if (const char* copy = std::getenv("KNEEWEAR_VTP_COPY")) writeVtp(copy, m, {{"damage_depth_mm", depth}});
     writePvd(dir + "/result_files_test.pvd", {{0.25, "result_files_test.vtp"}});
     std::stringstream pvd;
     pvd << std::ifstream(dir + "/result_files_test.pvd").rdbuf();

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 #include "common/test_helpers.h"
@@ -63,6 +64,35 @@ TEST(StudyInputs, ATensileAxialForceNamesTheColumnAndTime) {
     expectInputError([&] { checkCompressive(tensile, "axial"); }, {"inputs.csv", "column 'axial_N'", "compressive"});
     const Waveforms compressive = readStudyWaveforms(makeStudy(makeTable([](double) { return 100; })), kInputs);
     EXPECT_NO_THROW(checkCompressive(compressive, "axial"));
+}
+
+// Issue 11: one frame per cycle sampled only the swing load (t = 0) and
+// reported a fifteenth of the wear, silently. The frames' mean of each
+// channel must be within 10 % of its range of the cycle's mean.
+TEST(StudyInputs, TooFewFramesToResolveTheWaveformsAreRefused) {
+    // axial = 100 + 1000 sin^2(pi t): mean 600 N, range 1000 N, 100 N at t = 0.
+    Study s = makeStudy(makeTable([](double t) { return 100 + 1000 * std::pow(std::sin(SimTK::Pi * t), 2); }));
+    s.framesPerCycle = 1;  // mean 100 N: 50 % of the range off
+    expectInputError([&] { readStudyWaveforms(s, kInputs); },
+                     {"inputs.toml", "run.frames_per_cycle' = 1", "column 'axial_N'", "required within 10 %"});
+    // A 0.1 s load pulse between two of 10 frames: their mean is only 5 % of
+    // the range off (the pulse is short), but they see none of its variation.
+    std::string pulse = "time_s,flexion_deg,axial_N\n";
+    for (int i = 0; i < 100; ++i) {
+        const double t = i / 100.0;
+        pulse += std::to_string(t) + ",0," + std::to_string(100 + 1000 * std::max(0.0, 1 - std::abs(t - 0.35) / 0.05)) + "\n";
+    }
+    Study p = makeStudy(makeTable([](double) { return 100; }));
+    p.waveformsFile = writeTestFile("pulse.csv", pulse);
+    p.framesPerCycle = 10;
+    expectInputError([&] { readStudyWaveforms(p, kInputs); },
+                     {"run.frames_per_cycle' = 10", "column 'axial_N'", "at least 70 %"});
+    p.framesPerCycle = 200;
+    EXPECT_NO_THROW(readStudyWaveforms(p, kInputs));
+    std::vector<std::string> warnings;
+    s.framesPerCycle = 50;
+    readStudyWaveforms(s, kInputs, &warnings);
+    EXPECT_TRUE(warnings.empty()) << warnings.front();
 }
 
 TEST(StudyInputs, TheImplantOfTheDefaultStudyIsInSiWithBothRegions) {

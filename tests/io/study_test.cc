@@ -85,6 +85,40 @@ TEST(Study, BadFieldsNameTheFieldAndTheFile) {
     expectInputError([&] { readStudy(missing); }, {"missing.toml", "implant.femoral"});
     const std::string top = writeTestFile("top.toml", std::string("rgi = \"amti\"\n") + kMinimal);
     expectInputError([&] { readStudy(top); }, {"top.toml", "unknown field 'rgi'"});
+    // Issue 11: 12.7 frames were truncated to 12, silently.
+    const std::string frames = writeTestFile("frames.toml", std::string(kMinimal) + "[run]\nframes_per_cycle = 12.7\n");
+    expectInputError([&] { readStudy(frames); }, {"frames.toml", "run.frames_per_cycle", "12.7", "not a whole number"});
+    EXPECT_EQ(readStudy(writeTestFile("twelve.toml", std::string(kMinimal) + "[run]\nframes_per_cycle = 12.0\n"))
+                  .framesPerCycle, 12);
+    // A directory or a device is not a study (it read as an empty one).
+    expectInputError([] { readStudy("/dev/null"); }, {"/dev/null", "not a regular file"});
+    expectInputError([] { readStudy(kTmp); }, {kTmp, "not a regular file"});
+}
+
+TEST(Study, TheStudyAsRunEchoesOnlyWhatTheRunUses) {
+    // With a backing, no "thickness_mm": 0.0; with a thickness, no backing.
+    const std::string backed = describeStudy(readStudy(writeTestFile("backed.toml", kMinimal)));
+    EXPECT_EQ(backed.find("thickness_mm"), std::string::npos) << backed;
+    EXPECT_NE(backed.find("b.stl"), std::string::npos) << backed;
+    const std::string uniform = describeStudy(readStudy(writeTestFile(
+        "uniform.toml", "[implant]\nfemoral = \"f.stl\"\ninsert = \"i.stl\"\nthickness_mm = 6.5\n[waveforms]\nfile = \"w.csv\"\n")));
+    EXPECT_NE(uniform.find("\"thickness_mm\":6.5"), std::string::npos) << uniform;
+    EXPECT_EQ(uniform.find("backing"), std::string::npos) << uniform;
+}
+
+// Issue 11: a resume noticed a renamed waveform file but not an edited one.
+TEST(Study, TheRunFingerprintChangesWithAnInputFilesContents) {
+    writeTestFile("f.stl", "solid f\nendsolid f\n");
+    writeTestFile("i.stl", "solid i\nendsolid i\n");
+    writeTestFile("b.stl", "solid b\nendsolid b\n");
+    writeTestFile("w.csv", "time_s,axial_N\n0,100\n");
+    const std::string path = writeTestFile("fingerprinted.toml", kMinimal);
+    const std::string before = describeRunFingerprint(readStudy(path));
+    EXPECT_EQ(describeRunFingerprint(readStudy(path)), before);
+    writeTestFile("w.csv", "time_s,axial_N\n0,200\n");  // the same path, doubled load
+    const std::string after = describeRunFingerprint(readStudy(path));
+    EXPECT_NE(after, before);
+    EXPECT_EQ(after.find("waveforms.file"), before.find("waveforms.file"));
 }
 
 }  // namespace kneewear
