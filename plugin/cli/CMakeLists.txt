@@ -14,7 +14,6 @@ set_target_properties(kneewear_cli PROPERTIES OUTPUT_NAME kneewear)
 target_link_libraries(kneewear_cli PRIVATE kneewear kneewear_rig_indenter kneewear_rig_cylinder kneewear_rigs CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(kneewear_cli PRIVATE -Wall -Wextra)
 target_compile_definitions(kneewear_cli PRIVATE
-  KNEEWEAR_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
   KNEEWEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 install(TARGETS kneewear_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

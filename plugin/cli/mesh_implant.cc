@@ -3,13 +3,16 @@
 #include <filesystem>
 
 #include "cli/commands.h"
+#include "common/input_error.h"
 #include "mesh/implant_geometry.h"
 #include "mesh/mesh_writer.h"
 
 namespace kneewear::cli {
 
 int runMeshImplant(const std::string& outDir, std::ostream& out) {
-    std::filesystem::create_directories(outDir);
+    std::error_code ec;
+    std::filesystem::create_directories(outDir, ec);
+    if (ec) throw InputError(outDir, "output folder cannot be created: " + ec.message(), "Choose a writable --out folder");
     const CruciateRetainingImplantSpec spec;
     const ImplantMeshes m = makeCruciateRetainingImplant(spec);
     for (const ImplantFile& f : getImplantFiles(m)) {

@@ -17,7 +17,7 @@ std::ofstream openForWriting(const std::string& path) {
 }
 
 void finish(std::ofstream& out, const std::string& path) {
-    out.flush();
+    out.close();  // flushes: a full disk shows here
     if (!out) throw InputError(path, "write failed (disk full?)", "Free space; the checkpoint keeps the run's state");
 }
 

@@ -64,6 +64,7 @@ void writeSurfaceMesh(const SurfaceMesh& mesh, const std::string& path, MeshForm
         for (const auto& t : mesh.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
         break;
     }
+    out.close();  // the last buffered bytes are written here: check after
     if (!out) throw InputError(path, "write failed (disk full?)", "Free space or choose another folder");
 }
 

@@ -91,4 +91,23 @@ std::string describeCriterion(const EvolutionRule& rule) {
     return s.str();
 }
 
+std::vector<std::string> findCylinderBoundsMissed(const CylinderRun& run) {
+    std::vector<std::string> missed;
+    const auto check = [&](double value, double bound, const std::string& what) {
+        if (!(value <= bound)) {
+            std::ostringstream msg;
+            msg << what << " " << value << " % > " << bound << " %";
+            missed.push_back(msg.str());
+        }
+    };
+    check(run.volumeRmsPct, 0.01, "volume rms");
+    const bool chosen = (run.rule.method == EvolutionRule::Method::Fixed && run.rule.interval <= 2.5e5) ||
+                        (run.rule.method == EvolutionRule::Method::Variable && run.rule.threshold <= 0.005);
+    if (chosen) {
+        check(run.depthRmsPct, 5, "depth rms");
+        check(run.areaRmsPct, 5, "area rms");
+    }
+    return missed;
+}
+
 }  // namespace kneewear

@@ -39,6 +39,13 @@ CylinderRun runCylinderCase(const EvolutionRule& rule, const CylinderSweepOption
 /// Runs the rules on `threads` threads (each run is independent).
 std::vector<CylinderRun> runCylinderSweep(const std::vector<EvolutionRule>& rules,
                                           const CylinderSweepOptions& options, int threads);
+/// The bounds a run of the sweep must meet (issue 3's acceptance, the
+/// verdict of `kneewear validate cylinder`): wear volume within 0.01 % rms
+/// of A1 for every criterion; depth and area within 5 % rms of A2/A3 for the
+/// criteria the method chose (fixed <= 0.25 Mc, variable <= 0.5 %). Returns
+/// the bounds missed, in words; empty when the run passes.
+std::vector<std::string> findCylinderBoundsMissed(const CylinderRun& run);
+
 /// "0.25 Mc", "0.5 %" or "-".
 std::string describeCriterion(const EvolutionRule& rule);
 

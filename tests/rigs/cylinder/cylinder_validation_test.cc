@@ -40,6 +40,13 @@ TEST(CylinderValidation, CoarseSweepConvergesToTheClosedForm) {
         EXPECT_LE(runs[group + 2].depthRmsPct, 5);
         EXPECT_LE(runs[group + 2].areaRmsPct, 5);
     }
+    // The command's verdict: the loose criteria are held only to A1, the
+    // chosen ones to 5 %; this sweep passes, a doctored run does not.
+    for (const CylinderRun& r : runs) EXPECT_TRUE(findCylinderBoundsMissed(r).empty()) << describeCriterion(r.rule);
+    CylinderRun doctored = runs[2];
+    doctored.depthRmsPct = 6;
+    ASSERT_EQ(findCylinderBoundsMissed(doctored).size(), 1u);
+    EXPECT_EQ(findCylinderBoundsMissed(doctored)[0], "depth rms 6 % > 5 %");
 }
 
 }  // namespace kneewear
