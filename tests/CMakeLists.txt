@@ -63,7 +63,9 @@ add_test(NAME ndebug_guard_rejects_NDEBUG
   COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DNDEBUG
           -I${PROJECT_SOURCE_DIR}/plugin -I${Simbody_INCLUDE_DIR}
           ${PROJECT_SOURCE_DIR}/plugin/common/simbody.h)
-set_tests_properties(ndebug_guard_rejects_NDEBUG PROPERTIES WILL_FAIL TRUE LABELS unit)
+# It must fail on the guard's own #error, not on any compile error.
+set_tests_properties(ndebug_guard_rejects_NDEBUG PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "kneewear: NDEBUG is defined, but Debian's Simbody 3.7 is built without it")
 kneewear_add_test(restraint_spring_test machine/restraint_spring_test.cc)
 kneewear_add_test(quasi_static_equilibrium_test machine/quasi_static_equilibrium_test.cc)
 kneewear_add_test(registry_test rigs/registry_test.cc)

@@ -14,9 +14,11 @@ TEST(LeePienkowskiCreep, HandComputedAgainstPaperUnits) {
     const double paper = (3.491e-3 + 7.966e-4 * (std::log10(1e6 / 60.0) - 4)) * 5;
     const LeePienkowskiCreep law;
     EXPECT_NEAR(calcCreepStrain(law, 1.0 * 1e6, pascalsFromMegapascals(5)), paper, 1e-15);
-    EXPECT_NEAR(paper, 0.0183, 1e-4);
-    // Depth = strain * h: on a 6 mm layer about 0.11 mm.
-    EXPECT_NEAR(paper * 6e-3, 1.10e-4, 1e-6);
+    // E5's shape, independent of its constants' arithmetic: linear in pbar,
+    // and C2 pbar more strain per decade of time.
+    const double p = pascalsFromMegapascals(5);
+    EXPECT_NEAR(calcCreepStrain(law, 1e6, 2 * p), 2 * calcCreepStrain(law, 1e6, p), 1e-15);
+    EXPECT_NEAR(calcCreepStrain(law, 1e7, p) - calcCreepStrain(law, 1e6, p), 7.966e-4 * 5, 1e-15);
 }
 
 TEST(LeePienkowskiCreep, ClampedAtShortTimes) {

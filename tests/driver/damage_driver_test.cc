@@ -270,17 +270,26 @@ TEST(DamageDriver, ResumeRefusesAnotherRunsCheckpoint) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("different run"), std::string::npos) << e.what();
     }
-    EXPECT_THROW(DamageDriver(rig, makeSettings(kTmp + "/missing.checkpoint.json")).run(true), InputError);
+    testing::expectInputError([&] { DamageDriver(rig, makeSettings(kTmp + "/missing.checkpoint.json")).run(true); },
+                              {"missing.checkpoint.json", "no checkpoint to resume from", "without --resume"});
 }
 
 TEST(DamageDriver, InvalidSettingsNameTheField) {
     CylinderOnPlateRig rig;
     DriverSettings s = makeSettings("");
+    const auto expectMessage = [&](const DriverSettings& bad, const std::string& part) {
+        try {
+            DamageDriver(rig, bad);
+            FAIL() << "expected std::invalid_argument with '" << part << "'";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+        }
+    };
     s.framesPerCycle = 0;
-    EXPECT_THROW(DamageDriver(rig, s), std::invalid_argument);
+    expectMessage(s, "DamageDriver: framesPerCycle = 0; expected >= 1");
     s = makeSettings("");
     s.totalCycles = -1;
-    EXPECT_THROW(DamageDriver(rig, s), std::invalid_argument);
+    expectMessage(s, "DamageDriver: totalCycles = -1");
 }
 
 }  // namespace kneewear

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <cmath>
 
 #include "common/root_finding.h"
@@ -92,13 +94,22 @@ TEST(QuasiStaticEquilibrium, FramesFollowTheClosedFormPositionAndVelocity) {
 
 TEST(QuasiStaticEquilibrium, BadSettingsNameTheValue) {
     LoadedSphere rig;
-    EXPECT_THROW(QuasiStaticEquilibrium(rig.system, *rig.contact, {{rig.slider, "z", false, 0, {}}}, {}),
-                 std::invalid_argument);
+    const auto expectMessage = [](const std::function<void()>& f, const std::string& part) {
+        try {
+            f();
+            FAIL() << "expected std::invalid_argument with '" << part << "'";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+        }
+    };
+    expectMessage([&] { QuasiStaticEquilibrium(rig.system, *rig.contact, {{rig.slider, "z", false, 0, {}}}, {}); },
+                  "axis 'z' trust region 0.000000; expected > 0");
     EquilibriumSettings bad;
     bad.seatAxis = 3;
-    EXPECT_THROW(QuasiStaticEquilibrium(rig.system, *rig.contact, {{rig.slider, "z", false, 1e-3, {}}}, bad),
-                 std::invalid_argument);
-    EXPECT_THROW(rig.equilibrium->simulateCycle(rig.equilibrium->findStaticPose(), 0, 1.0), std::invalid_argument);
+    expectMessage([&] { QuasiStaticEquilibrium(rig.system, *rig.contact, {{rig.slider, "z", false, 1e-3, {}}}, bad); },
+                  "seatAxis 3; expected -1 or an index below 1");
+    expectMessage([&] { rig.equilibrium->simulateCycle(rig.equilibrium->findStaticPose(), 0, 1.0); },
+                  "QuasiStaticEquilibrium::simulateCycle: 0");
 }
 
 }  // namespace kneewear

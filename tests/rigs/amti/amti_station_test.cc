@@ -126,10 +126,14 @@ TEST(AmtiStation, EvolutionWearFactorCreepAndMaterialTrends) {
     EXPECT_LT(variable.damageDepth, none.damageDepth);
     EXPECT_GT(fixed.damageArea, none.damageArea);
     EXPECT_GT(variable.damageArea, none.damageArea);
-    // Halving k halves the wear volume.
+    // Halving k halves the wear volume, but changes damage depth and area
+    // far less (method.md 7): here by less than half as much as the volume.
     DriverSettings half = makeSettings(EvolutionRule::Method::Fixed);
     half.laws.wearFactor /= 2;
-    EXPECT_NEAR(run(half).wearVolume / fixed.wearVolume, 0.5, 0.01);
+    const DamageMeasures halved = run(half);
+    EXPECT_NEAR(halved.wearVolume / fixed.wearVolume, 0.5, 0.01);
+    EXPECT_GT(halved.damageDepth / fixed.damageDepth, 0.75);
+    EXPECT_GT(halved.damageArea / fixed.damageArea, 0.75);
     // Without creep the damage depth drops.
     DriverSettings noCreep = makeSettings(EvolutionRule::Method::Fixed);
     noCreep.laws.creepEnabled = false;

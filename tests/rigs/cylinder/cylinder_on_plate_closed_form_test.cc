@@ -27,10 +27,15 @@ TEST(CylinderClosedForm, SatisfiesA1ToA6) {
     const double C = in.confinedModulus / in.plateThickness;
     for (double N : {1e5, 1e6, 5e6}) {
         const CylinderWearSolution s = calcCylinderWearClosedForm(in, N);
-        EXPECT_DOUBLE_EQ(s.wearVolume, in.wearFactor * N * in.slidingDistance * in.load);      // A1
+        // A1 from method.md's numbers, not the inputs' fields: k = 1e-7
+        // mm^3/(N m) = 1e-16 m^3/(N m), S = 2 pi 40 mm per cycle, F = 1000 N.
+        EXPECT_NEAR(s.wearVolume / (1e-16 * N * 2 * SimTK::Pi * 0.040 * 1000), 1, 1e-12);     // A1
         EXPECT_NEAR(s.wearDepth, s.wornRadius * (1 - std::cos(s.wornHalfAngle)), 1e-15);       // A2
-        EXPECT_DOUBLE_EQ(s.wearArea, 2 * in.cylinderRadius * in.plateWidth * std::sin(s.contactHalfAngle));  // A3
-        EXPECT_NEAR(s.wornRadius * std::sin(s.wornHalfAngle), s.halfWidth, 1e-15);           // A4
+        // A3 and A4 together: the worn area's edge (A3: a = A / 2w) lies on the
+        // worn circle of radius R_w and depth delta (A2), whose chord half-
+        // width is sqrt(2 R_w delta - delta^2) (sagitta theorem).
+        const double chordHalfWidth = std::sqrt(2 * s.wornRadius * s.wearDepth - s.wearDepth * s.wearDepth);
+        EXPECT_NEAR(s.wearArea / (2 * in.plateWidth) / chordHalfWidth, 1, 1e-9);            // A3, A4
         EXPECT_NEAR(s.wornRadius * s.wornRadius * calcSegmentFunction(s.wornHalfAngle) * in.plateWidth /
                         s.wearVolume, 1, 1e-10);                                                // A5
         EXPECT_NEAR(C * (in.cylinderRadius * in.cylinderRadius * calcSegmentFunction(s.contactHalfAngle) *

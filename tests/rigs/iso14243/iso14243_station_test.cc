@@ -65,7 +65,13 @@ TEST(Iso14243Station, EveryFrameBalancesTheAppliedLoadsWithContactAndSprings) {
         const std::vector<FrameOutput> o = station.calcFrameOutputs(s);
         const double apBalance = getOutput(o, "ap_force_N") + getOutput(o, "ap_restraint_N") + r.total.forceOnLayerInG[0];
         EXPECT_NEAR(apBalance, 0, 1e-3 * station.getSpec().axialForce.calcValue(t)) << "t = " << t;
-        for (double residual : station.calcResiduals(s)) EXPECT_LT(std::abs(residual), 0.02 * 2600);
+        // Every unknown axis in equilibrium, each in its own unit: forces
+        // (ap, ml, si) to 0.1 % of the axial load in N, moments (ie, vv) to
+        // 0.1 % of that load times 1 cm in N m.
+        const std::vector<double> residuals = station.calcResiduals(s);
+        const double scale = 1e-3 * station.getSpec().axialForce.calcValue(t);
+        for (int k : {0, 1, 2}) EXPECT_LT(std::abs(residuals[k]), scale) << "force axis " << k << ", t = " << t;
+        for (int k : {3, 4}) EXPECT_LT(std::abs(residuals[k]), scale * 0.01) << "moment axis " << k << ", t = " << t;
     }
 }
 
