@@ -4,8 +4,10 @@
 Reads DIR/evolution.csv, DIR/summary.json and the last DIR/simulation_*_insert.vtp;
 writes DIR/wear_volume.png (wear volume against cycles with the +-1 SD band of
 the wear factor), DIR/depth_area.png (damage depth and area per condyle) and
-DIR/damage_map.png (top view of the insert's damage depth per condyle, maximum
-marked). Runs with Debian's /usr/bin/python3 (python3-matplotlib, numpy).
+DIR/damage_map.png (the insert's damage depth seen from above, i.e. from +z of
+the insert frame (x anterior), condyles labelled medial and lateral from the
+study's medial_side, each condyle's maximum marked). Runs with Debian's
+/usr/bin/python3 (python3-matplotlib, numpy).
 """
 import csv
 import glob
@@ -40,10 +42,11 @@ def main(out):
     col, mc = read_evolution(out)
     summary = json.load(open(f"{out}/summary.json"))
     k, sd = summary["wear_factor_mm3_per_Nm"], summary["wear_factor_sd_mm3_per_Nm"]
+    medial_negative = summary["fingerprint"]["study"]["implant"]["medial_side"] == "-y"
 
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     volume = col("total_wear_volume_mm3")
-    ax.plot(mc, volume, "o-", color="C0", label=f"predicted, k = {k:.3g}")
+    ax.plot(mc, volume, "o-", color="C0", label=f"predicted, k = {k:.3g} mm$^3$/(N m)")
     # Archard wear volume is proportional to k, so +-1 SD of k scales it.
     ax.fill_between(mc, volume * (k - sd) / k, volume * (k + sd) / k, color="C0", alpha=0.2,
                     label=f"k +- 1 SD ({sd:.2g} mm$^3$/(N m))")
@@ -55,8 +58,14 @@ def main(out):
 
     fig, (ax_d, ax_a) = plt.subplots(1, 2, figsize=(11, 4.2))
     for region, color in (("medial", "C0"), ("lateral", "C1")):
-        ax_d.plot(mc, col(f"{region}_damage_depth_mm"), "o-", color=color, label=f"{region} damage")
-        ax_d.plot(mc, col(f"{region}_wear_depth_mm"), ":", color=color, label=f"{region} wear")
+        damage, wear = col(f"{region}_damage_depth_mm"), col(f"{region}_wear_depth_mm")
+        ax_d.plot(mc, damage, "o-", color=color, label=f"{region} damage")
+        ax_d.plot(mc, wear, ":", color=color, label=f"{region} wear")
+        # Wear depth scales with k; creep does not: the band moves the wear
+        # share of the deepest element's damage by +-1 SD (approximate where
+        # the deepest element changes with k).
+        ax_d.fill_between(mc, damage - wear * sd / k, damage + wear * sd / k, color=color, alpha=0.15,
+                          label=f"{region} k +- 1 SD")
         ax_a.plot(mc, col(f"{region}_damage_area_mm2"), "o-", color=color, label=region)
     ax_d.set(xlabel="cycles (Mc)", ylabel="depth (mm)", title="Maximum depth per condyle")
     ax_a.set(xlabel="cycles (Mc)", ylabel="area (mm$^2$)", title="Damage area per condyle")
@@ -68,18 +77,29 @@ def main(out):
     last = sorted(glob.glob(f"{out}/simulation_*_insert.vtp"))[-1]
     points, triangles, arrays = read_vtp(last)
     damage = arrays["damage_depth_mm"]
-    tri = mtri.Triangulation(points[:, 1], points[:, 0], triangles)  # ML across, AP up
-    fig, ax = plt.subplots(figsize=(8, 5.5))
+    # Seen from above (+z towards the viewer) with anterior (+x) up, +y points
+    # left: plot -y across so the picture is not mirrored.
+    tri = mtri.Triangulation(-points[:, 1], points[:, 0], triangles)
+    fig, ax = plt.subplots(figsize=(8, 5.8))
     shade = ax.tripcolor(tri, facecolors=damage, cmap="viridis", shading="flat")
     fig.colorbar(shade, ax=ax, label="damage depth (mm)")
     centroids = points[triangles].mean(axis=1)
-    for side, name in ((centroids[:, 1] < 0, "y < 0"), (centroids[:, 1] >= 0, "y >= 0")):
+    x_mid = 0.5 * (centroids[:, 0].min() + centroids[:, 0].max())
+    for negative, side in ((True, centroids[:, 1] < 0), (False, centroids[:, 1] >= 0)):
+        name = "medial" if negative == medial_negative else "lateral"
         i = np.flatnonzero(side)[np.argmax(damage[side])]
-        ax.plot(centroids[i, 1], centroids[i, 0], "r+", markersize=14, mew=2)
-        ax.annotate(f"max {damage[i]:.3f} mm", (centroids[i, 1], centroids[i, 0]), color="white",
-                    xytext=(6, 6), textcoords="offset points")
-    ax.set(xlabel="medial-lateral y (mm)", ylabel="anterior-posterior x (mm)", aspect="equal",
-           title=f"Damage depth after {summary['cycles'] / 1e6:.2f} Mc (top view)")
+        u, v = -centroids[i, 1], centroids[i, 0]
+        ax.plot(u, v, "r+", markersize=14, mew=2)
+        # Label towards the insert's centre so it is never clipped at the rim.
+        ax.annotate(f"{name} max {damage[i]:.3f} mm", (u, v), color="white", fontsize=9,
+                    xytext=(-8 if u > 0 else 8, -14 if v > x_mid else 10), textcoords="offset points",
+                    ha="right" if u > 0 else "left")
+        ax.text(np.mean(-centroids[side, 1]), centroids[:, 0].min(), name, ha="center", va="top", fontsize=11)
+    ax.annotate("anterior", xy=(0, centroids[:, 0].max()), xytext=(0, centroids[:, 0].max() * 0.75),
+                ha="center", arrowprops={"arrowstyle": "->"})
+    ax.set(xlabel="medial-lateral -y (mm)", ylabel="anterior-posterior x (mm)", aspect="equal",
+           title=f"Damage depth after {summary['cycles'] / 1e6:.2f} Mc, seen from above")
+    ax.margins(0.08)
     fig.tight_layout()
     fig.savefig(f"{out}/damage_map.png", dpi=120)
 

@@ -31,8 +31,9 @@ public:
     static int getNumProcessors() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
     /// Calls part(i) once for every i in [0, getNumThreads()), part(0) on the
-    /// calling thread, and returns when all have returned. The first exception
-    /// thrown by a part is rethrown here. One caller at a time. `part` is
+    /// calling thread, and returns when all have returned. If parts throw, one
+    /// exception is rethrown here: part 0's if it threw, otherwise the one a
+    /// helper stored first (first in time, not in index). One caller at a time. `part` is
     /// called by reference, never copied: a section allocates nothing.
     template <class Part>
     void run(Part&& part) {

@@ -36,7 +36,7 @@ public:
     SimTK::State makeState(double indentation, double speed = 0) const;
 
     /// Indentation (m) at which the contact's vertical force equals `load` (N),
-    /// by bisection on the slider position (static equilibrium of the sphere).
+    /// by TOMS 748 (findRoot) on the slider position (static equilibrium of the sphere).
     double findIndentationForLoad(double load) const;
 
 private:
