@@ -54,6 +54,16 @@ find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED CONFIG)
 
+# Install directories for every subdirectory (before any target uses them).
+include(GNUInstallDirs)
+
+# The build tree's data directory, laid out as the installed one: links to
+# the sources, so an edited study or script is seen without reconfiguring.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/kneewear)
+foreach(dir scripts rigs meshes)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/share/kneewear/${dir} SYMBOLIC)
+endforeach()
+
 add_subdirectory(plugin)
 if(KNEEWEAR_FUZZ)
   add_subdirectory(tests/fuzz)
@@ -68,7 +78,6 @@ if(KNEEWEAR_BUILD_TESTS)
 endif()
 
 include(CMakePackageConfigHelpers)
-include(GNUInstallDirs)
 # The command's shipped files, in the source tree's layout so the example
 # studies' relative paths resolve (plugin/common/installation.h).
 set(KNEEWEAR_DATA_DESTINATION ${CMAKE_INSTALL_DATADIR}/kneewear)

@@ -1,5 +1,3 @@
-include(GNUInstallDirs)  # before CMAKE_INSTALL_INCLUDEDIR is used below
-
 add_library(kneewear
   common/fork_join.cc
   common/root_finding.cc
@@ -46,7 +44,7 @@ target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon nlohman
 target_compile_options(kneewear PUBLIC -UNDEBUG)
 target_compile_options(kneewear PRIVATE -Wall -Wextra)
 set_source_files_properties(common/installation.cc PROPERTIES COMPILE_DEFINITIONS
-  "KNEEWEAR_VERSION=\"${PROJECT_VERSION}\";KNEEWEAR_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/kneewear\";KNEEWEAR_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  "KNEEWEAR_VERSION=\"${PROJECT_VERSION}\";KNEEWEAR_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/kneewear\"")
 
 install(TARGETS kneewear EXPORT kneewearTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

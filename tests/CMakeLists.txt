@@ -96,3 +96,9 @@ set_tests_properties(kneewear_run_hardening PROPERTIES LABELS unit TIMEOUT 600)
 add_test(NAME kneewear_installed_command
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/installed.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/installed)
 set_tests_properties(kneewear_installed_command PROPERTIES LABELS unit TIMEOUT 600)
+# Slow (a whole outside build); left out of the sanitizer run, whose static
+# libraries an unsanitized consumer cannot link.
+add_test(NAME kneewear_outside_project
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/consumer)
+set_tests_properties(kneewear_outside_project PROPERTIES LABELS slow TIMEOUT 900)

@@ -13,7 +13,8 @@ add_executable(kneewear_cli
 set_target_properties(kneewear_cli PROPERTIES OUTPUT_NAME kneewear)
 target_link_libraries(kneewear_cli PRIVATE kneewear kneewear_rig_indenter kneewear_rig_cylinder kneewear_rigs CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(kneewear_cli PRIVATE -Wall -Wextra)
-target_compile_definitions(kneewear_cli PRIVATE
-  KNEEWEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# build/bin/kneewear finds build/share/kneewear as an installed one finds
+# PREFIX/share/kneewear (plugin/common/installation.h).
+set_target_properties(kneewear_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 install(TARGETS kneewear_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -20,8 +20,7 @@ std::string getDataDirectory() {
         const fs::path beside = exe.parent_path().parent_path() / "share" / "kneewear";
         if (holdsData(beside)) return beside.lexically_normal().string();
     }
-    if (holdsData(KNEEWEAR_INSTALL_DATA_DIR)) return KNEEWEAR_INSTALL_DATA_DIR;
-    return KNEEWEAR_SOURCE_DATA_DIR;
+    return KNEEWEAR_INSTALL_DATA_DIR;
 }
 
 }  // namespace kneewear

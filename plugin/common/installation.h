@@ -14,8 +14,9 @@ const char* getVersion();
 
 /// The first of these that holds scripts/plot_knee.py: $KNEEWEAR_DATA_DIR;
 /// ../share/kneewear beside the running executable (an installed, possibly
-/// relocated command); the install prefix's share/kneewear configured at
-/// build time; the source tree the library was built from.
+/// relocated command, or the build tree's); otherwise the install prefix's
+/// share/kneewear configured at build time (a program of a user's own
+/// linking the installed library).
 std::string getDataDirectory();
 
 }  // namespace kneewear
