@@ -26,6 +26,9 @@ option(KNEEWEAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(KNEEWEAR_TSAN "Build with ThreadSanitizer (the threaded contact search)" OFF)
 option(KNEEWEAR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(KNEEWEAR_FUZZ "Build only the library and the libFuzzer targets (clang; scripts/fuzz)" OFF)
+# Shared libraries: one rig registry per process, which rig plug-ins loaded by
+# the command (dlopen) register into (rigs/registry.h).
+set(BUILD_SHARED_LIBS ON)
 
 if(KNEEWEAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -56,6 +59,11 @@ find_package(tomlplusplus 3 REQUIRED CONFIG)
 
 # Install directories for every subdirectory (before any target uses them).
 include(GNUInstallDirs)
+# The installed command and tests find the installed libraries beside them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The version for code built against kneewear (rig plug-ins check it).
+configure_file(cmake/kneewear_version.h.in ${PROJECT_BINARY_DIR}/generated/kneewear_version.h @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/generated/kneewear_version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kneewear)
 
 # The build tree's data directory, laid out as the installed one: links to
 # the sources, so an edited study or script is seen without reconfiguring.

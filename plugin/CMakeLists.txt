@@ -37,14 +37,16 @@ add_library(kneewear
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kneewear>)
 target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json PRIVATE assimp::assimp tomlplusplus::tomlplusplus Boost::headers)
 # Every consumer of kneewear includes Simbody: undo any -DNDEBUG its build
 # type adds (the option follows the flags on the command line, so it wins).
 target_compile_options(kneewear PUBLIC -UNDEBUG)
-target_compile_options(kneewear PRIVATE -Wall -Wextra)
+# Calls inside the shared library bind directly (no interposition through the PLT).
+target_compile_options(kneewear PRIVATE -Wall -Wextra -fno-semantic-interposition)
 set_source_files_properties(common/installation.cc PROPERTIES COMPILE_DEFINITIONS
-  "KNEEWEAR_VERSION=\"${PROJECT_VERSION}\";KNEEWEAR_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/kneewear\"")
+  "KNEEWEAR_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/kneewear\"")
 
 install(TARGETS kneewear EXPORT kneewearTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -7,7 +7,7 @@ add_subdirectory(iso14243)
 add_library(kneewear_rigs registry.cc)
 target_include_directories(kneewear_rigs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kneewear/rigs>)
-target_link_libraries(kneewear_rigs PUBLIC kneewear_rig_amti kneewear_rig_iso14243)
+target_link_libraries(kneewear_rigs PUBLIC kneewear_rig_amti kneewear_rig_iso14243 PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(kneewear_rigs PRIVATE -Wall -Wextra)
 set_target_properties(kneewear_rigs PROPERTIES EXPORT_NAME rigs)
 

@@ -1,5 +1,11 @@
 #include "registry.h"
 
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "amti/amti_study.h"
@@ -48,6 +54,62 @@ const RigType& findRigType(const Study& study) {
     throw InputError(study.source.empty() ? "(study)" : study.source,
                      "field 'rig' = \"" + study.rig + "\" is not a registered rig",
                      "Registered rigs: " + known + " (kneewear rigs)");
+}
+
+std::vector<std::string> loadRigPlugin(const std::string& path) {
+    static std::set<std::string> loaded;
+    std::error_code ec;
+    const std::string key = std::filesystem::weakly_canonical(path, ec).string();
+    if (loaded.count(key)) return {};
+    const std::string fix = "Build the plug-in against this kneewear (" + std::string(getVersion()) +
+                            ") with KNEEWEAR_RIG_PLUGIN (rigs/README.md)";
+    void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!library) throw InputError(path, std::string("cannot be loaded as a rig plug-in: ") + dlerror(), fix);
+    using VersionFn = const char* (*)();
+    using RegisterFn = void (*)();
+    const auto version = reinterpret_cast<VersionFn>(dlsym(library, "kneewear_rig_plugin_version"));
+    const auto registerRigs = reinterpret_cast<RegisterFn>(dlsym(library, "kneewear_rig_plugin_register"));
+    if (!version || !registerRigs) {
+        dlclose(library);
+        throw InputError(path, "is a shared library but not a kneewear rig plug-in (no KNEEWEAR_RIG_PLUGIN entry points)", fix);
+    }
+    if (std::string(version()) != getVersion()) {
+        const std::string built = version();
+        dlclose(library);
+        throw InputError(path, "was built against kneewear " + built + ", this is kneewear " + getVersion(), fix);
+    }
+    const size_t before = getRigTypes().size();
+    registerRigs();  // the library stays loaded: its rigs' code lives in it
+    loaded.insert(key);
+    std::vector<std::string> names;
+    for (size_t i = before; i < getRigTypes().size(); ++i) names.push_back(getRigTypes()[i].name);
+    if (names.empty()) throw InputError(path, "registered no rig", "Call kneewear::addRigType() in its registration");
+    return names;
+}
+
+std::string findRigPlugin(const std::string& name, const std::string& folder) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (name.find('/') != std::string::npos) {
+        const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(folder) / name;
+        if (!fs::exists(p, ec)) throw InputError(p.string(), "rig plug-in does not exist", "Check the path");
+        return p.lexically_normal().string();
+    }
+    std::vector<std::string> places;
+    if (const char* env = std::getenv("KNEEWEAR_PLUGIN_PATH")) {
+        std::stringstream list(env);
+        for (std::string dir; std::getline(list, dir, ':');)
+            if (!dir.empty()) places.push_back(dir);
+    }
+    places.push_back(folder);
+    std::string looked;
+    for (const std::string& dir : places) {
+        const fs::path p = fs::path(dir) / name;
+        if (fs::exists(p, ec)) return p.lexically_normal().string();
+        looked += (looked.empty() ? "" : ", ") + dir;
+    }
+    throw InputError(name, "rig plug-in not found (looked in " + looked + ")",
+                     "Give its path, or add its folder to KNEEWEAR_PLUGIN_PATH");
 }
 
 std::unique_ptr<Rig> makeRig(const Study& study, std::vector<std::string>* warnings) {

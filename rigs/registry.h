@@ -1,6 +1,10 @@
 // The simulator machines kneewear knows, by name: the one place a rig is
 // registered (registry.cc), listed by `kneewear rigs`, named by a study's
-// `rig` field. Code outside this repository adds its own with addRigType().
+// `rig` field. Code outside this repository adds its own with addRigType(),
+// in its own program or as a rig plug-in: a shared library that the command
+// loads (`--plugin`, a study's `plugins`) and that registers its rigs
+// through KNEEWEAR_RIG_PLUGIN. kneewear is a shared library, so the command
+// and its plug-ins share this one registry.
 #pragma once
 
 #include <functional>
@@ -10,6 +14,7 @@
 
 #include "driver/rig.h"
 #include "io/study.h"
+#include "kneewear_version.h"
 
 namespace kneewear {
 
@@ -36,4 +41,28 @@ const RigType& findRigType(const Study& study);
 /// findRigType(study).make(study, warnings).
 std::unique_ptr<Rig> makeRig(const Study& study, std::vector<std::string>* warnings = nullptr);
 
+/// Loads the rig plug-in at `path` (dlopen) and calls its registration: the
+/// rigs it adds are then found by name like the built-in ones. Returns their
+/// names. InputError naming the path if the library cannot be loaded, has no
+/// KNEEWEAR_RIG_PLUGIN entry points, was built against another kneewear
+/// version, or registers no rig. Loading the same path twice is a no-op.
+std::vector<std::string> loadRigPlugin(const std::string& path);
+
+/// Where a plug-in named `name` is: a name with a '/' is a path (relative to
+/// `folder`, e.g. the study's); a bare file name is looked for in each
+/// folder of $KNEEWEAR_PLUGIN_PATH (':'-separated), then in `folder`.
+/// InputError listing where it looked if it is nowhere.
+std::string findRigPlugin(const std::string& name, const std::string& folder);
+
 }  // namespace kneewear
+
+/// Defines a rig plug-in's entry points: `registerRigs` (a function taking
+/// nothing) calls kneewear::addRigType() for each of the plug-in's rigs. The
+/// plug-in also reports the kneewear version it was compiled against, which
+/// must match the command's. Use once, at namespace scope, in a shared
+/// library (CMake: add_library(NAME MODULE ...) linking kneewear::rigs).
+#define KNEEWEAR_RIG_PLUGIN(registerRigs)                                                              \
+    extern "C" __attribute__((visibility("default"))) const char* kneewear_rig_plugin_version() {     \
+        return KNEEWEAR_VERSION_STRING;                                                                \
+    }                                                                                                  \
+    extern "C" __attribute__((visibility("default"))) void kneewear_rig_plugin_register() { registerRigs(); }

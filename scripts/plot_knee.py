@@ -27,7 +27,9 @@ def read_evolution(out):
     with open(f"{out}/evolution.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     col = lambda name: np.array([0.0] + [float(r[name]) for r in rows])
-    return col, np.array([0.0] + [float(r["end_cycles"]) / 1e6 for r in rows])
+    # The rig's regions (medial and lateral on the knee rigs), then "total".
+    regions = [c[: -len("_wear_volume_mm3")] for c in rows[0] if c.endswith("_wear_volume_mm3")] if rows else []
+    return col, np.array([0.0] + [float(r["end_cycles"]) / 1e6 for r in rows]), [r for r in regions if r != "total"]
 
 
 def read_vtp(path):
@@ -39,10 +41,11 @@ def read_vtp(path):
 
 
 def main(out):
-    col, mc = read_evolution(out)
+    col, mc, regions = read_evolution(out)
     summary = json.load(open(f"{out}/summary.json"))
     k, sd = summary["wear_factor_mm3_per_Nm"], summary["wear_factor_sd_mm3_per_Nm"]
-    medial_negative = summary["fingerprint"]["study"]["implant"]["medial_side"] == "-y"
+    implant = summary["fingerprint"]["study"].get("implant", {})
+    knee = set(regions) == {"medial", "lateral"} and "medial_side" in implant
 
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     volume = col("total_wear_volume_mm3")
@@ -57,7 +60,7 @@ def main(out):
     fig.savefig(f"{out}/wear_volume.png", dpi=120)
 
     fig, (ax_d, ax_a) = plt.subplots(1, 2, figsize=(11, 4.2))
-    for region, color in (("medial", "C0"), ("lateral", "C1")):
+    for region, color in zip(regions, [f"C{i}" for i in range(10)]):
         damage, wear = col(f"{region}_damage_depth_mm"), col(f"{region}_wear_depth_mm")
         ax_d.plot(mc, damage, "o-", color=color, label=f"{region} damage")
         ax_d.plot(mc, wear, ":", color=color, label=f"{region} wear")
@@ -67,8 +70,9 @@ def main(out):
         ax_d.fill_between(mc, damage - wear * sd / k, damage + wear * sd / k, color=color, alpha=0.15,
                           label=f"{region} k +- 1 SD")
         ax_a.plot(mc, col(f"{region}_damage_area_mm2"), "o-", color=color, label=region)
-    ax_d.set(xlabel="cycles (Mc)", ylabel="depth (mm)", title="Maximum depth per condyle")
-    ax_a.set(xlabel="cycles (Mc)", ylabel="area (mm$^2$)", title="Damage area per condyle")
+    per = "per condyle" if knee else "per region"
+    ax_d.set(xlabel="cycles (Mc)", ylabel="depth (mm)", title=f"Maximum depth {per}")
+    ax_a.set(xlabel="cycles (Mc)", ylabel="area (mm$^2$)", title=f"Damage area {per}")
     ax_d.legend()
     ax_a.legend()
     fig.tight_layout()
@@ -85,8 +89,10 @@ def main(out):
     fig.colorbar(shade, ax=ax, label="damage depth (mm)")
     centroids = points[triangles].mean(axis=1)
     x_mid = 0.5 * (centroids[:, 0].min() + centroids[:, 0].max())
-    for negative, side in ((True, centroids[:, 1] < 0), (False, centroids[:, 1] >= 0)):
-        name = "medial" if negative == medial_negative else "lateral"
+    medial_negative = knee and implant["medial_side"] == "-y"
+    halves = ((True, centroids[:, 1] < 0), (False, centroids[:, 1] >= 0)) if knee else ((True, centroids[:, 1] == centroids[:, 1]),)
+    for negative, side in halves:
+        name = ("medial" if negative == medial_negative else "lateral") if knee else "whole surface"
         i = np.flatnonzero(side)[np.argmax(damage[side])]
         u, v = -centroids[i, 1], centroids[i, 0]
         ax.plot(u, v, "r+", markersize=14, mew=2)
@@ -95,9 +101,11 @@ def main(out):
                     xytext=(-8 if u > 0 else 8, -14 if v > x_mid else 10), textcoords="offset points",
                     ha="right" if u > 0 else "left")
         ax.text(np.mean(-centroids[side, 1]), centroids[:, 0].min(), name, ha="center", va="top", fontsize=11)
-    ax.annotate("anterior", xy=(0, centroids[:, 0].max()), xytext=(0, centroids[:, 0].max() * 0.75),
-                ha="center", arrowprops={"arrowstyle": "->"})
-    ax.set(xlabel="medial-lateral -y (mm)", ylabel="anterior-posterior x (mm)", aspect="equal",
+    if knee:
+        ax.annotate("anterior", xy=(0, centroids[:, 0].max()), xytext=(0, centroids[:, 0].max() * 0.75),
+                    ha="center", arrowprops={"arrowstyle": "->"})
+    ax.set(xlabel="medial-lateral -y (mm)" if knee else "-y (mm)",
+           ylabel="anterior-posterior x (mm)" if knee else "x (mm)", aspect="equal",
            title=f"Damage depth after {summary['cycles'] / 1e6:.2f} Mc, seen from above")
     ax.margins(0.08)
     fig.tight_layout()

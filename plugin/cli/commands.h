@@ -3,6 +3,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace kneewear::cli {
 
@@ -23,6 +24,7 @@ struct RunOptions {
     bool overwrite = false;    ///< remove an earlier run's result files first
     bool skipFigures = false;  ///< write no PNG figures
     int threads = 0;           ///< per contact evaluation, 0 for one per processor (Study::threads)
+    std::vector<std::string> plugins;  ///< rig plug-ins to load besides the study's (--plugin)
 };
 
 /// Full damage prediction of a study into `outDir`. A stopped run (failed
@@ -37,8 +39,13 @@ int runStudy(const std::string& studyPath, const std::string& outDir, const RunO
 /// the script's exit status and the end of its output if it fails.
 void makeFigures(const std::string& script, const std::string& outDir);
 
-/// Lists the registered rigs, one line each, with their example studies.
-int runListRigs(std::ostream& out);
+/// Loads rig plug-ins (paths or file names, rigs/registry.h findRigPlugin)
+/// relative to `folder`.
+void loadRigPlugins(const std::vector<std::string>& names, const std::string& folder);
+
+/// Lists the registered rigs (after loading `plugins`), one line each, with
+/// their example studies.
+int runListRigs(const std::vector<std::string>& plugins, std::ostream& out);
 
 /// Writes the default parametric implant's meshes (binary STL, mm) to `outDir`.
 int runMeshImplant(const std::string& outDir, std::ostream& out);

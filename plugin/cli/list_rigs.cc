@@ -1,4 +1,5 @@
 // `kneewear rigs`: the registered simulator machines.
+#include <filesystem>
 #include <iomanip>
 
 #include "cli/commands.h"
@@ -6,7 +7,12 @@
 
 namespace kneewear::cli {
 
-int runListRigs(std::ostream& out) {
+void loadRigPlugins(const std::vector<std::string>& names, const std::string& folder) {
+    for (const std::string& name : names) loadRigPlugin(findRigPlugin(name, folder));
+}
+
+int runListRigs(const std::vector<std::string>& plugins, std::ostream& out) {
+    loadRigPlugins(plugins, std::filesystem::current_path().string());
     size_t width = 0;
     for (const RigType& t : getRigTypes()) width = std::max(width, t.name.size());
     for (const RigType& t : getRigTypes()) {

@@ -54,6 +54,8 @@ int main(int argc, char** argv) {
     run->add_flag("--overwrite", runOptions.overwrite,
                   "Remove an earlier run's result files from the folder first (without it such a folder is refused)");
     run->add_flag("--no-figures", runOptions.skipFigures, "Write no PNG figures (scripts/plot_knee.py can make them later)");
+    run->add_option("--plugin", runOptions.plugins,
+                    "Rig plug-in to load (a shared library; a bare name is searched on KNEEWEAR_PLUGIN_PATH); repeatable");
     run->add_option("--threads", runOptions.threads,
                     "Threads per contact evaluation (0: one per processor); results do not depend on it")
         ->check(CLI::Range(0, 256));
@@ -63,6 +65,8 @@ int main(int argc, char** argv) {
     });
 
     CLI::App* rigs = app.add_subcommand("rigs", "Lists the simulator machines a study can name (its `rig` field)");
+    std::vector<std::string> rigPlugins;
+    rigs->add_option("--plugin", rigPlugins, "Rig plug-in to load first; repeatable");
 
     CLI::App* mesh = app.add_subcommand("mesh", "Writes generated meshes");
     mesh->require_subcommand(1);
@@ -134,7 +138,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (run->parsed()) return kneewear::cli::runStudy(study, runOut, runOptions, std::cout);
-        if (rigs->parsed()) return kneewear::cli::runListRigs(std::cout);
+        if (rigs->parsed()) return kneewear::cli::runListRigs(rigPlugins, std::cout);
         if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
         if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);

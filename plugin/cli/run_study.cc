@@ -255,6 +255,8 @@ int runStudy(const std::string& studyPath, const std::string& outDir, const RunO
     const Clock::time_point start = Clock::now();
     Study study = readStudy(studyPath);
     study.threads = options.threads;
+    loadRigPlugins(study.plugins, fs::absolute(studyPath).parent_path().string());
+    loadRigPlugins(options.plugins, fs::current_path().string());
     checkOutputFolder(outDir);
     prepareOutputFolder(outDir, options);
     std::vector<std::string> warnings;

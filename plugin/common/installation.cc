@@ -3,9 +3,11 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "kneewear_version.h"
+
 namespace kneewear {
 
-const char* getVersion() { return KNEEWEAR_VERSION; }
+const char* getVersion() { return KNEEWEAR_VERSION_STRING; }
 
 std::string getDataDirectory() {
     namespace fs = std::filesystem;

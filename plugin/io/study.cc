@@ -76,6 +76,7 @@ Study readStudy(const std::string& file) {
     s.source = file;
     StudySection top(root, "", file);
     s.rig = top.text("rig", s.rig);
+    s.plugins = top.texts("plugins");
     s.station = top.sub("station");
     if (!s.station.is_null() && !s.station.is_object())
         throw InputError(file, "field 'station' is not a table", "Write the rig's parameters as [station]");
@@ -92,14 +93,6 @@ Study readStudy(const std::string& file) {
     s.insertPose = readPose(implant, "insert_pose", SimTK::Transform());
     s.medialSide = implant.text("medial_side", s.medialSide, {"-y", "+y"});
     implant.rejectUnknown();
-    if (s.femoralMesh.empty() || s.insertMesh.empty())
-        throw InputError(file, "fields 'implant.femoral' and 'implant.insert' are required",
-                         "Name the femoral and insert articular-surface mesh files (see " +
-                             std::string(root.empty() ? "an example study: the file is empty" : "rigs/amti/default.toml") +
-                             ")");
-    if (s.backingMesh.empty() && !s.thickness)
-        throw InputError(file, "neither 'implant.backing' nor 'implant.thickness_mm' is given",
-                         "Name the insert's underside mesh, or give a constant thickness");
 
     const json wavesJ = top.sub("waveforms");
     StudySection waves(wavesJ, "waveforms", file);
@@ -112,7 +105,6 @@ Study readStudy(const std::string& file) {
         for (const auto& [key, value] : colsJ.items())
             if (key != "time") s.columns[key] = cols.text(key, "");
     waves.rejectUnknown();
-    if (s.waveformsFile.empty()) throw InputError(file, "field 'waveforms.file' is required", "Name a CSV, .sto or .mot file");
 
     const json matJ = top.sub("material");
     StudySection mat(matJ, "material", file);
@@ -154,6 +146,7 @@ std::string describeStudy(const Study& s) {
     const SimTK::Vec3 fa = s.femoralPose.R().convertRotationToBodyFixedXYZ() * (180 / SimTK::Pi);
     const SimTK::Vec3 ia = s.insertPose.R().convertRotationToBodyFixedXYZ() * (180 / SimTK::Pi);
     json j = {{"rig", s.rig},
+              {"plugins", s.plugins},
               {"implant",
                {{"femoral", s.femoralMesh},
                 {"insert", s.insertMesh},
@@ -195,6 +188,10 @@ std::string describeStudy(const Study& s) {
 void checkStudyInputFile(const Study& study, const std::string& field, const std::string& path) {
     namespace fs = std::filesystem;
     std::error_code ec;
+    if (path.empty())
+        throw InputError(study.source.empty() ? "(study)" : study.source,
+                         "field '" + field + "' is required by rig '" + study.rig + "'",
+                         "Name the file (see the rig's example study: kneewear rigs)");
     if (fs::exists(path, ec)) return;
     const std::string folder =
         study.source.empty() ? std::string("the working directory") : fs::absolute(study.source).parent_path().string();

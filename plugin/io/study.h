@@ -8,6 +8,10 @@
 // The common sections are read here. What depends on the machine - which
 // waveforms it reads ([waveforms.columns]) and its own parameters
 // ([station]) - is kept as written and read by the rig (rigs/README.md).
+// Nothing is required here: a rig that reads the implant or the waveforms
+// requires their files when it reads them (loadKneeImplant,
+// readStudyWaveforms), so a machine that makes its own geometry carries no
+// dummy paths. Unknown fields and sections are errors.
 #pragma once
 
 #include <map>
@@ -27,6 +31,10 @@ namespace kneewear {
 struct Study {
     std::string source;                   ///< the study file ("" for built-in defaults)
     std::string rig = "amti";             ///< registered rig name (kneewear rigs)
+    /// Rig plug-ins to load before the rig is made (`plugins`, as written:
+    /// paths relative to the study's folder, or file names searched on
+    /// $KNEEWEAR_PLUGIN_PATH; rigs/registry.h).
+    std::vector<std::string> plugins;
 
     // [implant] (paths resolved against the study file's folder)
     std::string femoralMesh, insertMesh, backingMesh;

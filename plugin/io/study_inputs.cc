@@ -21,6 +21,10 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
     };
     implant.femoralInF = load("implant.femoral", study.femoralMesh);
     implant.insertInI = load("implant.insert", study.insertMesh);
+    if (study.backingMesh.empty() && !study.thickness)
+        throw InputError(study.source.empty() ? "(study)" : study.source,
+                         "neither 'implant.backing' nor 'implant.thickness_mm' is given",
+                         "Name the insert's underside mesh, or give a constant thickness");
     implant.thickness = study.thickness ? makeUniformThickness(implant.insertInI, *study.thickness)
                                         : calcThicknessToBacking(implant.insertInI, load("implant.backing", study.backingMesh));
     implant.X_GF0 = study.femoralPose;

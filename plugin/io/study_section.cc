@@ -63,6 +63,18 @@ bool StudySection::flag(const std::string& key, bool fallback) {
     return v->get<bool>();
 }
 
+std::vector<std::string> StudySection::texts(const std::string& key) {
+    const json* v = find(key);
+    if (!v) return {};
+    if (!v->is_array()) fail(key, "must be an array of strings");
+    std::vector<std::string> out;
+    for (const json& e : *v) {
+        if (!e.is_string()) fail(key, "must be an array of strings, not holding " + e.dump());
+        out.push_back(e.get<std::string>());
+    }
+    return out;
+}
+
 SimTK::Vec3 StudySection::vec3(const std::string& key, const SimTK::Vec3& fallback) {
     const json* v = find(key);
     if (!v) return fallback;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "common/simbody.h"
 
@@ -27,6 +28,8 @@ public:
     /// A string, one of `allowed` when that is not empty.
     std::string text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed = {});
     bool flag(const std::string& key, bool fallback);
+    /// An array of strings, or empty when absent.
+    std::vector<std::string> texts(const std::string& key);
     SimTK::Vec3 vec3(const std::string& key, const SimTK::Vec3& fallback);
     /// A sub-table (null when absent), to read with its own StudySection.
     nlohmann::json sub(const std::string& key);

@@ -6,6 +6,7 @@
 
 #include "common/input_error.h"
 #include "common/test_helpers.h"
+#include "io/study_inputs.h"
 
 namespace kneewear {
 
@@ -81,8 +82,13 @@ TEST(Study, BadFieldsNameTheFieldAndTheFile) {
     expectInputError([&] { readStudy(choice); }, {"choice.toml", "evolution.method", "\"variable\""});
     const std::string syntax = writeTestFile("syntax.toml", "[implant\n");
     expectInputError([&] { readStudy(syntax); }, {"syntax.toml", "TOML"});
-    const std::string missing = writeTestFile("missing.toml", "[waveforms]\nfile = \"w.csv\"\n");
-    expectInputError([&] { readStudy(missing); }, {"missing.toml", "implant.femoral"});
+    // The implant's files are required by the rigs that read them, not by
+    // every study (a pin-on-disc machine makes its own geometry).
+    const std::string missing = writeTestFile("missing.toml", "rig = \"amti\"\n[waveforms]\nfile = \"w.csv\"\n");
+    const Study noImplant = readStudy(missing);
+    expectInputError([&] { loadKneeImplant(noImplant); }, {"missing.toml", "implant.femoral", "required by rig 'amti'"});
+    const Study machineOnly = readStudy(writeTestFile("machine.toml", "rig = \"pin-on-disc\"\n[station]\nload_N = 100.0\n"));
+    EXPECT_TRUE(machineOnly.femoralMesh.empty() && machineOnly.waveformsFile.empty());
     const std::string top = writeTestFile("top.toml", std::string("rgi = \"amti\"\n") + kMinimal);
     expectInputError([&] { readStudy(top); }, {"top.toml", "unknown field 'rgi'"});
     // Issue 11: 12.7 frames were truncated to 12, silently.
