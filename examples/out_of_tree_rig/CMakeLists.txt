@@ -5,7 +5,7 @@
 #   cmake --build b
 #   PREFIX/bin/kneewear rigs --plugin b/libpin_on_disc.so
 #   PREFIX/bin/kneewear run examples/out_of_tree_rig/pin_on_disc.toml --plugin b/libpin_on_disc.so --out out
-#   b/pin_on_disc_archard
+#   b/pin_on_disc_archard examples/out_of_tree_rig/pin_on_disc.toml out-library
 # CI builds and runs all three against a temporary prefix (tests/cli/consumer.sh).
 cmake_minimum_required(VERSION 3.18)
 project(pin_on_disc LANGUAGES CXX)

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "run/study_run.h"
+
 namespace kneewear::cli {
 
 /// Sphere-indenter contact demo: static equilibrium under a load, printed
@@ -18,26 +20,14 @@ int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 /// about 4k, 16k and 64k elements, with peak memory.
 int runCycleBench(bool json, double secondsPerCase, std::ostream& out);
 
-/// Options of `kneewear run`.
-struct RunOptions {
-    bool resume = false;       ///< continue from the folder's checkpoint
-    bool overwrite = false;    ///< remove an earlier run's result files first
-    bool skipFigures = false;  ///< write no PNG figures
-    int threads = 0;           ///< per contact evaluation, 0 for one per processor (Study::threads)
-    std::vector<std::string> plugins;  ///< rig plug-ins to load besides the study's (--plugin)
-};
-
-/// Full damage prediction of a study into `outDir`. A stopped run (failed
-/// simulation, worn-through insert) still writes what it finished
-/// (summary.json with "complete": false, evolution.csv, figures) and
-/// returns 1; figures asked for and not made also return 1.
-int runStudy(const std::string& studyPath, const std::string& outDir, const RunOptions& options,
-             std::ostream& out);
-
-/// Runs /usr/bin/python3 on scripts/`script` (in getDataDirectory()) with
-/// `outDir` as its argument, without a shell. Throws std::runtime_error with
-/// the script's exit status and the end of its output if it fails.
-void makeFigures(const std::string& script, const std::string& outDir);
+/// `kneewear run`: reads the study, loads its and `plugins`' rig plug-ins,
+/// makes the rig and runs the pipeline (run/study_run.h) into `outDir`.
+/// A stopped run (failed simulation, worn-through insert) and figures asked
+/// for and not made end in std::runtime_error (exit 1) after every output
+/// was written.
+/// `threads`: per contact evaluation, 0 for one per processor (Study::threads).
+int runStudy(const std::string& studyPath, const std::string& outDir, const StudyRunOptions& options, int threads,
+             const std::vector<std::string>& plugins, std::ostream& out);
 
 /// Loads rig plug-ins (paths or file names, rigs/registry.h findRigPlugin)
 /// relative to `folder`.

@@ -47,16 +47,18 @@ int main(int argc, char** argv) {
 
     CLI::App* run = app.add_subcommand("run", "Predicts wear and creep of a study (default: the AMTI default case)");
     std::string study = kneewear::getDataDirectory() + "/rigs/amti/default.toml", runOut = "kneewear-out";
-    kneewear::cli::RunOptions runOptions;
+    kneewear::StudyRunOptions runOptions;
+    int runThreads = 0;
+    std::vector<std::string> runPlugins;
     run->add_option("study", study, "Study file (.toml or .json)");
     run->add_option("--out", runOut, "Output folder (created)");
     run->add_flag("--resume", runOptions.resume, "Continue from the folder's checkpoint");
     run->add_flag("--overwrite", runOptions.overwrite,
                   "Remove an earlier run's result files from the folder first (without it such a folder is refused)");
     run->add_flag("--no-figures", runOptions.skipFigures, "Write no PNG figures (scripts/plot_knee.py can make them later)");
-    run->add_option("--plugin", runOptions.plugins,
+    run->add_option("--plugin", runPlugins,
                     "Rig plug-in to load (a shared library; a bare name is searched on KNEEWEAR_PLUGIN_PATH); repeatable");
-    run->add_option("--threads", runOptions.threads,
+    run->add_option("--threads", runThreads,
                     "Threads per contact evaluation (0: one per processor); results do not depend on it")
         ->check(CLI::Range(0, 256));
     run->callback([&] {
@@ -137,7 +139,7 @@ int main(int argc, char** argv) {
         return kExitBadInput;
     }
     try {
-        if (run->parsed()) return kneewear::cli::runStudy(study, runOut, runOptions, std::cout);
+        if (run->parsed()) return kneewear::cli::runStudy(study, runOut, runOptions, runThreads, runPlugins, std::cout);
         if (rigs->parsed()) return kneewear::cli::runListRigs(rigPlugins, std::cout);
         if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);

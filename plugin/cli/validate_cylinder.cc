@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "run/figures.h"
 #include "common/input_error.h"
 #include "cylinder/cylinder_validation.h"
 

@@ -1,5 +1,7 @@
 #include "common/installation.h"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <filesystem>
 
@@ -21,6 +23,13 @@ std::string getDataDirectory() {
     if (!ec) {
         const fs::path beside = exe.parent_path().parent_path() / "share" / "kneewear";
         if (holdsData(beside)) return beside.lexically_normal().string();
+    }
+    // A program of a user's own: beside the shared library it loaded (PREFIX/lib).
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&getDataDirectory), &info) && info.dli_fname) {
+        const fs::path library = fs::absolute(info.dli_fname, ec);
+        const fs::path beside = library.parent_path().parent_path() / "share" / "kneewear";
+        if (!ec && holdsData(beside)) return beside.lexically_normal().string();
     }
     return KNEEWEAR_INSTALL_DATA_DIR;
 }

@@ -14,9 +14,10 @@ const char* getVersion();
 
 /// The first of these that holds scripts/plot_knee.py: $KNEEWEAR_DATA_DIR;
 /// ../share/kneewear beside the running executable (an installed, possibly
-/// relocated command, or the build tree's); otherwise the install prefix's
-/// share/kneewear configured at build time (a program of a user's own
-/// linking the installed library).
+/// relocated command, or the build tree's); ../share/kneewear beside the
+/// loaded libkneewear (a program of a user's own linking the installed
+/// library); otherwise the install prefix's share/kneewear configured at
+/// build time.
 std::string getDataDirectory();
 
 }  // namespace kneewear

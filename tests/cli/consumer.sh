@@ -49,7 +49,11 @@ got = s["total"]["wear_volume_mm3"]
 print(f"pin on disc through kneewear run: {got:.6f} mm^3, Archard {expected:.6f} mm^3, ratio {got / expected:.6f}")
 assert abs(got / expected - 1) < 1e-3 and s["complete"]
 PY
-"$rig/build/pin_on_disc_archard" || fail "the library program's wear volume is off Archard's law"
+"$rig/build/pin_on_disc_archard" "$rig/pin_on_disc.toml" "$work/pod_library" > "$work/pod_library.log" 2>&1 ||
+  fail "the library program: $(tail -5 "$work/pod_library.log")"
+for f in summary.json evolution.csv simulation_001_insert.vtp damage_map.png; do
+  [ -s "$work/pod_library/$f" ] || fail "the library pipeline wrote no $f"
+done
 # A library that is not a plug-in, and a missing one: clear errors, exit 2.
 "$kneewear" rigs --plugin "$prefix/lib/libkneewear.so" > "$work/notplugin.log" 2>&1
 [ $? -eq 2 ] && grep -q "not a kneewear rig plug-in" "$work/notplugin.log" || fail "non-plug-in library: $(cat "$work/notplugin.log")"

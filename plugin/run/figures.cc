@@ -2,11 +2,12 @@
 // must never reach one).
 #include <stdexcept>
 
-#include "cli/commands.h"
+#include "run/figures.h"
+
 #include "common/installation.h"
 #include "common/subprocess.h"
 
-namespace kneewear::cli {
+namespace kneewear {
 
 void makeFigures(const std::string& script, const std::string& outDir) {
     const std::string python = "/usr/bin/python3", path = getDataDirectory() + "/scripts/" + script;
@@ -21,4 +22,4 @@ void makeFigures(const std::string& script, const std::string& outDir) {
                              "with --no-figures)");
 }
 
-}  // namespace kneewear::cli
+}  // namespace kneewear

@@ -1,0 +1,347 @@
+#include "run/study_run.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "common/installation.h"
+#include "io/result_files.h"
+#include "run/figures.h"
+
+namespace kneewear {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double getPeakMemoryMegabytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss / 1024.0;  // Linux reports kB
+}
+
+double getSecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Fails before any long work if DIR cannot hold results.
+void checkOutputFolder(const std::string& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    const std::string probe = dir + "/.kneewear_write_test";
+    std::ofstream out(probe);
+    out << "ok";
+    out.close();
+    if (ec || !out)
+        throw InputError(
+            dir, "output folder cannot be created or written" + (ec ? ": " + ec.message() : std::string()),
+            "Choose a writable --out folder");
+    fs::remove(probe, ec);
+}
+
+// The files a run writes into its folder; nothing else there is touched.
+bool isRunOutput(const std::string& name) {
+    static const std::regex owned(
+        R"((simulation_[0-9]{3,}(\.sto|\.csv|_insert\.vtp))|insert\.pvd|summary\.json|evolution\.csv|)"
+        R"(checkpoint\.json(\.tmp)?|wear_volume\.png|depth_area\.png|damage_map\.png)");
+    return std::regex_match(name, owned);
+}
+
+std::vector<fs::path> findRunOutputs(const std::string& dir) {
+    std::vector<fs::path> found;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir))
+        if (isRunOutput(e.path().filename().string())) found.push_back(e.path());
+    std::sort(found.begin(), found.end());
+    return found;
+}
+
+void removeFiles(const std::vector<fs::path>& files) {
+    for (const fs::path& f : files) {
+        std::error_code ec;
+        fs::remove(f, ec);
+        if (ec) throw InputError(f.string(), "cannot be removed: " + ec.message(), "Check the folder's permissions");
+    }
+}
+
+// A folder holding an earlier run is refused unless the run resumes it or
+// replaces it (--overwrite), so no stale simulation file sits beside new ones.
+void prepareOutputFolder(const std::string& dir, const StudyRunOptions& options) {
+    if (options.resume) return;  // the checkpoint owns the folder; stale simulations go as they are redone
+    const std::vector<fs::path> earlier = findRunOutputs(dir);
+    if (earlier.empty()) return;
+    if (!options.overwrite) {
+        std::string names;
+        for (size_t i = 0; i < earlier.size() && i < 4; ++i) names += (i ? ", " : "") + earlier[i].filename().string();
+        if (earlier.size() > 4) names += ", ...";
+        throw InputError(dir, "holds " + std::to_string(earlier.size()) + " result files of an earlier run (" + names + ")",
+                         "Resume it with --resume, choose another --out, or pass --overwrite to remove those files first");
+    }
+    removeFiles(earlier);
+    std::cerr << "kneewear: --overwrite: removed " << earlier.size() << " result files of an earlier run from " << dir
+              << '\n';
+}
+
+// Simulation files numbered `first` or later: left by a run killed before
+// its checkpoint, or by a longer earlier run; the resumed run rewrites them.
+void removeSimulationFilesFrom(const std::string& dir, int first) {
+    static const std::regex numbered(R"(simulation_([0-9]{3,})(\.sto|\.csv|_insert\.vtp))");
+    std::vector<fs::path> stale;
+    std::smatch m;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (std::regex_match(name, m, numbered) && std::stoi(m[1].str()) >= first) stale.push_back(e.path());
+    }
+    removeFiles(stale);
+}
+
+std::string formatSimulationName(int simulation) {
+    char name[32];
+    std::snprintf(name, sizeof name, "simulation_%03d", simulation);
+    return name;
+}
+
+nlohmann::json toJson(const DamageMeasures& m, double cycles, double density) {
+    return {{"wear_volume_mm3", m.wearVolume * 1e9},
+            {"damage_volume_mm3", m.damageVolume * 1e9},
+            {"wear_depth_mm", m.wearDepth * 1e3},
+            {"damage_depth_mm", m.damageDepth * 1e3},
+            {"wear_area_mm2", m.wearArea * 1e6},
+            {"damage_area_mm2", m.damageArea * 1e6},
+            {"wear_mass_mg", milligramsFromVolume(m.wearVolume, density)},
+            {"wear_rate_mm3_per_Mc", cycles > 0 ? m.wearVolume * 1e9 / (cycles / 1e6) : 0.0}};
+}
+
+// The rig's frame outputs, then the contact force, area and peak pressure
+// per region and in total, at each of one simulation's frames.
+void writeSimulationFrames(const std::string& base, const Rig& rig, const SimulationView& view) {
+    const std::vector<std::string>& names = rig.getContact().getParameters().regions.names;
+    std::vector<NamedColumn> cols = {{"time", {}}};
+    for (size_t i = 0; i < view.frames.size(); ++i) {
+        const std::vector<FrameOutput> outputs = rig.calcFrameOutputs(view.frames[i]);
+        const ContactReport& r = view.reports[i];
+        std::vector<std::pair<std::string, double>> row = {{"time", view.frames[i].getTime()}};
+        for (const FrameOutput& o : outputs) row.emplace_back(o.name, o.value);
+        // Force along the layer body's (insert's) z axis as the load cell measures it.
+        row.emplace_back("contact_force_total_N", -r.total.forceOnLayerInG[2]);
+        for (size_t k = 0; k < names.size(); ++k)
+            row.emplace_back("contact_force_" + names[k] + "_N", -r.regions[k].forceOnLayerInG[2]);
+        row.emplace_back("contact_area_total_mm2", r.total.contactArea * 1e6);
+        row.emplace_back("peak_pressure_MPa", r.total.peakPressure * 1e-6);
+        if (i == 0)
+            for (size_t c = 1; c < row.size(); ++c) cols.push_back({row[c].first, {}});
+        for (size_t c = 0; c < row.size(); ++c) cols[c].second.push_back(row[c].second);
+    }
+    writeStoAndCsv(base, "kneewear simulation frames", cols);
+}
+
+void writeInsertVtp(const std::string& path, Rig& rig, const SimulationView& view) {
+    const SurfaceMesh& insert = rig.getContact().getLayerSurface();
+    const int n = insert.getNumElements();
+    std::vector<double> peak(n, 0.0), thicknessMm = rig.getContact().getParameters().thickness;
+    for (const ContactReport& r : view.reports)
+        for (const ElementContact& c : r.proximity) peak[c.element] = std::max(peak[c.element], c.pressure * 1e-6);
+    for (double& h : thicknessMm) h *= 1e3;
+    const DamageState& d = rig.updDamageField().getState();
+    std::vector<double> wear(d.wearDepth), creep(d.creepDepth), damage(n);
+    for (int e = 0; e < n; ++e) {
+        damage[e] = d.getDamageDepth(e) * 1e3;
+        wear[e] *= 1e3;
+        creep[e] *= 1e3;
+    }
+    writeVtp(path, insert,
+             {{"wear_depth_mm", wear},
+              {"creep_depth_mm", creep},
+              {"damage_depth_mm", damage},
+              {"peak_pressure_MPa", peak},
+              {"thickness_mm", thicknessMm}});
+}
+
+void writeEvolutionCsv(const std::string& path, const std::vector<std::string>& regionNames,
+                       const std::vector<StepRecord>& steps) {
+    std::ostringstream evolution;
+    evolution << "simulation,start_cycles,cycles,end_cycles";
+    for (const std::string& r : regionNames)
+        for (const char* m : {"wear_volume_mm3", "damage_volume_mm3", "wear_depth_mm", "damage_depth_mm",
+                              "wear_area_mm2", "damage_area_mm2"})
+            evolution << ',' << r << '_' << m;
+    evolution << '\n' << std::setprecision(10);
+    for (const StepRecord& s : steps) {
+        evolution << s.simulation << ',' << s.startCycles << ',' << s.cycles << ',' << s.startCycles + s.cycles;
+        for (const DamageMeasures& m : s.measures)
+            evolution << ',' << m.wearVolume * 1e9 << ',' << m.damageVolume * 1e9 << ',' << m.wearDepth * 1e3 << ','
+                      << m.damageDepth * 1e3 << ',' << m.wearArea * 1e6 << ',' << m.damageArea * 1e6;
+        evolution << '\n';
+    }
+    writeTextFile(path, evolution.str());
+}
+
+// Progress on stderr: a bar on a terminal, log lines otherwise. The time
+// left is the measured cost per simulation times the simulations the
+// evolution rule still needs (estimateRemainingSimulations).
+class Progress {
+public:
+    Progress(const Study& study, Clock::time_point start)
+        : m_study(study), m_start(start), m_tty(isatty(fileno(stderr))) {}
+    ~Progress() {
+        if (m_tty && m_drawn) std::cerr << '\n';
+    }
+
+    void onStart(int simulation, double startCycles) {
+        m_simulationStart = Clock::now();
+        std::ostringstream line;
+        line << std::fixed << std::setprecision(3) << startCycles / 1e6 << " / " << m_study.totalCycles / 1e6
+             << " Mc, simulation " << simulation << ": static, forward and inverse analysis ("
+             << m_study.framesPerCycle << " frames)";
+        if (m_simulationSeconds > 0) line << std::setprecision(1) << ", " << m_simulationSeconds << " s each";
+        show(startCycles, line.str());
+    }
+
+    void onStep(const StepRecord& step) {
+        const double seconds = getSecondsSince(m_simulationStart);
+        m_simulationSeconds = m_simulationSeconds > 0 ? 0.5 * (m_simulationSeconds + seconds) : seconds;
+        const double done = step.startCycles + step.cycles;
+        const int more = estimateRemainingSimulations(m_study.evolution, m_lastCycles, step.cycles,
+                                                      m_study.totalCycles - done);
+        m_lastCycles = step.cycles;
+        std::ostringstream line;
+        line << std::fixed << std::setprecision(3) << done / 1e6 << " / " << m_study.totalCycles / 1e6
+             << " Mc, simulation " << step.simulation << " done in " << std::setprecision(1) << seconds
+             << " s, damage depth " << std::setprecision(3) << step.measures.back().damageDepth * 1e3 << " mm";
+        if (more > 0)
+            line << ", about " << more << " more simulation" << (more > 1 ? "s" : "") << ", ETA "
+                 << std::setprecision(0) << more * m_simulationSeconds << " s";
+        show(done, line.str());
+    }
+
+    void onFigures() { show(m_study.totalCycles, "making figures (scripts/plot_knee.py)"); }
+
+private:
+    void show(double cycles, const std::string& text) {
+        if (!m_tty) {
+            std::cerr << "kneewear: " << text << '\n';
+            return;
+        }
+        const int width = 30;
+        const int filled = std::clamp(static_cast<int>(width * cycles / m_study.totalCycles), 0, width);
+        std::cerr << "\r\033[K[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << text
+                  << std::flush;
+        m_drawn = true;
+    }
+
+    const Study& m_study;
+    Clock::time_point m_start, m_simulationStart;
+    bool m_tty, m_drawn = false;
+    double m_simulationSeconds = 0, m_lastCycles = 0;
+};
+
+}  // namespace
+
+StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string& outDir,
+                                const StudyRunOptions& options, std::ostream& out) {
+    const Clock::time_point start = options.startTime;
+    checkOutputFolder(outDir);
+    prepareOutputFolder(outDir, options);
+
+    DriverSettings settings;
+    settings.laws = study.laws;
+    settings.evolution = study.evolution;
+    settings.totalCycles = study.totalCycles;
+    settings.framesPerCycle = study.framesPerCycle;
+    settings.detectionThreshold = study.detectionThreshold;
+    settings.checkpointPath = outDir + "/checkpoint.json";
+    settings.fingerprint = describeRunFingerprint(study);
+    settings.startTime = start;
+
+    Progress progress(study, start);
+    bool firstStart = true;
+    const auto onStart = [&](int simulation, double startCycles) {
+        if (firstStart && options.resume) removeSimulationFilesFrom(outDir, simulation);
+        firstStart = false;
+        progress.onStart(simulation, startCycles);
+    };
+    const auto onStep = [&](const StepRecord& step, const SimulationView& view) {
+        const std::string base = outDir + "/" + formatSimulationName(step.simulation);
+        writeSimulationFrames(base, rig, view);
+        writeInsertVtp(base + "_insert.vtp", rig, view);
+        progress.onStep(step);
+    };
+    DamageDriver driver(rig, settings);
+    std::string stopped;  // why the run stopped before its total, if it did
+    try {
+        driver.run(options.resume, onStep, onStart);
+    } catch (const SimulationError& e) {
+        stopped = e.what();
+    }
+    StudyRunResult run;
+    run.driver = driver.getResult();
+    run.stoppedBecause = stopped;
+    const DriverResult& result = run.driver;
+
+    std::vector<std::pair<double, std::string>> series;
+    for (const StepRecord& s : result.steps)
+        series.emplace_back((s.startCycles + s.cycles) / 1e6, formatSimulationName(s.simulation) + "_insert.vtp");
+    writePvd(outDir + "/insert.pvd", series);
+    std::vector<std::string> regionNames = rig.getContact().getParameters().regions.names;
+    regionNames.push_back("total");
+    writeEvolutionCsv(outDir + "/evolution.csv", regionNames, result.steps);
+
+    const double cycles = result.finalState.cycles;
+    const double wall = result.earlierWallSeconds + getSecondsSince(start);
+    run.wallSeconds = wall;
+    const double memory = getPeakMemoryMegabytes();
+    nlohmann::json summary = {{"kneewear_version", getVersion()},
+                              {"complete", stopped.empty()},
+                              {"cycles", cycles},
+                              {"simulations", result.steps.size()},
+                              {"resumed", options.resume},
+                              {"wall_seconds", wall},
+                              {"peak_memory_MB", memory},
+                              {"wear_factor_mm3_per_Nm", wearFactorMm3PerNmFromSi(study.laws.wearFactor)},
+                              {"wear_factor_sd_mm3_per_Nm", wearFactorMm3PerNmFromSi(study.wearFactorSd)},
+                              {"density_g_per_cm3", gramsPerCubicCentimetreFromKilogramsPerCubicMetre(study.density)},
+                              {"fingerprint", nlohmann::json::parse(settings.fingerprint)}};
+    if (!stopped.empty()) summary["stopped_because"] = stopped;
+    if (!result.steps.empty()) {
+        const std::vector<DamageMeasures>& final = result.steps.back().measures;
+        for (size_t k = 0; k < regionNames.size(); ++k) summary[regionNames[k]] = toJson(final[k], cycles, study.density);
+    }
+    writeTextFile(outDir + "/summary.json", summary.dump(2) + "\n");
+
+    out << "kneewear run: " << study.source << (stopped.empty() ? "" : " (stopped before its total)") << "\n"
+        << std::fixed << std::setprecision(3) << cycles / 1e6 << " of " << study.totalCycles / 1e6 << " Mc in "
+        << result.steps.size() << " simulations; wall " << std::setprecision(1) << wall << " s, peak memory "
+        << memory << " MB\n";
+    if (!result.steps.empty()) {
+        const std::vector<DamageMeasures>& final = result.steps.back().measures;
+        out << std::left << std::setw(9) << "region" << std::right << std::setw(17) << "wear_volume_mm3"
+            << std::setw(19) << "damage_volume_mm3" << std::setw(17) << "damage_depth_mm" << std::setw(17)
+            << "damage_area_mm2" << '\n';
+        for (size_t k = 0; k < regionNames.size(); ++k)
+            out << std::left << std::setw(9) << regionNames[k] << std::right << std::setprecision(3) << std::setw(17)
+                << final[k].wearVolume * 1e9 << std::setw(19) << final[k].damageVolume * 1e9 << std::setw(17)
+                << final[k].damageDepth * 1e3 << std::setw(17) << final[k].damageArea * 1e6 << '\n';
+    }
+    out << "results in " << outDir << '\n' << std::flush;
+
+    if (!options.skipFigures && !result.steps.empty()) {
+        progress.onFigures();
+        try {
+            makeFigures("plot_knee.py", outDir);
+        } catch (const std::exception& e) {
+            run.figureError = e.what();
+        }
+    }
+    return run;
+}
+
+}  // namespace kneewear
