@@ -68,7 +68,17 @@ set_tests_properties(ndebug_guard_rejects_NDEBUG PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "kneewear: NDEBUG is defined, but Debian's Simbody 3.7 is built without it")
 kneewear_add_test(restraint_spring_test machine/restraint_spring_test.cc)
 kneewear_add_test(quasi_static_equilibrium_test machine/quasi_static_equilibrium_test.cc)
+# Plug-ins the registry must refuse: built for another version, registering nothing.
+add_library(test_plugin_other_version MODULE rigs/plugins/bad_plugins.cc)
+target_compile_definitions(test_plugin_other_version PRIVATE KNEEWEAR_TEST_OTHER_VERSION)
+add_library(test_plugin_registers_nothing MODULE rigs/plugins/bad_plugins.cc)
+target_compile_definitions(test_plugin_registers_nothing PRIVATE KNEEWEAR_TEST_REGISTERS_NOTHING
+  KNEEWEAR_TEST_THIS_VERSION="${PROJECT_VERSION}")
 kneewear_add_test(registry_test rigs/registry_test.cc)
+add_dependencies(registry_test test_plugin_other_version test_plugin_registers_nothing)
+target_compile_definitions(registry_test PRIVATE
+  KNEEWEAR_TEST_PLUGIN_OTHER_VERSION="$<TARGET_FILE:test_plugin_other_version>"
+  KNEEWEAR_TEST_PLUGIN_REGISTERS_NOTHING="$<TARGET_FILE:test_plugin_registers_nothing>")
 kneewear_add_test(iso14243_station_test rigs/iso14243/iso14243_station_test.cc slow)
 kneewear_add_test(study_inputs_test io/study_inputs_test.cc)
 kneewear_add_test(knee_kinematics_test machine/knee_kinematics_test.cc)

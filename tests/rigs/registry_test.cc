@@ -156,4 +156,18 @@ TEST(RigRegistry, AnUnknownRigOrStationFieldIsAClearError) {
                  std::invalid_argument);
 }
 
+// Plug-ins the command must refuse, each naming the file (exit 2 in the
+// command): another kneewear version, no rig registered, not a plug-in, missing.
+TEST(RigRegistry, BadPluginsAreRefusedNamingTheFile) {
+    expectInputError([] { loadRigPlugin(KNEEWEAR_TEST_PLUGIN_OTHER_VERSION); },
+                     {KNEEWEAR_TEST_PLUGIN_OTHER_VERSION, "was built against kneewear 0.0.1-other, this is kneewear "});
+    expectInputError([] { loadRigPlugin(KNEEWEAR_TEST_PLUGIN_REGISTERS_NOTHING); },
+                     {KNEEWEAR_TEST_PLUGIN_REGISTERS_NOTHING, "registered no rig"});
+    const std::string notALibrary = testing::writeTestFile("not_a_library.so", "text");
+    expectInputError([&] { loadRigPlugin(notALibrary); }, {notALibrary, "cannot be loaded as a rig plug-in"});
+    expectInputError([] { findRigPlugin("libmissing.so", testing::getTestDirectory()); },
+                     {"libmissing.so", "rig plug-in not found", testing::getTestDirectory()});
+    EXPECT_EQ(findRigPlugin("not_a_library.so", testing::getTestDirectory()), notALibrary);
+}
+
 }  // namespace kneewear
