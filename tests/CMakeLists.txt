@@ -93,6 +93,7 @@ add_test(NAME kneewear_run_output_folder_errors
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/output_folder)
 set_tests_properties(kneewear_run_output_folder_errors PROPERTIES LABELS unit TIMEOUT 300)
 kneewear_add_test(tibial_axes_test machine/tibial_axes_test.cc)
+kneewear_add_test(waveform_axis_test machine/waveform_axis_test.cc)
 
 # Simbody's ElasticFoundationForce and kneewear's contact, on the sphere and
 # on the default implant: the bench stops if their forces differ by > 3 %.

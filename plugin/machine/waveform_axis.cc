@@ -22,6 +22,21 @@ private:
     PeriodicSpline m_w;
 };
 
+class RampMotionImpl : public SimTK::Motion::Custom::Implementation {
+public:
+    RampMotionImpl(double q0, double rate) : m_q0(q0), m_rate(rate) {}
+    Implementation* clone() const override { return new RampMotionImpl(*this); }
+    SimTK::Motion::Level getLevel(const SimTK::State&) const override { return SimTK::Motion::Position; }
+    void calcPrescribedPosition(const SimTK::State& s, int, SimTK::Real* q) const override {
+        q[0] = m_q0 + m_rate * s.getTime();
+    }
+    void calcPrescribedPositionDot(const SimTK::State&, int, SimTK::Real* qdot) const override { qdot[0] = m_rate; }
+    void calcPrescribedPositionDotDot(const SimTK::State&, int, SimTK::Real* qddot) const override { qddot[0] = 0; }
+
+private:
+    double m_q0, m_rate;
+};
+
 class WaveformMobilityForceImpl : public SimTK::Force::Custom::Implementation {
 public:
     WaveformMobilityForceImpl(const SimTK::MobilizedBody& mobod, int whichU, PeriodicSpline w)
@@ -43,6 +58,9 @@ private:
 
 WaveformMotion::WaveformMotion(SimTK::MobilizedBody& mobod, PeriodicSpline waveform)
     : SimTK::Motion::Custom(mobod, new WaveformMotionImpl(std::move(waveform))) {}
+
+RampMotion::RampMotion(SimTK::MobilizedBody& mobod, double q0, double rate)
+    : SimTK::Motion::Custom(mobod, new RampMotionImpl(q0, rate)) {}
 
 WaveformMobilityForce::WaveformMobilityForce(SimTK::GeneralForceSubsystem& forces,
                                              const SimTK::MobilizedBody& mobod, int whichU,
