@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -113,7 +114,17 @@ std::string findRigPlugin(const std::string& name, const std::string& folder) {
 }
 
 std::unique_ptr<Rig> makeRig(const Study& study, std::vector<std::string>* warnings) {
-    return findRigType(study).make(study, warnings);
+    const RigType& type = findRigType(study);
+    if (!type.sections.empty())
+        for (const std::string& given : study.sectionsGiven)
+            if (std::find(type.sections.begin(), type.sections.end(), given) == type.sections.end()) {
+                std::string reads;
+                for (const std::string& r : type.sections) reads += (reads.empty() ? "[" : ", [") + r + "]";
+                throw InputError(study.source.empty() ? "(study)" : study.source,
+                                 "table [" + given + "] is not read by rig '" + type.name + "'",
+                                 "Remove it; this rig reads " + reads);
+            }
+    return type.make(study, warnings);
 }
 
 }  // namespace kneewear

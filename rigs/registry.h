@@ -25,6 +25,11 @@ struct RigType {
     /// Builds the rig of a study; throws InputError naming the file and field.
     /// Mesh and input warnings are appended to `warnings`.
     std::function<std::unique_ptr<Rig>(const Study& study, std::vector<std::string>* warnings)> make;
+    /// The study tables the rig reads (e.g. {"station", "material", "wear",
+    /// "evolution", "run"} for a machine that makes its own geometry and
+    /// motion); a study giving another one is refused, naming it. Empty: every
+    /// table (the knee rigs).
+    std::vector<std::string> sections;
 };
 
 /// Every registered rig: the built-in ones, then those added, in order.
@@ -38,7 +43,8 @@ void addRigType(RigType type);
 /// and the registered names otherwise.
 const RigType& findRigType(const Study& study);
 
-/// findRigType(study).make(study, warnings).
+/// findRigType(study).make(study, warnings), after checking the study gives
+/// no table the rig does not read (InputError naming the table and the rig).
 std::unique_ptr<Rig> makeRig(const Study& study, std::vector<std::string>* warnings = nullptr);
 
 /// Loads the rig plug-in at `path` (dlopen) and calls its registration: the

@@ -115,9 +115,11 @@ std::vector<FrameOutput> PinOnDiscRig::calcFrameOutputs(const SimTK::State& s) c
 
 void registerPinOnDisc() {
     addRigType({"pin-on-disc", "Pin-on-disc tester (out-of-tree example): flat UHMWPE pin, constant load, turning disc",
-                "", [](const Study& study, std::vector<std::string>*) -> std::unique_ptr<Rig> {
+                "",
+                [](const Study& study, std::vector<std::string>*) -> std::unique_ptr<Rig> {
                     return std::make_unique<PinOnDiscRig>(makePinOnDiscSpec(study));
-                }});
+                },
+                {"station", "material", "wear", "evolution", "run"}});  // no [implant], no [waveforms]
 }
 
 }  // namespace pin_on_disc

@@ -81,6 +81,9 @@ Study readStudy(const std::string& file) {
     if (!s.station.is_null() && !s.station.is_object())
         throw InputError(file, "field 'station' is not a table", "Write the rig's parameters as [station]");
     top.declare({"implant", "waveforms", "material", "wear", "evolution", "run"});
+    if (root.is_object())
+        for (const auto& [key, value] : root.items())
+            if (value.is_object()) s.sectionsGiven.push_back(key);
 
     const json implantJ = top.sub("implant");
     StudySection implant(implantJ, "implant", file);

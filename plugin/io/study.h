@@ -35,6 +35,9 @@ struct Study {
     /// paths relative to the study's folder, or file names searched on
     /// $KNEEWEAR_PLUGIN_PATH; rigs/registry.h).
     std::vector<std::string> plugins;
+    /// The tables the file gives ("implant", "station", ...), for the rig's
+    /// check that it reads every one (RigType::sections).
+    std::vector<std::string> sectionsGiven;
 
     // [implant] (paths resolved against the study file's folder)
     std::string femoralMesh, insertMesh, backingMesh;

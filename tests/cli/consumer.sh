@@ -54,6 +54,23 @@ PY
 for f in summary.json evolution.csv simulation_001_insert.vtp damage_map.png; do
   [ -s "$work/pod_library/$f" ] || fail "the library pipeline wrote no $f"
 done
+# The main job from the installed command alone, relocated: the prefix
+# copied elsewhere, `kneewear run` with no study from another folder reads
+# the default study, meshes and waveforms from the copy's share/kneewear
+# (no data path compiled in), and the libraries beside it ($ORIGIN rpath).
+cp -a "$prefix" "$work/relocated"
+mkdir -p "$work/anywhere"
+(cd "$work/anywhere" && "$work/relocated/bin/kneewear" run --out default --no-figures) > "$work/default.log" 2>&1 ||
+  fail "the relocated command's default run: $(tail -5 "$work/default.log")"
+/usr/bin/python3 - "$work/anywhere/default/summary.json" "$work/relocated/share/kneewear" <<'PY' || fail "the default run did not use the relocated data"
+import json, sys
+s, data = json.load(open(sys.argv[1])), sys.argv[2]
+study = s["fingerprint"]["study"]
+for path in (study["implant"]["femoral"], study["implant"]["insert"], study["waveforms"]["file"]):
+    assert path.startswith(data + "/"), (path, data)
+assert s["complete"] and s["cycles"] == 5e6, s["cycles"]
+print(f"relocated default run: {s['total']['wear_volume_mm3']:.1f} mm^3 wear in {s['simulations']} simulations")
+PY
 # A library that is not a plug-in, and a missing one: clear errors, exit 2.
 "$kneewear" rigs --plugin "$prefix/lib/libkneewear.so" > "$work/notplugin.log" 2>&1
 [ $? -eq 2 ] && grep -q "not a kneewear rig plug-in" "$work/notplugin.log" || fail "non-plug-in library: $(cat "$work/notplugin.log")"

@@ -97,7 +97,8 @@ void registerBallOnPlate() {
                     const double load = station.number("load_N", 100, 1e-3, 1e5);
                     station.rejectUnknown();
                     return std::make_unique<BallOnPlateRig>(load);
-                }});
+                },
+                {"station", "wear", "evolution", "run"}});
 }
 
 }  // namespace
@@ -141,6 +142,19 @@ TEST(RigRegistry, AThirdRigDefinedInATestRunsThroughThePublicApi) {
     // The contact carries the load to 1e-4; the slip is the ball's speed
     // (no rotation) up to the faceted sphere's contact normal.
     EXPECT_NEAR(result.steps.back().measures.back().wearVolume / expected, 1, 0.01);
+}
+
+// A machine that makes its own geometry reads no [implant]: a study giving
+// one is refused, not silently ignored (readStudy itself requires nothing).
+TEST(RigRegistry, ATableTheRigDoesNotReadIsAClearError) {
+    registerBallOnPlate();
+    const Study study = readStudy(testing::writeTestFile(
+        "ball.toml", "rig = \"ball-on-plate\"\n[station]\nload_N = 50.0\n[implant]\nfemoral = \"f.stl\"\n"));
+    expectInputError([&] { makeRig(study); },
+                     {"ball.toml", "table [implant] is not read by rig 'ball-on-plate'", "[station], [wear]"});
+    EXPECT_EQ(makeRig(readStudy(testing::writeTestFile("ball_ok.toml", "rig = \"ball-on-plate\"\n[station]\nload_N = 50.0\n")))
+                  ->getName(),
+              "ball-on-plate");
 }
 
 TEST(RigRegistry, AnUnknownRigOrStationFieldIsAClearError) {
