@@ -190,8 +190,7 @@ void writeEvolutionCsv(const std::string& path, const std::vector<std::string>& 
 // evolution rule still needs (estimateRemainingSimulations).
 class Progress {
 public:
-    Progress(const Study& study, Clock::time_point start)
-        : m_study(study), m_start(start), m_tty(isatty(fileno(stderr))) {}
+    explicit Progress(const Study& study) : m_study(study), m_tty(isatty(fileno(stderr))) {}
     ~Progress() {
         if (m_tty && m_drawn) std::cerr << '\n';
     }
@@ -239,7 +238,7 @@ private:
     }
 
     const Study& m_study;
-    Clock::time_point m_start, m_simulationStart;
+    Clock::time_point m_simulationStart;
     bool m_tty, m_drawn = false;
     double m_simulationSeconds = 0, m_lastCycles = 0;
 };
@@ -262,7 +261,7 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
     settings.fingerprint = describeRunFingerprint(study);
     settings.startTime = start;
 
-    Progress progress(study, start);
+    Progress progress(study);
     bool firstStart = true;
     const auto onStart = [&](int simulation, double startCycles) {
         if (firstStart && options.resume) removeSimulationFilesFrom(outDir, simulation);
