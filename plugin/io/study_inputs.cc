@@ -71,16 +71,24 @@ void checkCompressive(const Waveforms& waveforms, const std::string& name) {
 
 namespace {
 
-// Mean and total variation (sum of |changes| around the closed cycle) of a
-// periodic waveform sampled at n equally spaced times.
-std::pair<double, double> calcSampledMeanAndVariation(const PeriodicSpline& w, double period, int n) {
-    double mean = 0, variation = 0;
+// A periodic waveform sampled at n equally spaced times of one cycle: mean,
+// total variation (sum of |changes| around the closed cycle) and range.
+struct SampledWaveform {
+    double mean = 0, variation = 0, lo = SimTK::Infinity, hi = -SimTK::Infinity;
+};
+
+SampledWaveform sampleWaveform(const PeriodicSpline& w, double period, int n) {
+    SampledWaveform out;
+    double v = w.calcValue(0);
     for (int i = 0; i < n; ++i) {
-        const double v = w.calcValue(period * i / n), next = w.calcValue(period * (i + 1) / n);
-        mean += v / n;
-        variation += std::abs(next - v);
+        const double next = w.calcValue(period * (i + 1) / n);
+        out.mean += v / n;
+        out.variation += std::abs(next - v);
+        out.lo = std::min(out.lo, v);
+        out.hi = std::max(out.hi, v);
+        v = next;
     }
-    return {mean, variation};
+    return out;
 }
 
 }  // namespace
@@ -91,16 +99,11 @@ void checkFrameSampling(const Study& study, const Waveforms& waveforms, std::vec
     const std::string where = study.source.empty() ? "(study)" : study.source;
     for (const std::string& name : waveforms.getNames()) {
         const PeriodicSpline& w = waveforms.get(name);
-        const auto [mean, variation] = calcSampledMeanAndVariation(w, period, fine);
-        const auto [framesMean, framesVariation] = calcSampledMeanAndVariation(w, period, n);
-        double lo = SimTK::Infinity, hi = -SimTK::Infinity;
-        for (int i = 0; i < fine; ++i) {
-            lo = std::min(lo, w.calcValue(period * i / fine));
-            hi = std::max(hi, w.calcValue(period * i / fine));
-        }
-        const double range = hi - lo;
+        const SampledWaveform cycle = sampleWaveform(w, period, fine), frames = sampleWaveform(w, period, n);
+        const double mean = cycle.mean;
+        const double range = cycle.hi - cycle.lo;
         if (!(range > 1e-9 * std::max(std::abs(mean), 1e-300))) continue;  // constant: nothing to miss
-        const double meanOff = std::abs(framesMean - mean) / range, seen = framesVariation / variation;
+        const double meanOff = std::abs(frames.mean - mean) / range, seen = frames.variation / cycle.variation;
         if (meanOff <= 0.02 && seen >= 0.95) continue;
         std::ostringstream msg;
         msg << "field 'run.frames_per_cycle' = " << n << " samples column '" << waveforms.getColumn(name) << "' of "
