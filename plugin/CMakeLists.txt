@@ -11,6 +11,8 @@ add_library(kneewear
   mesh/mesh_generators.cc
   mesh/triangle_bvh.cc
   mesh/layer_thickness.cc
+  mesh/placement.cc
+  mesh/flexion_axis.cc
   material/foundation_material.cc
   damage/damage_field.cc
   damage/creep.cc

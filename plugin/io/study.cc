@@ -45,6 +45,81 @@ SimTK::Transform readPose(StudySection& parent, const std::string& key, const Si
     return SimTK::Transform(R, p);
 }
 
+[[noreturn]] void failField(const StudySection& s, const std::string& key, const std::string& what,
+                            const std::string& expected) {
+    throw InputError(s.getFile(), "field '" + s.path(key) + "' " + what, expected);
+}
+
+MeshPlacement readPlacement(StudySection& implant, const std::string& key, LengthUnit defaultUnit) {
+    MeshPlacement m;
+    m.unit = defaultUnit;
+    const json j = implant.sub(key);
+    if (j.is_null()) return m;
+    StudySection s(j, implant.path(key), implant.getFile());
+    m.unit = parseLengthUnit(s.text("unit", getName(defaultUnit), {"mm", "m"}), s.getFile() + ": " + s.path("unit"));
+    if (j.contains("axes") && j.contains("rotation_deg"))
+        failField(s, "axes", "and 'rotation_deg' are both given", "Give the file's axes or a rotation, not both");
+    SimTK::Rotation R_CM;
+    if (j.contains("axes")) {
+        const std::vector<std::string> axes = s.texts("axes");
+        if (axes.size() != 3) failField(s, "axes", "has " + std::to_string(axes.size()) + " entries", "Expected 3");
+        try {
+            R_CM = calcRotationFromAxisNames({axes[0], axes[1], axes[2]});
+        } catch (const std::invalid_argument& e) {
+            failField(s, "axes", std::string("is not a frame: ") + e.what(),
+                      "Name the file axes that point anterior, to the left and superior, e.g. [\"-x\", \"-z\", \"y\"]");
+        }
+    } else {
+        const SimTK::Vec3 a = s.vec3("rotation_deg", SimTK::Vec3(0)) * (SimTK::Pi / 180);
+        R_CM = SimTK::Rotation(SimTK::BodyRotationSequence, a[0], SimTK::XAxis, a[1], SimTK::YAxis, a[2], SimTK::ZAxis);
+    }
+    // The file's point that becomes the component frame's origin.
+    const SimTK::Vec3 origin = s.vec3("origin_mm", SimTK::Vec3(0)) * 1e-3;
+    m.X_CM = SimTK::Transform(R_CM, -(R_CM * origin));
+    s.rejectUnknown();
+    return m;
+}
+
+Study::FlexionAxisInput readFlexionAxis(StudySection& implant) {
+    const json j = implant.sub("flexion_axis");
+    StudySection s(j, implant.path("flexion_axis"), implant.getFile());
+    Study::FlexionAxisInput in;
+    in.fit = s.text("fit", "", {"", "posterior_condyles"}) == "posterior_condyles";
+    if (in.fit) {
+        const double deg = SimTK::Pi / 180;
+        in.minFlexion = s.number("min_flexion_deg", 10, -90, 180) * deg;
+        in.maxFlexion = s.number("max_flexion_deg", 90, -90, 180) * deg;
+        if (!(in.maxFlexion > in.minFlexion + 10 * deg))
+            failField(s, "max_flexion_deg", "is not at least 10 deg above min_flexion_deg",
+                      "Fit over a range of flexion, e.g. 10 to 90 deg");
+    } else {
+        if (!j.contains("point_mm") || !j.contains("direction"))
+            failField(s, "point_mm", "and 'direction' are required unless fit = \"posterior_condyles\"",
+                      "Give the axis in the femoral file's axes (mm), or fit it");
+        const SimTK::Vec3 d = s.vec3("direction", SimTK::Vec3(0));
+        if (!(d.norm() > 0)) failField(s, "direction", "is the zero vector", "Give the axis direction, e.g. [0, 1, 0]");
+        in.givenInM = {s.vec3("point_mm", SimTK::Vec3(0)) * 1e-3, SimTK::UnitVec3(d)};
+    }
+    s.rejectUnknown();
+    return in;
+}
+
+Study::Column readColumn(StudySection& cols, const std::string& key, const json& value) {
+    Study::Column c;
+    if (!value.is_object()) {
+        c.column = cols.text(key, "");
+        return c;
+    }
+    StudySection s(value, cols.path(key), cols.getFile());
+    c.column = s.text("column", "");
+    if (c.column.empty()) failField(s, "column", "is required", "Name the file's column");
+    c.unit = s.text("unit", "", {"", "deg", "rad", "mm", "m", "N", "N m"});
+    c.scale = s.number("scale", 1, -1e6, 1e6);
+    c.offset = s.number("offset", 0, -1e9, 1e9);
+    s.rejectUnknown();
+    return c;
+}
+
 }  // namespace
 
 Study readStudy(const std::string& file) {
@@ -90,23 +165,34 @@ Study readStudy(const std::string& file) {
     s.femoralMesh = resolve(implant.text("femoral", ""));
     s.insertMesh = resolve(implant.text("insert", ""));
     s.backingMesh = resolve(implant.text("backing", ""));
-    s.meshUnit = parseLengthUnit(implant.text("unit", "mm", {"mm", "m"}), file + ": implant.unit");
+    const LengthUnit unit = parseLengthUnit(implant.text("unit", "mm", {"mm", "m"}), file + ": implant.unit");
+    s.femoralPlacement = readPlacement(implant, "femoral_frame", unit);
+    s.insertPlacement = readPlacement(implant, "insert_frame", unit);
+    if (!implant.sub("flexion_axis").is_null()) s.flexionAxis = readFlexionAxis(implant);
     if (const double t = implant.number("thickness_mm", 0, 0, 1e3); t > 0) s.thickness = t * 1e-3;
+    if (const double t = implant.number("fallback_thickness_mm", 0, 0, 1e3); t > 0) s.fallbackThickness = t * 1e-3;
+    s.minThickness = implant.number("min_thickness_mm", 0, 0, 1e3) * 1e-3;
     s.femoralPose = readPose(implant, "femoral_pose", SimTK::Transform(SimTK::Vec3(0, 0, 0.045)));
     s.insertPose = readPose(implant, "insert_pose", SimTK::Transform());
-    s.medialSide = implant.text("medial_side", s.medialSide, {"-y", "+y"});
+    s.side = implant.text("side", s.side, {"left", "right"});
     implant.rejectUnknown();
 
     const json wavesJ = top.sub("waveforms");
     StudySection waves(wavesJ, "waveforms", file);
     s.waveformsFile = resolve(waves.text("file", ""));
-    s.cyclePeriod = waves.number("cycle_s", s.cyclePeriod, 1e-3, 1e3);
+    s.timing.period = waves.number("cycle_s", s.timing.period, 1e-3, 1e3);
+    const std::string timeUnit = waves.text("time_unit", "s", {"s", "ms", "percent"});
+    s.timing.timeUnit = timeUnit == "ms"        ? WaveformTimeUnit::Millisecond
+                        : timeUnit == "percent" ? WaveformTimeUnit::PercentOfCycle
+                                                : WaveformTimeUnit::Second;
+    s.timing.phaseShift = waves.number("phase_shift_percent", 0, 0, 99.999999) / 100;
+    s.timing.closingSpan = waves.number("close_cycle_percent", 0, 0, 50) / 100;
     const json colsJ = waves.sub("columns");
     StudySection cols(colsJ, "waveforms.columns", file);
-    s.timeColumn = cols.text("time", s.timeColumn);
+    s.timing.timeColumn = cols.text("time", s.timing.timeColumn);
     if (colsJ.is_object())
         for (const auto& [key, value] : colsJ.items())
-            if (key != "time") s.columns[key] = cols.text(key, "");
+            if (key != "time") s.columns[key] = readColumn(cols, key, value);
     waves.rejectUnknown();
 
     const json matJ = top.sub("material");
@@ -144,24 +230,46 @@ Study readStudy(const std::string& file) {
     return s;
 }
 
+namespace {
+
+json describeTransform(const SimTK::Transform& X) {
+    const SimTK::Vec3 p = X.p() * 1e3, a = X.R().convertRotationToBodyFixedXYZ() * (180 / SimTK::Pi);
+    return {{"translation_mm", {p[0], p[1], p[2]}}, {"rotation_deg", {a[0], a[1], a[2]}}};
+}
+
+// A placement as the run uses it: the unit and the transform (origin_mm and
+// axes become translation_mm and rotation_deg of X_CM).
+json describePlacement(const MeshPlacement& m) {
+    json j = describeTransform(m.X_CM);
+    j["unit"] = getName(m.unit);
+    return j;
+}
+
+json describeVec3(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+}  // namespace
+
 std::string describeStudy(const Study& s) {
-    const SimTK::Vec3 fp = s.femoralPose.p() * 1e3, ip = s.insertPose.p() * 1e3;
-    const SimTK::Vec3 fa = s.femoralPose.R().convertRotationToBodyFixedXYZ() * (180 / SimTK::Pi);
-    const SimTK::Vec3 ia = s.insertPose.R().convertRotationToBodyFixedXYZ() * (180 / SimTK::Pi);
     json j = {{"rig", s.rig},
               {"plugins", s.plugins},
               {"implant",
                {{"femoral", s.femoralMesh},
                 {"insert", s.insertMesh},
-                {"unit", getName(s.meshUnit)},
-                {"femoral_pose", {{"translation_mm", {fp[0], fp[1], fp[2]}}, {"rotation_deg", {fa[0], fa[1], fa[2]}}}},
-                {"insert_pose", {{"translation_mm", {ip[0], ip[1], ip[2]}}, {"rotation_deg", {ia[0], ia[1], ia[2]}}}},
-                {"medial_side", s.medialSide}}},
+                {"femoral_frame", describePlacement(s.femoralPlacement)},
+                {"insert_frame", describePlacement(s.insertPlacement)},
+                {"femoral_pose", describeTransform(s.femoralPose)},
+                {"insert_pose", describeTransform(s.insertPose)},
+                {"side", s.side}}},
               {"waveforms",
                {{"file", s.waveformsFile},
-                {"cycle_s", s.cyclePeriod},
+                {"cycle_s", s.timing.period},
+                {"time_unit", s.timing.timeUnit == WaveformTimeUnit::Millisecond      ? "ms"
+                              : s.timing.timeUnit == WaveformTimeUnit::PercentOfCycle ? "percent"
+                                                                                      : "s"},
+                {"phase_shift_percent", s.timing.phaseShift * 100},
+                {"close_cycle_percent", s.timing.closingSpan * 100},
                 {"columns",
-                 {{"time", s.timeColumn}}}}},
+                 {{"time", s.timing.timeColumn}}}}},
               {"material",
                {{"model", s.material.law == FoundationMaterial::Law::Linear ? "linear" : "nonlinear"},
                 {"youngs_modulus_MPa", megapascalsFromPascals(s.material.youngsModulus)},
@@ -182,8 +290,21 @@ std::string describeStudy(const Study& s) {
                 {"detection_threshold_mm", s.detectionThreshold * 1e3}}}};
     // Only what the run uses: a thickness or a backing, never a dummy of both.
     if (s.thickness) j["implant"]["thickness_mm"] = *s.thickness * 1e3;
-    else j["implant"]["backing"] = s.backingMesh;
-    for (const auto& [key, column] : s.columns) j["waveforms"]["columns"][key] = column;
+    else j["implant"]["backing"] = s.backingMesh, j["implant"]["min_thickness_mm"] = s.minThickness * 1e3;
+    if (s.fallbackThickness && !s.thickness) j["implant"]["fallback_thickness_mm"] = *s.fallbackThickness * 1e3;
+    if (const auto& a = s.flexionAxis) {
+        j["implant"]["flexion_axis"] =
+            a->fit ? json{{"fit", "posterior_condyles"},
+                          {"min_flexion_deg", a->minFlexion * 180 / SimTK::Pi},
+                          {"max_flexion_deg", a->maxFlexion * 180 / SimTK::Pi}}
+                   : json{{"point_mm", describeVec3(a->givenInM.point * 1e3)},
+                          {"direction", describeVec3(SimTK::Vec3(a->givenInM.direction))}};
+    }
+    for (const auto& [key, c] : s.columns)
+        j["waveforms"]["columns"][key] = c.unit.empty() && c.scale == 1 && c.offset == 0
+                                             ? json(c.column)
+                                             : json{{"column", c.column}, {"unit", c.unit}, {"scale", c.scale},
+                                                    {"offset", c.offset}};
     if (!s.station.is_null()) j["station"] = s.station;
     return j.dump();
 }

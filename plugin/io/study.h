@@ -23,7 +23,10 @@
 #include "common/simbody.h"
 #include "damage/damage_analysis.h"
 #include "evolution/evolution_rule.h"
+#include "io/waveforms.h"
 #include "material/foundation_material.h"
+#include "mesh/flexion_axis.h"
+#include "mesh/placement.h"
 #include "units/units.h"
 
 namespace kneewear {
@@ -41,19 +44,37 @@ struct Study {
 
     // [implant] (paths resolved against the study file's folder)
     std::string femoralMesh, insertMesh, backingMesh;
-    LengthUnit meshUnit = LengthUnit::Millimetre;
+    /// Each file's frame in its component frame (femoral_frame, insert_frame;
+    /// the backing shares the insert's): mesh/placement.h.
+    MeshPlacement femoralPlacement, insertPlacement;
+    /// [implant.flexion_axis]: unset, the femoral component frame's y axis
+    /// through its origin; else given (in the femoral file's axes, m) or fitted.
+    struct FlexionAxisInput {
+        bool fit = false;                 ///< fit = "posterior_condyles"
+        FlexionAxis givenInM;             ///< given: point (m) and direction in the femoral file's frame M
+        double minFlexion = 0, maxFlexion = 0;  ///< fitted: sagittal range (rad)
+    };
+    std::optional<FlexionAxisInput> flexionAxis;
     std::optional<double> thickness;      ///< constant layer thickness (m) instead of the backing
-    SimTK::Transform femoralPose;         ///< X_GF0: femoral frame (origin on the flexion axis) at zero flexion
+    std::optional<double> fallbackThickness;  ///< m, for elements whose ray misses the backing
+    double minThickness = 0;              ///< m, floor of the measured thickness
+    SimTK::Transform femoralPose;         ///< X_GF0: femoral frame F (origin on the flexion axis) at zero flexion
     SimTK::Transform insertPose;          ///< X_GI0: insert frame with every tibial axis at zero
-    std::string medialSide = "-y";        ///< "-y" or "+y": which side of the insert's sagittal plane is medial
+    std::string side = "left";            ///< "left" (medial is -y) or "right" knee (medial +y)
 
     // [waveforms]
     std::string waveformsFile;
-    double cyclePeriod = 1.0;             ///< s
-    std::string timeColumn = "time_s";
+    WaveformTiming timing;                ///< time column, cycle (s), time unit, phase shift, closing span
+    /// A [waveforms.columns] entry: a column name, or a table with its unit,
+    /// scale and offset.
+    struct Column {
+        std::string column;
+        std::string unit;                 ///< "" for the rig's default (or the .sto's inDegrees)
+        double scale = 1, offset = 0;     ///< value = scale x cell + offset, in `unit`
+    };
     /// [waveforms.columns] other than time: the rig's input name -> the
     /// file's column, as written (the rig checks the names).
-    std::map<std::string, std::string> columns;
+    std::map<std::string, Column> columns;
     nlohmann::json station;               ///< [station]: the rig's own parameters, as written (null if absent)
 
     FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();  ///< [material]

@@ -4,34 +4,68 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/input_error.h"
 #include "mesh/layer_thickness.h"
+#include "mesh/placement.h"
 
 namespace kneewear {
 
-KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnings) {
+KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnings,
+                            std::optional<FlexionAxisFit>* fittedAxis) {
+    const std::string where = study.source.empty() ? "(study)" : study.source;
     KneeImplant implant;
-    MeshBuildLog log;
-    auto load = [&](const std::string& field, const std::string& path) {
+    auto load = [&](const std::string& field, const std::string& path, const MeshPlacement& placement) {
         checkStudyInputFile(study, field, path);
-        SurfaceMesh m = loadSurfaceMesh(path, {study.meshUnit, {}}, &log);
+        MeshBuildLog log;
+        SurfaceMesh m = loadPlacedSurfaceMesh(path, placement, &log);
         if (warnings) warnings->insert(warnings->end(), log.warnings.begin(), log.warnings.end());
         return m;
     };
-    implant.femoralInF = load("implant.femoral", study.femoralMesh);
-    implant.insertInI = load("implant.insert", study.insertMesh);
+    SurfaceMesh femoralInC = load("implant.femoral", study.femoralMesh, study.femoralPlacement);
+    implant.insertInI = load("implant.insert", study.insertMesh, study.insertPlacement);
     if (study.backingMesh.empty() && !study.thickness)
-        throw InputError(study.source.empty() ? "(study)" : study.source,
-                         "neither 'implant.backing' nor 'implant.thickness_mm' is given",
-                         "Name the insert's underside mesh, or give a constant thickness");
-    implant.thickness = study.thickness ? makeUniformThickness(implant.insertInI, *study.thickness)
-                                        : calcThicknessToBacking(implant.insertInI, load("implant.backing", study.backingMesh));
+        throw InputError(where, "neither 'implant.backing' nor 'implant.thickness_mm' is given",
+                         "Name the insert's underside mesh (or the closed insert solid), or give a constant thickness");
+    if (study.thickness) {
+        implant.thickness = makeUniformThickness(implant.insertInI, *study.thickness);
+    } else {
+        BackingThicknessOptions options;
+        options.fallbackThickness = study.fallbackThickness;
+        options.minThickness = study.minThickness;
+        implant.thickness = calcThicknessToBacking(
+            implant.insertInI, load("implant.backing", study.backingMesh, study.insertPlacement), options, warnings);
+    }
+    implant.femoralInF = std::move(femoralInC);
+    if (study.flexionAxis) {
+        FlexionAxis axisInC;
+        if (study.flexionAxis->fit) {
+            const FlexionAxisFit fit =
+                fitFlexionAxis(implant.femoralInF, study.flexionAxis->minFlexion, study.flexionAxis->maxFlexion);
+            axisInC = fit.axis;
+            if (fittedAxis) *fittedAxis = fit;
+        } else {
+            const FlexionAxis& m = study.flexionAxis->givenInM;
+            const MeshPlacement& p = study.femoralPlacement;
+            axisInC = {p.X_CM * m.point, p.X_CM.R() * m.direction};
+        }
+        SimTK::Transform X_CF;
+        try {
+            X_CF = calcX_CF(axisInC);
+        } catch (const std::invalid_argument& e) {
+            throw InputError(where, std::string("field 'implant.flexion_axis': ") + e.what(),
+                             "Check the femoral placement (femoral_frame) and the axis");
+        }
+        implant.femoralInF = transformSurfaceMesh(implant.femoralInF, ~X_CF);
+    }
     implant.X_GF0 = study.femoralPose;
     implant.X_GI0 = study.insertPose;
     implant.material = study.material;
     implant.contactThreads = study.threads;
-    const bool medialNegative = study.medialSide == "-y";
+    // Ground y points to the patient's left: a left knee's medial side is -y.
+    const bool medialNegative = study.side == "left";
+    implant.medialInI = SimTK::UnitVec3(0, medialNegative ? -1 : 1, 0);
     implant.regions = ContactRegions::splitByPlane(implant.insertInI, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0),
                                                    medialNegative ? "medial" : "lateral",
                                                    medialNegative ? "lateral" : "medial");
@@ -40,8 +74,13 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
 
 Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> inputs,
                              std::vector<std::string>* warnings) {
+    checkStudyInputFile(study, "waveforms.file", study.waveformsFile);
+    const WaveformTable table = readWaveformTable(study.waveformsFile);
+    for (WaveformChannel& c : inputs)
+        if (table.inDegrees && getWaveformQuantity(c.unit) == "angle") c.unit = *table.inDegrees ? "deg" : "rad";
     for (const auto& entry : study.columns) {
         const std::string& key = entry.first;  // C++17 lambdas cannot capture structured bindings
+        const Study::Column& given = entry.second;
         auto it = std::find_if(inputs.begin(), inputs.end(), [&](const WaveformChannel& c) { return c.name == key; });
         if (it == inputs.end()) {
             std::string known = "time";
@@ -49,10 +88,18 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
             throw InputError(study.source, "unknown field 'waveforms.columns." + key + "' for rig '" + study.rig + "'",
                              "This rig reads: " + known);
         }
-        it->column = entry.second;
+        if (!given.unit.empty() && getWaveformQuantity(given.unit) != getWaveformQuantity(it->unit))
+            throw InputError(study.source,
+                             "field 'waveforms.columns." + key + ".unit' = \"" + given.unit + "\" is a " +
+                                 getWaveformQuantity(given.unit) + " unit; the rig reads '" + key + "' as a " +
+                                 getWaveformQuantity(it->unit) + " (default unit " + it->unit + ")",
+                             "Give a " + getWaveformQuantity(it->unit) + " unit");
+        it->column = given.column;
+        if (!given.unit.empty()) it->unit = given.unit;
+        it->scale = given.scale;
+        it->offset = given.offset;
     }
-    checkStudyInputFile(study, "waveforms.file", study.waveformsFile);
-    Waveforms waveforms(readWaveformTable(study.waveformsFile), study.timeColumn, inputs, study.cyclePeriod);
+    Waveforms waveforms(table, study.timing, inputs, warnings);
     checkFrameSampling(study, waveforms, warnings);
     return waveforms;
 }

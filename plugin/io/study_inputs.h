@@ -3,6 +3,7 @@
 // waveforms. Shared by every knee rig so each reports bad input alike.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,14 +13,23 @@
 
 namespace kneewear {
 
-/// The [implant] of a study in SI: loads the meshes (and the backing for
-/// thickness); regions "medial" and "lateral" split by the insert's y = 0 plane. Mesh warnings are
-/// appended to `warnings`. Throws InputError naming the file and field.
-KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnings = nullptr);
+/// The [implant] of a study in SI: loads the meshes and places each in its
+/// component frame (femoral_frame, insert_frame); measures the thickness
+/// against the backing (open underside or closed insert solid, with the
+/// study's fallback and minimum thickness); puts the femoral frame F on the
+/// flexion axis when one is given or fitted (its fit is returned in
+/// `fittedAxis`); regions "medial" and "lateral" split by the insert's y = 0
+/// plane by the study's side. Mesh and thickness warnings are appended to
+/// `warnings`. Throws InputError naming the file and field.
+KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnings = nullptr,
+                            std::optional<FlexionAxisFit>* fittedAxis = nullptr);
 
 /// The rig's waveforms: `inputs` are the channels it reads, each with its
-/// default column and factor to SI; [waveforms.columns] may rename any of
-/// them. Throws InputError for a column key the rig does not read (listing
+/// default column and unit; [waveforms.columns] may rename any of them and
+/// give its unit (of the same quantity), scale and offset; an OpenSim file's
+/// inDegrees sets the unit of angle channels the study leaves unset. The
+/// study's timing applies (waveforms.h); closing blends are appended to
+/// `warnings`. Throws InputError for a column key the rig does not read (listing
 /// the ones it does), for every Waveforms check and for too few frames per
 /// cycle (checkFrameSampling, whose warnings are appended to `warnings`).
 Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> inputs,

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <stdexcept>
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/simbody.h"
 
 namespace kneewear {
 namespace {
@@ -51,6 +54,17 @@ WaveformTable readWaveformTable(const std::string& path) {
                 ended = true;
                 break;
             }
+            std::string key = line.substr(0, line.find('='));
+            key.erase(key.find_last_not_of(" \t\r") + 1);
+            if (key == "inDegrees" && line.find('=') != std::string::npos) {
+                std::string value = line.substr(line.find('=') + 1);
+                value.erase(0, value.find_first_not_of(" \t"));
+                value.erase(value.find_last_not_of(" \t\r") + 1);
+                if (value != "yes" && value != "no")
+                    throw InputError(path + ":" + std::to_string(lineNo), "inDegrees=" + value,
+                                     "Expected inDegrees=yes or inDegrees=no");
+                t.inDegrees = value == "yes";
+            }
         }
         if (!ended) throw InputError(path, "has no 'endheader' line", "An OpenSim .sto/.mot file needs its header");
     }
@@ -95,9 +109,28 @@ WaveformTable readWaveformTable(const std::string& path) {
     return t;
 }
 
-Waveforms::Waveforms(const WaveformTable& table, const std::string& timeColumn,
-                     const std::vector<WaveformChannel>& channels, double period)
-    : m_period(period), m_source(table.source) {
+double getWaveformUnitToSi(const std::string& unit) {
+    static const std::map<std::string, double> toSi = {{"deg", SimTK::Pi / 180}, {"rad", 1}, {"mm", 1e-3}, {"m", 1},
+                                                       {"N", 1}, {"N m", 1}, {"s", 1}, {"ms", 1e-3}};
+    auto it = toSi.find(unit);
+    if (it == toSi.end())
+        throw std::invalid_argument("unit '" + unit + "'; expected one of deg, rad, mm, m, N, N m, s, ms");
+    return it->second;
+}
+
+std::string getWaveformQuantity(const std::string& unit) {
+    getWaveformUnitToSi(unit);  // names an unknown unit
+    if (unit == "deg" || unit == "rad") return "angle";
+    if (unit == "mm" || unit == "m") return "length";
+    if (unit == "N") return "force";
+    if (unit == "N m") return "torque";
+    return "time";
+}
+
+Waveforms::Waveforms(const WaveformTable& table, const WaveformTiming& timing,
+                     const std::vector<WaveformChannel>& channels, std::vector<std::string>* notes)
+    : m_period(timing.period), m_source(table.source) {
+    const double period = timing.period;
     auto column = [&](const std::string& name) -> const std::vector<double>& {
         for (size_t c = 0; c < table.columns.size(); ++c)
             if (table.columns[c] == name) return table.data[c];
@@ -107,7 +140,14 @@ Waveforms::Waveforms(const WaveformTable& table, const std::string& timeColumn,
                          "Rename the column, or map it in the study's [waveforms.columns]");
     };
     if (!(period > 0)) throw InputError(table.source, "cycle period " + std::to_string(period) + " s", "Expected > 0");
-    std::vector<double> t = column(timeColumn);
+    if (!(timing.phaseShift >= 0 && timing.phaseShift < 1) || !(timing.closingSpan >= 0 && timing.closingSpan <= 0.5))
+        throw std::invalid_argument("Waveforms: phase shift " + std::to_string(timing.phaseShift) + ", closing span " +
+                                    std::to_string(timing.closingSpan) + "; expected [0, 1) and [0, 0.5]");
+    const double toSeconds = timing.timeUnit == WaveformTimeUnit::Millisecond      ? 1e-3
+                             : timing.timeUnit == WaveformTimeUnit::PercentOfCycle ? period / 100
+                                                                                    : 1.0;
+    std::vector<double> t = column(timing.timeColumn);
+    for (double& ti : t) ti *= toSeconds;
     for (size_t i = 0; i < t.size(); ++i) {
         if (i == 0 && t[0] < 0)
             throw InputError(table.locateRow(0), "time starts at " + std::to_string(t[0]) + " s", "Start the cycle at t >= 0");
@@ -119,7 +159,8 @@ Waveforms::Waveforms(const WaveformTable& table, const std::string& timeColumn,
             throw InputError(table.locateRow(i), "gap of " + std::to_string(t[i] - t[i - 1]) +
                                                      " s since the previous row (line " +
                                                      std::to_string(table.lines.at(i - 1)) + ")",
-                             "Sample the cycle at least every tenth of its period");
+                             "Sample the cycle at least every tenth of its period (is the time column in "
+                             "seconds? see waveforms.time_unit)");
     }
     const double end = t.front() + period;
     if (!(end - t.front() > 0.5 * period))  // found by fuzzing: t_0 = 2e57 s absorbed the period
@@ -140,19 +181,43 @@ Waveforms::Waveforms(const WaveformTable& table, const std::string& timeColumn,
                                            std::to_string(t.back()) + " s) to the cycle's end (t = " +
                                            std::to_string(end) + " s)",
                          "Sample the whole cycle, at least every tenth of its period");
+    // The phase shift moves every sample back by shift (wrapping into the
+    // cycle); `first` is the sample that becomes the earliest.
+    const double shift = timing.phaseShift * period;
+    size_t first = 0;
+    while (first < rows && t[first] - shift < t.front()) ++first;
+    std::vector<double> shifted(rows);
+    for (size_t k = 0; k < rows; ++k) {
+        const size_t i = (first + k) % rows;
+        shifted[k] = t[i] - shift + (i < first ? period : 0);
+    }
     for (const WaveformChannel& ch : channels) {
         std::vector<double> y = column(ch.column);
+        for (double& v : y) v = ch.scale * v + ch.offset;
         if (closes) {
+            const double jump = y.front() - y.back();
             const double scale = std::max({std::abs(y.front()), std::abs(y.back()), 1.0});
-            if (std::abs(y.back() - y.front()) > 1e-6 * scale)
+            if (std::abs(jump) > 1e-6 * scale && timing.closingSpan == 0)
                 throw InputError(table.source, "column '" + ch.column + "' ends the cycle at " +
                                                    std::to_string(y.back()) + " but starts at " +
                                                    std::to_string(y.front()),
-                                 "A cycle must end where it starts");
+                                 "A cycle must end where it starts: fix the data, or close it explicitly "
+                                 "(waveforms.close_cycle_percent blends the jump over the cycle's end)");
+            if (std::abs(jump) > 1e-6 * scale) {
+                const double span = timing.closingSpan * period, start = end - span;
+                for (size_t i = 0; i < y.size(); ++i)
+                    if (i < t.size() && t[i] > start) y[i] += jump * (t[i] - start) / span;
+                if (notes)
+                    notes->push_back(table.source + ": column '" + ch.column + "' closed: a jump of " +
+                                     std::to_string(jump) + " (" + ch.unit + ") blended linearly over the cycle's last " +
+                                     std::to_string(100 * timing.closingSpan) + " %");
+            }
             y.pop_back();
         }
-        for (double& v : y) v *= ch.toSi;
-        m_splines.emplace(ch.name, PeriodicSpline(t, y, period));
+        const double toSi = getWaveformUnitToSi(ch.unit);
+        std::vector<double> values(rows);
+        for (size_t k = 0; k < rows; ++k) values[k] = toSi * y[(first + k) % rows];
+        m_splines.emplace(ch.name, PeriodicSpline(shifted, values, period));
         m_columns.emplace(ch.name, ch.column);
     }
 }

@@ -4,15 +4,22 @@
 // CSV: '#' comment lines, then a header row of column names, then numbers.
 // Column names carry their unit: time_s, and e.g. flexion_deg, ap_mm,
 // ie_deg, axial_N. .sto/.mot: OpenSim storage (header up to "endheader",
-// then tab- or space-separated labels and rows). The header is skipped,
-// "inDegrees" included: each column's unit is the rig's default for it (its
-// name says it, e.g. flexion_deg), not read from the file. A UTF-8 byte
-// order mark before the header is ignored. A row at t_0 + period, if
-// present, must repeat the first row (it closes the cycle) and is dropped.
-// Messages name rows by their line in the file (path:line).
+// then tab- or space-separated labels and rows); its "inDegrees=yes|no" is
+// read and sets the unit of the angle channels a study does not give one. A
+// UTF-8 byte order mark before the header is ignored. Messages name rows by
+// their line in the file (path:line).
+//
+// Each channel's value in SI is toSi(unit) x (scale x cell + offset): a
+// column stored negative takes scale = -1. Time is in seconds, milliseconds
+// or percent of the cycle. A row at t_0 + period, if present, must repeat
+// the first row (it closes the cycle) and is dropped; a measured cycle that
+// does not close can be closed explicitly, by blending the jump linearly
+// over the cycle's last stated fraction (reported). A phase shift starts the
+// run's cycle part-way into the file's.
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +33,7 @@ struct WaveformTable {
     std::vector<std::string> columns;   ///< column names
     std::vector<std::vector<double>> data;  ///< one vector per column
     std::vector<int> lines;             ///< each data row's line number in the file (1-based)
+    std::optional<bool> inDegrees;      ///< an OpenSim header's inDegrees, if it has one
 
     /// "path:line" of data row `row` (0-based), for messages.
     std::string locateRow(size_t row) const { return source + ":" + std::to_string(lines.at(row)); }
@@ -35,22 +43,45 @@ struct WaveformTable {
 /// column for unreadable files, missing or non-numeric cells, NaN/Inf.
 WaveformTable readWaveformTable(const std::string& path);
 
-/// One channel to take from a table: its column and the factor to SI.
+/// The factor from a waveform unit to SI: "deg", "rad", "mm", "m", "N",
+/// "N m", "s", "ms". Throws std::invalid_argument for any other, listing them.
+double getWaveformUnitToSi(const std::string& unit);
+/// What a unit measures: "angle", "length", "force", "torque" or "time".
+std::string getWaveformQuantity(const std::string& unit);
+
+/// One channel to take from a table.
 struct WaveformChannel {
     std::string name;        ///< the caller's name, e.g. "flexion"
     std::string column;      ///< column in the file, e.g. "flexion_deg"
-    double toSi = 1;         ///< e.g. pi/180 for degrees, 1e-3 for mm
+    std::string unit;        ///< the column's unit (getWaveformUnitToSi), e.g. "deg"
+    double scale = 1;        ///< multiplies each cell (-1 flips a sign), dimensionless
+    double offset = 0;       ///< added after the scale, in `unit`
+};
+
+enum class WaveformTimeUnit { Second, Millisecond, PercentOfCycle };
+
+/// How a table's time column maps onto the run's cycle.
+struct WaveformTiming {
+    std::string timeColumn = "time_s";
+    double period = 1;                                 ///< cycle duration (s)
+    WaveformTimeUnit timeUnit = WaveformTimeUnit::Second;
+    /// Fraction of the cycle (0 <= f < 1): the run's t = 0 is the file's
+    /// cycle at f x period.
+    double phaseShift = 0;
+    /// Fraction of the cycle (0 <= f <= 0.5) over whose end a closing row
+    /// that differs from the first is blended into it; 0: it must match.
+    double closingSpan = 0;
 };
 
 /// Periodic splines of the requested channels over one cycle.
 class Waveforms {
 public:
-    /// Checks time (column `timeColumn`, seconds) strictly increases from
-    /// >= 0 with no step over a tenth of the period, that the cycle fits in
-    /// `period` (s), and that every channel exists. Throws InputError naming
-    /// the file, column and value.
-    Waveforms(const WaveformTable& table, const std::string& timeColumn,
-              const std::vector<WaveformChannel>& channels, double period);
+    /// Checks time strictly increases from >= 0 with no step over a tenth of
+    /// the period, that the cycle fits in the period, and that every channel
+    /// exists. Throws InputError naming the file, column and value. Each
+    /// closing blend is reported in `notes` (column, jump, span).
+    Waveforms(const WaveformTable& table, const WaveformTiming& timing, const std::vector<WaveformChannel>& channels,
+              std::vector<std::string>* notes = nullptr);
 
     const PeriodicSpline& get(const std::string& name) const;
     /// The channels' names, sorted.

@@ -1,6 +1,14 @@
 #include "machine/knee_implant.h"
 
+#include <algorithm>
+
 namespace kneewear {
+
+double KneeImplant::calcInsertWidth() const {
+    const auto [lo, hi] = std::minmax_element(insertInI.vertices.begin(), insertInI.vertices.end(),
+                                              [](const SimTK::Vec3& a, const SimTK::Vec3& b) { return a[1] < b[1]; });
+    return insertInI.vertices.empty() ? 0 : (*hi)[1] - (*lo)[1];
+}
 
 std::unique_ptr<ElasticFoundationContact> makeKneeContact(SimTK::GeneralForceSubsystem& forces,
                                                           const SimTK::MobilizedBody& femur,

@@ -18,10 +18,19 @@ struct KneeImplant {
     SimTK::Transform X_GI0;                   ///< pose of I in G with every tibial axis at zero
     FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();
     ContactRegions regions;                   ///< e.g. medial/lateral
+    SimTK::UnitVec3 medialInI{0, -1, 0};      ///< towards medial in I: -y for a left knee, +y for a right
     int contactThreads = 0;                   ///< threads per contact evaluation (0: one per processor); speed only
 
     /// Pose of I in F at the zero pose (the measurement joint's reference).
     SimTK::Transform calcX_FI0() const { return ~X_GF0 * X_GI0; }
+    /// The insert's medial-lateral width (m): the extent of its surface along I's y.
+    double calcInsertWidth() const;
+    /// Moment (N m) about the vv axis (I's x) of an axial force `axialForce`
+    /// (N, along I's z) whose line sits `medialOffset` (m) medial of I's
+    /// origin: r x F = offset F (m x z) . x = offset F m_y.
+    double calcAxialOffsetMoment(double axialForce, double medialOffset) const {
+        return medialOffset * axialForce * medialInI[1];
+    }
 };
 
 /// The elastic-foundation contact between the femoral surface on `femur`

@@ -39,11 +39,11 @@ private:
 
 class WaveformMobilityForceImpl : public SimTK::Force::Custom::Implementation {
 public:
-    WaveformMobilityForceImpl(const SimTK::MobilizedBody& mobod, int whichU, PeriodicSpline w)
-        : m_mobod(mobod), m_whichU(whichU), m_w(std::move(w)) {}
+    WaveformMobilityForceImpl(const SimTK::MobilizedBody& mobod, int whichU, PeriodicSpline w, double scale)
+        : m_mobod(mobod), m_whichU(whichU), m_w(std::move(w)), m_scale(scale) {}
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                    SimTK::Vector& mobilityForces) const override {
-        m_mobod.applyOneMobilityForce(s, m_whichU, m_w.calcValue(s.getTime()), mobilityForces);
+        m_mobod.applyOneMobilityForce(s, m_whichU, m_scale * m_w.calcValue(s.getTime()), mobilityForces);
     }
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }  // not conservative
     bool dependsOnlyOnPositions() const override { return false; }
@@ -52,6 +52,7 @@ private:
     SimTK::MobilizedBody m_mobod;
     int m_whichU;
     PeriodicSpline m_w;
+    double m_scale;
 };
 
 }  // namespace
@@ -64,7 +65,7 @@ RampMotion::RampMotion(SimTK::MobilizedBody& mobod, double q0, double rate)
 
 WaveformMobilityForce::WaveformMobilityForce(SimTK::GeneralForceSubsystem& forces,
                                              const SimTK::MobilizedBody& mobod, int whichU,
-                                             PeriodicSpline waveform)
-    : SimTK::Force::Custom(forces, new WaveformMobilityForceImpl(mobod, whichU, std::move(waveform))) {}
+                                             PeriodicSpline waveform, double scale)
+    : SimTK::Force::Custom(forces, new WaveformMobilityForceImpl(mobod, whichU, std::move(waveform), scale)) {}
 
 }  // namespace kneewear

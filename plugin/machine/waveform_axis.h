@@ -15,7 +15,9 @@
 //                          the rig sets q per frame itself, as
 //                          examples/out_of_tree_rig does.
 //   WaveformMobilityForce  load-controlled axis: generalized force
-//                          f(t) = w(t) on one mobility (Force::Custom)
+//                          f(t) = s w(t) on one mobility (Force::Custom);
+//                          s = 1, or e.g. a moment arm that turns a force
+//                          waveform into the moment of an offset load line
 //
 // Waveforms are in SI (rad, m, N, N m) as the mobility's q or force is.
 #pragma once
@@ -38,11 +40,12 @@ public:
     RampMotion(SimTK::MobilizedBody& mobod, double q0, double rate);
 };
 
-/// Applies f(t) = w(t) to mobility `whichU` of `mobod` (N for a slider, N m for a pin).
+/// Applies f(t) = scale w(t) to mobility `whichU` of `mobod` (N for a
+/// slider, N m for a pin).
 class WaveformMobilityForce : public SimTK::Force::Custom {
 public:
     WaveformMobilityForce(SimTK::GeneralForceSubsystem& forces, const SimTK::MobilizedBody& mobod,
-                          int whichU, PeriodicSpline waveform);
+                          int whichU, PeriodicSpline waveform, double scale = 1);
 };
 
 }  // namespace kneewear

@@ -1,6 +1,9 @@
 #include "mesh/layer_thickness.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "common/input_error.h"
@@ -24,23 +27,34 @@ std::vector<double> makeUniformThickness(const SurfaceMesh& layer, double thickn
     return std::vector<double>(layer.getNumElements(), thickness);
 }
 
+bool isClosedSurface(const SurfaceMesh& mesh) {
+    std::map<std::pair<int, int>, int> uses;
+    for (const auto& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
+    return !uses.empty() && std::all_of(uses.begin(), uses.end(), [](const auto& u) { return u.second == 2; });
+}
+
 std::vector<double> calcThicknessToBacking(const SurfaceMesh& layer, const SurfaceMesh& backing,
-                                           const BackingThicknessOptions& options) {
+                                           const BackingThicknessOptions& options,
+                                           std::vector<std::string>* warnings) {
     if (options.fallbackThickness) checkThickness(*options.fallbackThickness, layer.source);
+    const RayFacing facing = isClosedSurface(backing) ? RayFacing::Along : RayFacing::Any;
     const TriangleBvh bvh(backing);
     std::vector<double> h(layer.getNumElements());
     std::vector<int> missed;
+    int numFallback = 0;
     int hint = -1;
     for (int e = 0; e < layer.getNumElements(); ++e) {
         RayHit hit;
         // tMin > 0 so the ray does not stop on the layer itself when the two
         // surfaces share a rim.
         if (bvh.findFirstHit(layer.centroids[e], -SimTK::Vec3(layer.normals[e]), 1e-12,
-                             options.maxDistance, RayFacing::Any, hint, &hit)) {
+                             options.maxDistance, facing, hint, &hit)) {
             h[e] = hit.t;
             hint = hit.triangle;
         } else if (options.fallbackThickness) {
             h[e] = *options.fallbackThickness;
+            ++numFallback;
         } else {
             missed.push_back(e);
         }
@@ -55,8 +69,32 @@ std::vector<double> calcThicknessToBacking(const SurfaceMesh& layer, const Surfa
         throw InputError(layer.source, msg.str(),
                          "Check that the backing surface lies under the whole layer and that the "
                          "layer's normals point away from it (flip them otherwise), or set an "
-                         "explicit fallback thickness");
+                         "explicit fallback thickness (implant.fallback_thickness_mm)");
     }
+    auto warn = [&](int count, const std::string& what) {
+        if (count == 0 || !warnings) return;
+        std::ostringstream msg;
+        msg << layer.source << ": " << count << " of " << layer.getNumElements() << " elements " << what;
+        warnings->push_back(msg.str());
+    };
+    std::ostringstream fallback;
+    if (options.fallbackThickness) fallback << *options.fallbackThickness * 1e3;
+    warn(numFallback, "missed the backing " + backing.source + " and took the fallback thickness " + fallback.str() +
+                          " mm");
+    int numRaised = 0;
+    for (double& he : h)
+        if (he < options.minThickness) he = options.minThickness, ++numRaised;
+    std::ostringstream floor;
+    floor << options.minThickness * 1e3;
+    warn(numRaised, "were thinner than the minimum thickness " + floor.str() + " mm and were raised to it");
+    std::vector<double> sorted = h;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    const auto numThin = std::count_if(h.begin(), h.end(), [&](double he) { return he < 0.1 * median; });
+    std::ostringstream thin;
+    thin << std::setprecision(3) << "are under a tenth of the median thickness " << median * 1e3
+         << " mm (implausibly thin: check the backing surface)";
+    if (numThin > 0.01 * h.size()) warn(static_cast<int>(numThin), thin.str());
     return h;
 }
 

@@ -83,6 +83,7 @@ bool TriangleBvh::intersectTriangle(int tri, const SimTK::Vec3& origin, const Si
                                     double tMin, double tMax, RayFacing facing, double* t) const {
     const Tri& T = m_tri[tri];
     if (facing == RayFacing::Opposing && SimTK::dot(T.normal, dir) >= 0) return false;
+    if (facing == RayFacing::Along && SimTK::dot(T.normal, dir) <= 0) return false;
     const SimTK::Vec3 p = SimTK::cross(dir, T.e2);
     const double det = SimTK::dot(T.e1, p);
     if (det == 0) return false;

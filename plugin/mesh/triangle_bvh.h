@@ -44,6 +44,7 @@ private:
 enum class RayFacing {
     Any,       ///< every triangle
     Opposing,  ///< only triangles whose normal points against the ray (n . dir < 0)
+    Along,     ///< only triangles whose normal points along the ray (n . dir > 0): where it leaves a closed solid
 };
 
 /// A ray hit: the point origin + t * dir on `triangle`.

@@ -42,10 +42,7 @@ AmtiStation::AmtiStation(AmtiStationSpec spec) : m_spec(std::move(spec)), m_mode
                                         "' mass " + std::to_string(a.mass) + " kg; expected > 0");
     }
     auto inertia = [](double mass) { return SimTK::MassProperties(mass, SimTK::Vec3(0), SimTK::UnitInertia(1e-3)); };
-    // Flexion turns the femoral component about -y (knee flexion positive).
-    const SimTK::Transform X_flex(SimTK::Rotation(SimTK::UnitVec3(0, -1, 0), SimTK::ZAxis));
-    m.flexion = SimTK::MobilizedBody::Pin(m.matter.updGround(), m_spec.X_GF0 * X_flex,
-                                          SimTK::Body::Rigid(inertia(m_spec.femoralMass)), X_flex);
+    m.flexion = addFlexionAxis(m.matter.updGround(), m_spec.X_GF0, SimTK::Body::Rigid(inertia(m_spec.femoralMass)));
     WaveformMotion(m.flexion, m_spec.flexion);
 
     SimTK::MobilizedBody parent = m.matter.updGround();
@@ -57,8 +54,18 @@ AmtiStation::AmtiStation(AmtiStationSpec spec) : m_spec(std::move(spec)), m_mode
         if (a.control == AxisControl::Motion) WaveformMotion(mobod, *a.waveform);
         if (a.control == AxisControl::Load) WaveformMobilityForce(m.forces, mobod, 0, *a.waveform);
         if (a.damping > 0 && m_spec.dynamic) SimTK::Force::MobilityLinearDamper(m.forces, mobod, 0, a.damping);
+        if (a.spring.stiffness > 0) RestraintSpring(m.forces, mobod, a.spring);
         m.axes[k] = mobod;
         parent = mobod;
+    }
+    const AmtiAxisSpec& si = m_spec.axes[static_cast<int>(AmtiAxis::Si)];
+    if (m_spec.axialForceMedialOffset != 0) {
+        if (si.control != AxisControl::Load)
+            throw std::invalid_argument("AmtiStation: axial force medial offset " +
+                                        std::to_string(m_spec.axialForceMedialOffset) +
+                                        " m needs a load-controlled si axis; si is not");
+        WaveformMobilityForce(m.forces, m.axes[static_cast<int>(AmtiAxis::Vv)], 0, *si.waveform,
+                              m_spec.calcAxialOffsetMoment(1, m_spec.axialForceMedialOffset));
     }
     m_damage = std::make_shared<DamageField>(m_spec.insertInI.getNumElements());
     m.contact = makeKneeContact(m.forces, m.flexion, m.axes.back(), m_spec, m_damage);
@@ -76,7 +83,7 @@ AmtiStation::AmtiStation(AmtiStationSpec spec) : m_spec(std::move(spec)), m_mode
         if (axis == AmtiAxis::Si) settings.seatAxis = static_cast<int>(unknowns.size());
         EquilibriumAxis a{m.axes[k], kneewear::getName(axis), isRotational(axis),
                           isRotational(axis) ? 0.02 : axis == AmtiAxis::Si ? 3e-3 : 1e-3, {}};
-        if (m_spec.axes[k].control == AxisControl::Load)
+        if (m_spec.axes[k].control == AxisControl::Load || (axis == AmtiAxis::Vv && m_spec.axialForceMedialOffset != 0))
             a.calcAppliedLoad = [this, axis](const SimTK::State& s) { return calcAppliedLoad(s, axis); };
         unknowns.push_back(std::move(a));
     }
@@ -90,7 +97,11 @@ const SimTK::MultibodySystem& AmtiStation::getSystem() const { return m_model->s
 
 double AmtiStation::calcAppliedLoad(const SimTK::State& s, AmtiAxis axis) const {
     const AmtiAxisSpec& a = m_spec.axes[static_cast<int>(axis)];
-    return a.control == AxisControl::Load ? a.waveform->calcValue(s.getTime()) : 0.0;
+    const double offsetMoment =
+        axis == AmtiAxis::Vv && m_spec.axialForceMedialOffset != 0
+            ? m_spec.calcAxialOffsetMoment(calcAppliedLoad(s, AmtiAxis::Si), m_spec.axialForceMedialOffset)
+            : 0.0;
+    return (a.control == AxisControl::Load ? a.waveform->calcValue(s.getTime()) : 0.0) + offsetMoment;
 }
 
 KneeKinematics AmtiStation::calcKinematics(const SimTK::State& s) const {

@@ -26,6 +26,7 @@
 #include "io/periodic_spline.h"
 #include "machine/knee_implant.h"
 #include "machine/knee_kinematics.h"
+#include "machine/restraint_spring.h"
 #include "machine/tibial_axes.h"
 
 namespace kneewear {
@@ -37,17 +38,22 @@ constexpr int kNumAmtiAxes = kNumTibialAxes;
 enum class AxisControl { Motion, Load, Free };
 
 /// One tibial axis: control mode, waveform (SI: m, rad, N or N m; motion
-/// or load), carriage mass and damping.
+/// or load), carriage mass, damping and an optional spring.
 struct AmtiAxisSpec {
     AxisControl control = AxisControl::Free;
     std::optional<PeriodicSpline> waveform;   ///< required for Motion and Load
     double mass = 1.0;                        ///< carriage (and moving fixture) mass (kg), > 0
     double damping = 0;                       ///< N s/m or N m s/rad; dynamic mode only
+    RestraintSpec spring;                     ///< N/m or N m/rad, free zone m or rad; none when k = 0
 };
 
 struct AmtiStationSpec : KneeImplant {
     PeriodicSpline flexion;                   ///< rad, positive = knee flexion
     std::array<AmtiAxisSpec, kNumAmtiAxes> axes;
+    /// The axial force line's offset from the insert origin towards medial
+    /// (m): its moment loads vv (KneeImplant::calcAxialOffsetMoment). Needs
+    /// a load-controlled si axis.
+    double axialForceMedialOffset = 0;
     double femoralMass = 2.0;                 ///< kg
     double insertMass = 0.5;                  ///< kg
     bool dynamic = false;                     ///< forward analysis: dynamics (true) or quasi-static

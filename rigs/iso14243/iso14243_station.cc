@@ -38,8 +38,7 @@ Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
     Model& m = *m_model;
     // Quasi-static: masses only make the mass matrix regular.
     const SimTK::Body::Rigid body(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1e-3)));
-    const SimTK::Transform X_flex(SimTK::Rotation(SimTK::UnitVec3(0, -1, 0), SimTK::ZAxis));
-    m.flexion = SimTK::MobilizedBody::Pin(m.matter.updGround(), m_spec.X_GF0 * X_flex, body, X_flex);
+    m.flexion = addFlexionAxis(m.matter.updGround(), m_spec.X_GF0, body);
     WaveformMotion(m.flexion, m_spec.flexion);
 
     SimTK::MobilizedBody parent = m.matter.updGround();
@@ -49,6 +48,8 @@ Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
     WaveformMobilityForce(m.forces, m.axes[Ie], 0, m_spec.ieTorque);
     RestraintSpring(m.forces, m.axes[Ap], m_spec.restraints.ap);
     RestraintSpring(m.forces, m.axes[Ie], m_spec.restraints.ie);
+    const double momentPerNewton = m_spec.calcAxialOffsetMoment(1, m_spec.axialForceMedialOffset);
+    if (momentPerNewton != 0) WaveformMobilityForce(m.forces, m.axes[Vv], 0, m_spec.axialForce, momentPerNewton);
 
     m_damage = std::make_shared<DamageField>(m_spec.insertInI.getNumElements());
     m.contact = makeKneeContact(m.forces, m.flexion, m.axes[Vv], m_spec, m_damage);
@@ -64,6 +65,10 @@ Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
         EquilibriumAxis a{m.axes[k], kneewear::getName(TibialAxis(k)), isRotational(TibialAxis(k)), trust[k], {}};
         if (const PeriodicSpline* w = loads[k])
             a.calcAppliedLoad = [w](const SimTK::State& s) { return w->calcValue(s.getTime()); };
+        if (k == Vv && momentPerNewton != 0)
+            a.calcAppliedLoad = [this, momentPerNewton](const SimTK::State& s) {
+                return momentPerNewton * m_spec.axialForce.calcValue(s.getTime());
+            };
         unknowns.push_back(std::move(a));
     }
     EquilibriumSettings settings;

@@ -47,6 +47,10 @@ struct Iso14243StationSpec : KneeImplant {
     PeriodicSpline apForce;                   ///< N on the tibia, + anterior
     PeriodicSpline ieTorque;                  ///< N m on the tibia, about +z
     Iso14243Restraints restraints = getIso14243Restraints(2009);
+    /// The axial force line's offset from the insert origin towards medial
+    /// (m); its moment loads vv (KneeImplant::calcAxialOffsetMoment). The
+    /// study's default is the standard's 7 % of the insert width.
+    double axialForceMedialOffset = 0;
 };
 
 class Iso14243Station : public Rig {

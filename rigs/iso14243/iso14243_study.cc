@@ -7,10 +7,10 @@
 namespace kneewear {
 
 std::vector<WaveformChannel> getIso14243Inputs() {
-    return {{"flexion", "flexion_deg", SimTK::Pi / 180},
-            {"axial", "axial_N", 1.0},
-            {"ap_force", "ap_force_N", 1.0},
-            {"ie_torque", "ie_torque_Nm", 1.0}};
+    return {{"flexion", "flexion_deg", "deg"},
+            {"axial", "axial_N", "N"},
+            {"ap_force", "ap_force_N", "N"},
+            {"ie_torque", "ie_torque_Nm", "N m"}};
 }
 
 Iso14243StationSpec makeIso14243StationSpec(const Study& study, std::vector<std::string>* warnings) {
@@ -27,11 +27,25 @@ Iso14243StationSpec makeIso14243StationSpec(const Study& study, std::vector<std:
     spec.restraints.ap.freeZone = 1e-3 * station.number("ap_free_zone_mm", preset.ap.freeZone * 1e3, 0, 50);
     spec.restraints.ie.stiffness = station.number("ie_stiffness_Nm_per_deg", preset.ie.stiffness * deg, 0, 1e4) / deg;
     spec.restraints.ie.freeZone = deg * station.number("ie_free_zone_deg", preset.ie.freeZone / deg, 0, 90);
+    // ISO 14243-1:2009 applies the axial force 0.07 w medial of the tibial
+    // component's centre (w: its width), as cited by the standard's users;
+    // an explicit offset in mm replaces it.
+    const double offsetFraction = station.number("axial_force_medial_offset_percent_of_width", 7, -50, 50) / 100;
+    const std::optional<double> offsetMm =
+        study.station.is_object() && study.station.contains("axial_force_medial_offset_mm")
+            ? std::optional<double>(station.number("axial_force_medial_offset_mm", 0, -50, 50))
+            : std::nullopt;
+    if (offsetMm && study.station.contains("axial_force_medial_offset_percent_of_width"))
+        throw InputError(study.source,
+                         "fields 'station.axial_force_medial_offset_mm' and "
+                         "'station.axial_force_medial_offset_percent_of_width' are both given",
+                         "Give the offset in mm or as a percent of the insert width, not both");
     station.rejectUnknown();
 
     const Waveforms w = readStudyWaveforms(study, getIso14243Inputs(), warnings);
     checkCompressive(w, "axial");
     static_cast<KneeImplant&>(spec) = loadKneeImplant(study, warnings);
+    spec.axialForceMedialOffset = offsetMm ? *offsetMm * 1e-3 : offsetFraction * spec.calcInsertWidth();
     spec.flexion = w.get("flexion");
     spec.axialForce = w.get("axial");
     spec.apForce = w.get("ap_force");

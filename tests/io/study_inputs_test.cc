@@ -17,7 +17,7 @@ using testing::writeTestFile;
 
 namespace {
 
-const std::vector<WaveformChannel> kInputs = {{"flexion", "flexion_deg", SimTK::Pi / 180}, {"axial", "axial_N", 1.0}};
+const std::vector<WaveformChannel> kInputs = {{"flexion", "flexion_deg", "deg"}, {"axial", "axial_N", "N"}};
 
 // A 10-row cycle (the readers require a sample every tenth of the period)
 // of time_s, flexion_deg = 60 t, axial_N = `axial`(t), load = 50 + t.
@@ -46,7 +46,7 @@ TEST(StudyInputs, ColumnsDefaultToTheRigsAndCanBeRenamed) {
     const Waveforms byDefault = readStudyWaveforms(s, kInputs);
     EXPECT_NEAR(byDefault.get("flexion").calcValue(0.5), 30 * SimTK::Pi / 180, 1e-12);  // deg -> rad at the edge
     EXPECT_EQ(byDefault.getColumn("axial"), "axial_N");
-    s.columns["axial"] = "load";
+    s.columns["axial"].column = "load";
     const Waveforms renamed = readStudyWaveforms(s, kInputs);
     EXPECT_NEAR(renamed.get("axial").calcValue(0.5), 50.5, 1e-12);
     EXPECT_EQ(renamed.getColumn("axial"), "load");
@@ -54,7 +54,7 @@ TEST(StudyInputs, ColumnsDefaultToTheRigsAndCanBeRenamed) {
 
 TEST(StudyInputs, AColumnTheRigDoesNotReadIsAnError) {
     Study s = makeStudy(makeTable([](double) { return 100; }));
-    s.columns["ap"] = "ap_mm";  // an AMTI input, not this rig's
+    s.columns["ap"].column = "ap_mm";  // an AMTI input, not this rig's
     expectInputError([&] { readStudyWaveforms(s, kInputs); },
                      {"inputs.toml", "waveforms.columns.ap", "test-rig", "time, flexion, axial"});
 }

@@ -48,7 +48,7 @@ TEST(Study, RigSpecificTablesAreKeptForTheRigAndFingerprinted) {
     // and part of describeStudy (the checkpoint fingerprint).
     const Study iso = readStudy(KNEEWEAR_SOURCE_DIR "/rigs/iso14243/default.toml");
     EXPECT_EQ(iso.rig, "iso14243-1");
-    EXPECT_EQ(iso.columns.at("ap_force"), "ap_force_N");
+    EXPECT_EQ(iso.columns.at("ap_force").column, "ap_force_N");
     EXPECT_EQ(iso.station.at("restraint_edition"), "2009");
     const std::string described = describeStudy(iso);
     EXPECT_NE(described.find("ap_stiffness_N_per_mm"), std::string::npos);
@@ -104,12 +104,13 @@ TEST(Study, BadFieldsNameTheFieldAndTheFile) {
 TEST(Study, TheStudyAsRunEchoesOnlyWhatTheRunUses) {
     // With a backing, no "thickness_mm": 0.0; with a thickness, no backing.
     const std::string backed = describeStudy(readStudy(writeTestFile("backed.toml", kMinimal)));
-    EXPECT_EQ(backed.find("thickness_mm"), std::string::npos) << backed;
+    EXPECT_EQ(backed.find("\"thickness_mm\""), std::string::npos) << backed;
     EXPECT_NE(backed.find("b.stl"), std::string::npos) << backed;
     const std::string uniform = describeStudy(readStudy(writeTestFile(
         "uniform.toml", "[implant]\nfemoral = \"f.stl\"\ninsert = \"i.stl\"\nthickness_mm = 6.5\n[waveforms]\nfile = \"w.csv\"\n")));
     EXPECT_NE(uniform.find("\"thickness_mm\":6.5"), std::string::npos) << uniform;
     EXPECT_EQ(uniform.find("backing"), std::string::npos) << uniform;
+    EXPECT_EQ(uniform.find("min_thickness_mm"), std::string::npos) << uniform;  // applies to a backing only
 }
 
 // Issue 11: a resume noticed a renamed waveform file but not an edited one.

@@ -1,6 +1,7 @@
 // AMTI station acceptance (issue 4) on a coarse version of the default
 // implant (same geometry, fewer triangles) and the default waveforms.
 #include "amti/amti_station.h"
+#include "amti/amti_study.h"
 
 #include <gtest/gtest.h>
 
@@ -29,10 +30,8 @@ AmtiStationSpec makeCoarseSpec(int insertCellsMl = 50) {
     spec.X_GF0 = SimTK::Transform(SimTK::Vec3(0, 0, implant.calcFlexionAxisHeight()));
     spec.regions = ContactRegions::splitByPlane(m.insertSurface, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0), "medial",
                                                 "lateral");
-    const double deg = SimTK::Pi / 180;
-    const Waveforms w(readWaveformTable(KNEEWEAR_SOURCE_DIR "/rigs/amti/default_waveforms.csv"), "time_s",
-                      {{"flexion", "flexion_deg", deg}, {"ap", "ap_mm", 1e-3}, {"ie", "ie_deg", deg}, {"axial", "axial_N", 1}},
-                      1.0);
+    const Waveforms w(readWaveformTable(KNEEWEAR_SOURCE_DIR "/rigs/amti/default_waveforms.csv"), {"time_s", 1.0},
+                      getAmtiInputs());
     spec.flexion = w.get("flexion");
     spec.setDisplacementControl(w.get("ap"), w.get("ie"), w.get("axial"));
     return spec;
