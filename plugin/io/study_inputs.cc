@@ -91,8 +91,8 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
         if (!given.unit.empty() && getWaveformQuantity(given.unit) != getWaveformQuantity(it->unit))
             throw InputError(study.source,
                              "field 'waveforms.columns." + key + ".unit' = \"" + given.unit + "\" is a " +
-                                 getWaveformQuantity(given.unit) + " unit; the rig reads '" + key + "' as a " +
-                                 getWaveformQuantity(it->unit) + " (default unit " + it->unit + ")",
+                                 getWaveformQuantity(given.unit) + " unit; the rig reads '" + key + "' in " +
+                                 getWaveformQuantity(it->unit) + " units (default " + it->unit + ")",
                              "Give a " + getWaveformQuantity(it->unit) + " unit");
         it->column = given.column;
         if (!given.unit.empty()) it->unit = given.unit;

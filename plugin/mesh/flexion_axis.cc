@@ -10,9 +10,14 @@
 namespace kneewear {
 namespace {
 
+// Only the condyles' sagittal profile: |n_y| < 0.1 keeps triangles within
+// about 6 deg of it, where a 22 mm frontal radius moves the surface 0.1 mm.
+constexpr double kMaxNormalY = 0.1;
+
 CondyleCircleFit fitSagittalCircle(const std::vector<SimTK::Vec3>& points) {
-    // x^2 + z^2 + D x + E z + F = 0 by linear least squares (normal
-    // equations, about the points' mean so they stay well conditioned).
+    // Algebraic start, x^2 + z^2 + D x + E z + F = 0 by linear least squares
+    // (normal equations about the points' mean, so they stay well
+    // conditioned), then Gauss-Newton on the geometric residuals d_i - r.
     SimTK::Vec3 mean(0);
     for (const SimTK::Vec3& p : points) mean += p / static_cast<double>(points.size());
     SimTK::Mat33 AtA(0);
@@ -24,9 +29,23 @@ CondyleCircleFit fitSagittalCircle(const std::vector<SimTK::Vec3>& points) {
         Atb += row * -(x * x + z * z);
     }
     const SimTK::Vec3 c = AtA.invert() * Atb;
+    SimTK::Vec3 u(-c[0] / 2, -c[1] / 2, std::sqrt(std::max(0.0, c[0] * c[0] / 4 + c[1] * c[1] / 4 - c[2])));
+    for (int iteration = 0; iteration < 20; ++iteration) {
+        SimTK::Mat33 JtJ(0);
+        SimTK::Vec3 Jtr(0);
+        for (const SimTK::Vec3& p : points) {
+            const double dx = p[0] - mean[0] - u[0], dz = p[2] - mean[2] - u[1], d = std::hypot(dx, dz);
+            const SimTK::Vec3 J(-dx / d, -dz / d, -1);
+            JtJ += J * ~J;
+            Jtr += J * (d - u[2]);
+        }
+        const SimTK::Vec3 step = -(JtJ.invert() * Jtr);
+        u += step;
+        if (step.norm() < 1e-12) break;
+    }
     CondyleCircleFit fit;
-    fit.centre = SimTK::Vec3(mean[0] - c[0] / 2, mean[1], mean[2] - c[1] / 2);
-    fit.radius = std::sqrt(std::max(0.0, c[0] * c[0] / 4 + c[1] * c[1] / 4 - c[2]));
+    fit.centre = SimTK::Vec3(mean[0] + u[0], mean[1], mean[2] + u[1]);
+    fit.radius = u[2];
     double sum = 0;
     for (const SimTK::Vec3& p : points) {
         const double d = std::hypot(p[0] - fit.centre[0], p[2] - fit.centre[2]) - fit.radius;
@@ -44,7 +63,7 @@ FlexionAxisFit fitFlexionAxis(const SurfaceMesh& femoral, double minFlexion, dou
     for (int e = 0; e < femoral.getNumElements(); ++e) {
         const SimTK::UnitVec3& n = femoral.normals[e];
         const double angle = std::atan2(-n[0], -n[2]);
-        if (std::abs(n[1]) < 0.5 && angle >= minFlexion && angle <= maxFlexion) points.push_back(femoral.centroids[e]);
+        if (std::abs(n[1]) < kMaxNormalY && angle >= minFlexion && angle <= maxFlexion) points.push_back(femoral.centroids[e]);
     }
     std::sort(points.begin(), points.end(), [](const SimTK::Vec3& a, const SimTK::Vec3& b) { return a[1] < b[1]; });
     size_t split = 0;

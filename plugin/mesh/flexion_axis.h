@@ -14,9 +14,10 @@
 // contact at flexion theta sits where the outward normal points distal
 // rotated posteriorly by theta, n = (-sin theta, 0, -cos theta). Triangles
 // whose normal's sagittal angle atan2(-n_x, -n_z) lies in the range and whose
-// |n_y| < 0.5 belong to the fitted surface; they are split into the two
-// condyles at the largest gap in y, and each condyle's centroids get an
-// algebraic least-squares circle in the sagittal (x, z) plane (Kasa 1976).
+// |n_y| < 0.1 (the sagittal profile) belong to the fitted surface; they are
+// split into the two condyles at the largest gap in y, and each condyle's
+// centroids get a least-squares circle in the sagittal (x, z) plane
+// (geometric distances, Gauss-Newton from the algebraic fit of Kasa 1976).
 // The axis joins the two centres (at each condyle's mean y). Residual: the
 // RMS distance of the points from their circle.
 #pragma once

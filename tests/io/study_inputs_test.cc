@@ -107,3 +107,23 @@ TEST(StudyInputs, TheImplantOfTheDefaultStudyIsInSiWithBothRegions) {
 }
 
 }  // namespace kneewear
+
+namespace kneewear {
+
+TEST(StudyInputs, InDegreesSetsAngleUnitsAndColumnUnitsMustMatchTheQuantity) {
+    // inDegrees=no: flexion is radians unless the study says otherwise.
+    std::string rows = "time_s\tflexion_deg\taxial_N\n";
+    for (int i = 0; i < 10; ++i) rows += std::to_string(i / 10.0) + "\t" + std::to_string(0.5 * i / 10.0) + "\t100\n";
+    Study s;
+    s.source = "sto.toml";
+    s.rig = "test-rig";
+    s.waveformsFile = writeTestFile("knee.sto", "knee\ninDegrees=no\nendheader\n" + rows);
+    EXPECT_NEAR(readStudyWaveforms(s, kInputs).get("flexion").calcValue(0.5), 0.25, 1e-12);
+    s.columns["flexion"] = {"flexion_deg", "deg", 1, 0};
+    EXPECT_NEAR(readStudyWaveforms(s, kInputs).get("flexion").calcValue(0.5), 0.25 * SimTK::Pi / 180, 1e-12);
+    s.columns["flexion"] = {"flexion_deg", "mm", 1, 0};
+    expectInputError([&] { readStudyWaveforms(s, kInputs); },
+                     {"sto.toml", "waveforms.columns.flexion.unit", "\"mm\" is a length unit", "in angle units (default deg)"});
+}
+
+}  // namespace kneewear

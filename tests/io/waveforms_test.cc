@@ -75,3 +75,66 @@ TEST(Waveforms, BadFilesAreClearErrors) {
 }
 
 }  // namespace kneewear
+
+namespace kneewear {
+
+// Issue 12: an in-vivo OpenSim file read as a new user has it.
+TEST(Waveforms, UnitsScaleOffsetAndPercentTime) {
+    // Time in percent 0..100, flexion in radians stored negative.
+    std::ostringstream rows;
+    rows << "pct\tknee\taxial_N\n";
+    for (int i = 0; i <= 20; ++i) {
+        const double u = i / 20.0;
+        rows << 100 * u << '\t' << -0.3 * std::sin(SimTK::Pi * u) << '\t' << 500 + 100 * u * (1 - u) << '\n';
+    }
+    const std::string path = writeTestFile("invivo.sto", "in vivo\ninDegrees=no\nendheader\n" + rows.str());
+    const WaveformTable table = readWaveformTable(path);
+    ASSERT_TRUE(table.inDegrees.has_value());
+    EXPECT_FALSE(*table.inDegrees);
+    WaveformTiming timing{"pct", 1.2};
+    timing.timeUnit = WaveformTimeUnit::PercentOfCycle;
+    const std::vector<WaveformChannel> channels = {{"flexion", "knee", "rad", -1, 0.01}, {"axial", "axial_N", "N"}};
+    const Waveforms w(table, timing, channels);
+    // flexion(t) = -1 x (-0.3 sin(pi t / T)) + 0.01 rad at the run's t = 0.6 s (50 %).
+    EXPECT_NEAR(w.get("flexion").calcValue(0.6), 0.31, 1e-12);
+    EXPECT_NEAR(w.get("axial").calcValue(0.3), 500 + 100 * 0.25 * 0.75, 1e-9);
+    // Seconds would read 100 "s" of a 1.2 s cycle: the gap names the time unit.
+    expectInputError([&] { Waveforms(table, WaveformTiming{"pct", 1.2}, channels); }, {"gap of", "time_unit"});
+    EXPECT_THROW(getWaveformUnitToSi("furlong"), std::invalid_argument);
+    EXPECT_EQ(getWaveformQuantity("N m"), "torque");
+}
+
+TEST(Waveforms, PhaseShiftStartsTheCyclePartWayIn) {
+    // w_shifted(t) = w(t + f T), at the knots and between them.
+    const std::string csv = writeTestFile("w.csv", "time_s,flexion_deg,axial_N\n" + makeRows(1.0, ","));
+    const WaveformTable table = readWaveformTable(csv);
+    const Waveforms plain(table, WaveformTiming{"time_s", 1.0}, kChannels);
+    WaveformTiming shifted{"time_s", 1.0};
+    shifted.phaseShift = 0.35;
+    const Waveforms w(table, shifted, kChannels);
+    for (double t : {0.0, 0.05, 0.12, 0.5, 0.64, 0.65, 0.9})
+        for (const char* name : {"flexion", "axial"})
+            EXPECT_NEAR(w.get(name).calcValue(t), plain.get(name).calcValue(t + 0.35), 1e-9) << name << " " << t;
+}
+
+TEST(Waveforms, AnOpenCycleIsClosedOnlyWhenAskedAndReported) {
+    // The in-vivo file ended its cycle at -0.093 but started at -0.0943.
+    std::ostringstream rows;
+    rows << "time_s,flexion_deg,axial_N\n";
+    for (int i = 0; i <= 20; ++i) rows << i * 0.05 << ',' << (i == 20 ? -0.093 : -0.0943 + 0.001 * i * (20 - i)) << ",100\n";
+    const WaveformTable table = readWaveformTable(writeTestFile("open.csv", rows.str()));
+    expectInputError([&] { Waveforms(table, WaveformTiming{"time_s", 1.0}, kChannels); },
+                     {"ends the cycle at -0.093", "starts at -0.0943", "close_cycle_percent"});
+    WaveformTiming closing{"time_s", 1.0};
+    closing.closingSpan = 0.1;
+    std::vector<std::string> notes;
+    const Waveforms w(table, closing, kChannels, &notes);
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_NE(notes[0].find("flexion_deg' closed: a jump of -0.0013"), std::string::npos) << notes[0];
+    // Rows before the last 10 % are untouched; the row at 0.95 s takes half the jump.
+    const double deg = SimTK::Pi / 180;
+    EXPECT_NEAR(w.get("flexion").calcValue(0.5), (-0.0943 + 0.001 * 10 * 10) * deg, 1e-12);
+    EXPECT_NEAR(w.get("flexion").calcValue(0.95), (-0.0943 + 0.001 * 19 * 1 - 0.0013 / 2) * deg, 1e-12);
+}
+
+}  // namespace kneewear

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "common/input_error.h"
+#include "mesh/closed_solid.h"
+#include "mesh/implant_geometry.h"
 #include "mesh/mesh_generators.h"
 
 namespace kneewear {
@@ -52,6 +54,67 @@ TEST(LayerThickness, MissIsAnErrorUnlessFallbackGiven) {
         EXPECT_NEAR(h[e], std::abs(layer.centroids[e][0]) < 0.01 ? 0.006 : 0.007, 1e-15);
     options.fallbackThickness = -1;
     EXPECT_THROW(calcThicknessToBacking(layer, backing, options), InputError);
+}
+
+}  // namespace kneewear
+
+namespace kneewear {
+
+// Issue 12: the closed insert solid as backing gave 3,618 of 15,042 elements
+// a thickness under 0.01 mm (rays stopped on the solid's own top faces).
+TEST(LayerThickness, ClosedInsertSolidGivesTheThicknessOfItsUnderside) {
+    const ImplantMeshes m = makeCruciateRetainingImplant({});
+    const std::vector<double> open = calcThicknessToBacking(m.insertSurface, m.insertBacking);
+    // The solid swept from the articular surface straight down to z = 0.
+    std::vector<SimTK::Vec3> inner = m.insertSurface.vertices;
+    for (SimTK::Vec3& p : inner) p[2] = 0;
+    const SurfaceMesh solid = makeClosedSolid(m.insertSurface, inner);
+    ASSERT_TRUE(isClosedSurface(solid));
+    EXPECT_FALSE(isClosedSurface(m.insertBacking));
+    std::vector<std::string> warnings;
+    const std::vector<double> closed = calcThicknessToBacking(m.insertSurface, solid, {}, &warnings);
+    ASSERT_EQ(closed.size(), open.size());
+    // Where the inward ray ends inside the solid's footprint both agree; a
+    // ray from the steep rim that leaves through a side wall is shorter.
+    const CruciateRetainingImplantSpec spec;
+    int inside = 0;
+    for (size_t e = 0; e < open.size(); ++e) {
+        const SimTK::Vec3 end = m.insertSurface.centroids[e] - open[e] * SimTK::Vec3(m.insertSurface.normals[e]);
+        if (std::abs(end[0]) > spec.insertLength / 2 - 1e-4 || std::abs(end[1]) > spec.insertWidth / 2 - 1e-4) {
+            EXPECT_LE(closed[e], open[e] + 1e-12) << e;
+            continue;
+        }
+        ++inside;
+        EXPECT_NEAR(closed[e], open[e], 1e-12) << e;
+    }
+    EXPECT_GT(inside, 0.75 * open.size());  // 79 %: the dishes' rims are steep
+}
+
+TEST(LayerThickness, FloorAndImplausiblyThinElementsAreReported) {
+    // Backing z = -6 mm under x < 15 mm, z = -0.2 mm beyond (a backing that
+    // nearly cuts the layer): a quarter of the elements are implausibly thin.
+    const SurfaceMesh layer = makeRectangleMesh(0.04, 0.02, 40, 10);
+    SurfaceMesh backing = makeRectangleMesh(0.05, 0.03, 100, 30);
+    std::vector<SimTK::Vec3> v = backing.vertices;
+    for (SimTK::Vec3& p : v) p[2] = p[0] < 0.0101 ? -0.006 : -0.0002;
+    backing = buildSurfaceMesh(v, backing.triangles, "stepped.stl");
+    std::vector<std::string> warnings;
+    calcThicknessToBacking(layer, backing, {}, &warnings);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("under a tenth of the median thickness 6 mm"), std::string::npos) << warnings[0];
+    BackingThicknessOptions floor;
+    floor.minThickness = 0.001;
+    warnings.clear();
+    const std::vector<double> h = calcThicknessToBacking(layer, backing, floor, &warnings);
+    int raised = 0;
+    for (int e = 0; e < layer.getNumElements(); ++e) {
+        EXPECT_GE(h[e], 0.001);
+        raised += layer.centroids[e][0] > 0.0105;  // beyond the backing's slope from -6 to -0.2 mm
+    }
+    ASSERT_FALSE(warnings.empty());
+    EXPECT_NE(warnings[0].find(std::to_string(raised) + " of 800 elements were thinner than the minimum thickness 1 mm"),
+              std::string::npos)
+        << warnings[0];
 }
 
 }  // namespace kneewear
