@@ -93,7 +93,7 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
                              "field 'waveforms.columns." + key + ".unit' = \"" + given.unit + "\" is a " +
                                  getWaveformQuantity(given.unit) + " unit; the rig reads '" + key + "' in " +
                                  getWaveformQuantity(it->unit) + " units (default " + it->unit + ")",
-                             "Give a " + getWaveformQuantity(it->unit) + " unit");
+                             "Give a unit of " + getWaveformQuantity(it->unit));
         it->column = given.column;
         if (!given.unit.empty()) it->unit = given.unit;
         it->scale = given.scale;

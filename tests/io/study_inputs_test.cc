@@ -123,7 +123,7 @@ TEST(StudyInputs, InDegreesSetsAngleUnitsAndColumnUnitsMustMatchTheQuantity) {
     EXPECT_NEAR(readStudyWaveforms(s, kInputs).get("flexion").calcValue(0.5), 0.25 * SimTK::Pi / 180, 1e-12);
     s.columns["flexion"] = {"flexion_deg", "mm", 1, 0};
     expectInputError([&] { readStudyWaveforms(s, kInputs); },
-                     {"sto.toml", "waveforms.columns.flexion.unit", "\"mm\" is a length unit", "in angle units (default deg)"});
+                     {"sto.toml", "waveforms.columns.flexion.unit", "\"mm\" is a length unit", "in angle units (default rad)"});
 }
 
 }  // namespace kneewear
