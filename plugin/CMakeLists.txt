@@ -37,6 +37,7 @@ add_library(kneewear
   contact/elastic_foundation_contact.cc
   run/figures.cc
   run/study_run.cc
+  run/study_check.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC

@@ -6,7 +6,7 @@ writes DIR/wear_volume.png (wear volume against cycles with the +-1 SD band of
 the wear factor), DIR/depth_area.png (damage depth and area per condyle) and
 DIR/damage_map.png (the insert's damage depth seen from above, i.e. from +z of
 the insert frame (x anterior), condyles labelled medial and lateral from the
-study's medial_side, each condyle's maximum marked). Runs with Debian's
+study's side (a left knee is medial at -y), each condyle's maximum marked). Runs with Debian's
 /usr/bin/python3 (python3-matplotlib, numpy).
 """
 import csv
@@ -45,7 +45,7 @@ def main(out):
     summary = json.load(open(f"{out}/summary.json"))
     k, sd = summary["wear_factor_mm3_per_Nm"], summary["wear_factor_sd_mm3_per_Nm"]
     implant = summary["fingerprint"]["study"].get("implant", {})
-    knee = set(regions) == {"medial", "lateral"} and "medial_side" in implant
+    knee = set(regions) == {"medial", "lateral"} and "side" in implant
 
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     volume = col("total_wear_volume_mm3")
@@ -89,7 +89,7 @@ def main(out):
     fig.colorbar(shade, ax=ax, label="damage depth (mm)")
     centroids = points[triangles].mean(axis=1)
     x_mid = 0.5 * (centroids[:, 0].min() + centroids[:, 0].max())
-    medial_negative = knee and implant["medial_side"] == "-y"
+    medial_negative = knee and implant["side"] == "left"
     halves = ((True, centroids[:, 1] < 0), (False, centroids[:, 1] >= 0)) if knee else ((True, centroids[:, 1] == centroids[:, 1]),)
     for negative, side in halves:
         name = ("medial" if negative == medial_negative else "lateral") if knee else "whole surface"

@@ -49,6 +49,8 @@ kneewear_add_test(study_test io/study_test.cc)
 kneewear_add_test(result_files_test io/result_files_test.cc)
 kneewear_add_test(implant_geometry_test mesh/implant_geometry_test.cc)
 kneewear_add_test(amti_station_test rigs/amti/amti_station_test.cc slow)
+kneewear_add_test(amti_study_test rigs/amti/amti_study_test.cc)
+kneewear_add_test(amti_placement_test rigs/amti/amti_placement_test.cc slow)
 
 # The .vtp files must open in a real VTK reader (python3-vtk9). The test
 # reruns ResultFiles.* under its own root folder, so the discovered copy of
@@ -94,6 +96,10 @@ add_test(NAME kneewear_run_output_folder_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_folder.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/output_folder)
 set_tests_properties(kneewear_run_output_folder_errors PROPERTIES LABELS unit TIMEOUT 300)
+add_test(NAME kneewear_check
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/check)
+set_tests_properties(kneewear_check PROPERTIES LABELS unit TIMEOUT 300)
 kneewear_add_test(tibial_axes_test machine/tibial_axes_test.cc)
 kneewear_add_test(waveform_axis_test machine/waveform_axis_test.cc)
 

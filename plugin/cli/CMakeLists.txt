@@ -5,6 +5,7 @@ add_executable(kneewear_cli
   validate_cylinder.cc
   cylinder_bench.cc
   run_study.cc
+  check_study.cc
   mesh_implant.cc
   list_rigs.cc
   cycle_bench.cc

@@ -29,6 +29,12 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out);
 int runStudy(const std::string& studyPath, const std::string& outDir, const StudyRunOptions& options, int threads,
              const std::vector<std::string>& plugins, std::ostream& out);
 
+/// `kneewear check`: makes the study's rig, solves its static pose and
+/// reports it (run/study_check.h) into `outDir`, as text or JSON on `out`.
+/// No static pose ends in std::runtime_error (exit 1) after the report.
+int runCheck(const std::string& studyPath, const std::string& outDir, bool json, bool skipFigure,
+             const std::vector<std::string>& plugins, std::ostream& out);
+
 /// Loads rig plug-ins (paths or file names, rigs/registry.h findRigPlugin)
 /// relative to `folder`.
 void loadRigPlugins(const std::vector<std::string>& names, const std::string& folder);

@@ -66,6 +66,17 @@ int main(int argc, char** argv) {
             throw CLI::ValidationError("--resume and --overwrite", "cannot be combined: resume continues the folder's run");
     });
 
+    CLI::App* check = app.add_subcommand(
+        "check", "Loads and places a study's implant, solves its static pose and reports it, in seconds (no cycles)");
+    std::string checkStudy = kneewear::getDataDirectory() + "/rigs/amti/default.toml", checkOut = "kneewear-check";
+    bool checkJson = false, checkNoFigure = false;
+    std::vector<std::string> checkPlugins;
+    check->add_option("study", checkStudy, "Study file (.toml or .json)");
+    check->add_option("--out", checkOut, "Folder for check.json, the element files and check.png (created)");
+    check->add_flag("--json", checkJson, "Print the report as JSON");
+    check->add_flag("--no-figures", checkNoFigure, "Draw no check.png");
+    check->add_option("--plugin", checkPlugins, "Rig plug-in to load first; repeatable");
+
     CLI::App* rigs = app.add_subcommand("rigs", "Lists the simulator machines a study can name (its `rig` field)");
     std::vector<std::string> rigPlugins;
     rigs->add_option("--plugin", rigPlugins, "Rig plug-in to load first; repeatable");
@@ -140,6 +151,8 @@ int main(int argc, char** argv) {
     }
     try {
         if (run->parsed()) return kneewear::cli::runStudy(study, runOut, runOptions, runThreads, runPlugins, std::cout);
+        if (check->parsed())
+            return kneewear::cli::runCheck(checkStudy, checkOut, checkJson, checkNoFigure, checkPlugins, std::cout);
         if (rigs->parsed()) return kneewear::cli::runListRigs(rigPlugins, std::cout);
         if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);

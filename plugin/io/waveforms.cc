@@ -213,6 +213,19 @@ Waveforms::Waveforms(const WaveformTable& table, const WaveformTiming& timing,
                                      std::to_string(100 * timing.closingSpan) + " %");
             }
             y.pop_back();
+        } else if (notes && rows > 2) {
+            // No closing row: the spline wraps from the last row to the first.
+            double step = 0, lo = y.front(), hi = y.front();
+            for (size_t i = 1; i < rows; ++i) {
+                step = std::max(step, std::abs(y[i] - y[i - 1]));
+                lo = std::min(lo, y[i]);
+                hi = std::max(hi, y[i]);
+            }
+            const double wrap = std::abs(y.front() - y[rows - 1]);
+            if (wrap > 3 * step && wrap > 0.01 * (hi - lo))
+                notes->push_back(table.source + ": column '" + ch.column + "' jumps by " + std::to_string(wrap) + " (" +
+                                 ch.unit + ") from its last row back to its first, over 3x its largest step between "
+                                 "rows: does the cycle close? (waveforms.close_cycle_percent closes a measured one)");
         }
         const double toSi = getWaveformUnitToSi(ch.unit);
         std::vector<double> values(rows);

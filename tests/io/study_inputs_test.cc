@@ -92,7 +92,7 @@ TEST(StudyInputs, TooFewFramesToResolveTheWaveformsAreRefused) {
     std::vector<std::string> warnings;
     s.framesPerCycle = 50;
     readStudyWaveforms(s, kInputs, &warnings);
-    EXPECT_TRUE(warnings.empty()) << warnings.front();
+    for (const std::string& w : warnings) EXPECT_EQ(w.find("frames_per_cycle"), std::string::npos) << w;
 }
 
 TEST(StudyInputs, TheImplantOfTheDefaultStudyIsInSiWithBothRegions) {

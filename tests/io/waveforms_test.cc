@@ -138,3 +138,24 @@ TEST(Waveforms, AnOpenCycleIsClosedOnlyWhenAskedAndReported) {
 }
 
 }  // namespace kneewear
+
+namespace kneewear {
+
+TEST(Waveforms, ACycleThatLooksOpenIsReported) {
+    // No closing row and a last row far from the first: the spline's wrap
+    // is a jump 12x the largest step between rows.
+    std::ostringstream rows;
+    rows << "time_s,flexion_deg,axial_N\n";
+    for (int i = 0; i < 20; ++i) rows << i * 0.05 << ',' << 3 * i << ",100\n";
+    std::vector<std::string> notes;
+    Waveforms(readWaveformTable(writeTestFile("ramp.csv", rows.str())), WaveformTiming{"time_s", 1.0}, kChannels, &notes);
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_NE(notes[0].find("'flexion_deg' jumps by 57"), std::string::npos) << notes[0];
+    // A smooth periodic table says nothing.
+    notes.clear();
+    Waveforms(readWaveformTable(writeTestFile("w.csv", "time_s,flexion_deg,axial_N\n" + makeRows(0.95, ","))),
+              WaveformTiming{"time_s", 1.0}, kChannels, &notes);
+    EXPECT_TRUE(notes.empty());
+}
+
+}  // namespace kneewear

@@ -1,0 +1,49 @@
+// `kneewear check`: the study's rig made, its static pose solved and
+// reported (run/study_check.h), without running cycles.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include "cli/commands.h"
+#include "registry.h"
+#include "run/study_check.h"
+
+namespace kneewear::cli {
+
+int runCheck(const std::string& studyPath, const std::string& outDir, bool json, bool skipFigure,
+             const std::vector<std::string>& plugins, std::ostream& out) {
+    namespace fs = std::filesystem;
+    const auto start = std::chrono::steady_clock::now();
+    const Study study = readStudy(studyPath);
+    loadRigPlugins(study.plugins, fs::absolute(studyPath).parent_path().string());
+    loadRigPlugins(plugins, fs::current_path().string());
+    std::vector<std::string> warnings;
+    const std::unique_ptr<Rig> rig = makeRig(study, &warnings);
+    const StudyCheck check = checkStudy(study, *rig, warnings, outDir, skipFigure, start);
+    if (json) {
+        out << describeStudyCheck(check) << '\n';
+    } else {
+        out << "kneewear check " << studyPath << " (" << check.wallSeconds << " s)\n";
+        out << "thickness (mm): min " << check.thicknessMin * 1e3 << ", median " << check.thicknessMedian * 1e3
+            << ", max " << check.thicknessMax * 1e3 << '\n';
+        if (const auto& f = check.flexionAxisFit)
+            out << "flexion axis fitted through (mm) " << f->axis.point * 1e3 << " along " << f->axis.direction
+                << ", condyle radii " << f->condyles[0].radius * 1e3 << " / " << f->condyles[1].radius * 1e3
+                << " mm, RMS residual " << f->rmsResidual * 1e3 << " mm\n";
+        if (check.staticPoseError.empty()) {
+            out << "static pose: contact force " << check.totalForce << " N\n";
+            for (const RegionCheck& r : check.regions)
+                out << "  " << r.name << ": " << r.force << " N on " << r.contactArea * 1e6 << " mm^2 ("
+                    << r.numInContact << " elements)\n";
+        } else {
+            out << "static pose: not found: " << check.staticPoseError << '\n';
+        }
+        for (const std::string& w : check.warnings) out << "warning: " << w << '\n';
+        out << "files in " << outDir << (skipFigure ? "" : " (check.png: placement, thickness, static pressure)") << '\n';
+    }
+    if (!check.staticPoseError.empty()) throw std::runtime_error("no static pose: " + check.staticPoseError);
+    return 0;
+}
+
+}  // namespace kneewear::cli

@@ -1,0 +1,136 @@
+#include "run/study_check.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common/input_error.h"
+#include "io/study_inputs.h"
+#include "run/figures.h"
+
+namespace kneewear {
+namespace {
+
+using nlohmann::json;
+
+std::string formatNumber(double v, int digits = 3) {
+    std::ostringstream s;
+    s << std::setprecision(digits) << v;
+    return s.str();
+}
+
+void writeElementFiles(const Rig& rig, const SimTK::State* pose, const std::string& dir) {
+    const ElasticFoundationContact& contact = rig.getContact();
+    const SurfaceMesh& layer = contact.getLayerSurface();
+    const ElasticFoundationParameters& params = contact.getParameters();
+    SimTK::State unsolved;  // the default state when no static pose was found
+    if (!pose) {
+        const SimTK::System& system = contact.getLayerBody().getMatterSubsystem().getSystem();
+        unsolved = system.getDefaultState();
+        system.realize(unsolved, SimTK::Stage::Position);
+    }
+    const SimTK::State& s = pose ? *pose : unsolved;
+    const SimTK::Transform X_GB = contact.getLayerBody().getBodyTransform(s), X_GA = contact.getRigidBody().getBodyTransform(s);
+    std::vector<double> pressure(layer.getNumElements(), 0.0);
+    if (pose)
+        for (const ElementContact& c : contact.getContactReport(*pose).proximity) pressure[c.element] = c.pressure;
+    std::ofstream insert(dir + "/check_insert.csv");
+    insert << "x_mm,y_mm,z_mm,thickness_mm,pressure_MPa,region\n" << std::setprecision(9);
+    for (int e = 0; e < layer.getNumElements(); ++e) {
+        const SimTK::Vec3 p = X_GB * layer.centroids[e] * 1e3;
+        const std::string region =
+            params.regions.names.empty() ? "all" : params.regions.names[params.regions.labels[e]];
+        insert << p[0] << ',' << p[1] << ',' << p[2] << ',' << params.thickness[e] * 1e3 << ',' << pressure[e] * 1e-6
+               << ',' << region << '\n';
+    }
+    std::ofstream femoral(dir + "/check_femoral.csv");
+    femoral << "x_mm,y_mm,z_mm\n" << std::setprecision(9);
+    const SurfaceMesh& rigid = contact.getRigidSurface();
+    for (int e = 0; e < rigid.getNumElements(); ++e) {
+        const SimTK::Vec3 p = X_GA * rigid.centroids[e] * 1e3;
+        femoral << p[0] << ',' << p[1] << ',' << p[2] << '\n';
+    }
+    if (!insert || !femoral) throw InputError(dir, "cannot write the check's element files", "Check the folder");
+}
+
+}  // namespace
+
+StudyCheck checkStudy(const Study& study, Rig& rig, const std::vector<std::string>& makeWarnings,
+                      const std::string& outDir, bool skipFigure, std::chrono::steady_clock::time_point start) {
+    StudyCheck check;
+    check.warnings = makeWarnings;
+    const ElasticFoundationContact& contact = rig.getContact();
+    std::vector<double> h = contact.getParameters().thickness;
+    std::sort(h.begin(), h.end());
+    check.thicknessMin = h.front();
+    check.thicknessMax = h.back();
+    check.thicknessMedian = h[h.size() / 2];
+    if (study.flexionAxis && study.flexionAxis->fit) loadKneeImplant(study, nullptr, &check.flexionAxisFit);
+
+    std::optional<SimTK::State> pose;
+    try {
+        pose = rig.findStaticPose();
+    } catch (const std::exception& e) {
+        check.staticPoseError = e.what();
+    }
+    if (pose) {
+        const ContactReport& report = contact.getContactReport(*pose);
+        const SimTK::Transform X_GB = contact.getLayerBody().getBodyTransform(*pose);
+        const std::vector<std::string>& names = contact.getParameters().regions.names;
+        check.totalForce = report.total.forceOnLayerInG.norm();
+        for (size_t r = 0; r < report.regions.size(); ++r) {
+            const ContactSummary& c = report.regions[r];
+            RegionCheck rc{names.empty() ? "all" : names[r], c.forceOnLayerInG.norm(), c.contactArea,
+                           ~X_GB * c.centreOfPressureInG, c.numInContact};
+            check.regions.push_back(rc);
+            if (rc.force < 0.1 * check.totalForce)
+                check.warnings.push_back("the " + rc.name + " region carries " + formatNumber(rc.force) + " N (" +
+                                         formatNumber(100 * rc.force / std::max(check.totalForce, 1e-300)) +
+                                         " %) of the contact force in the static pose: does it touch?");
+        }
+    }
+    const double h99 = h[std::min(h.size() - 1, static_cast<size_t>(0.99 * h.size()))];
+    if (check.thicknessMax > 3 * h99)
+        check.warnings.push_back("the thickest elements (" + formatNumber(check.thicknessMax * 1e3) +
+                                 " mm) are over 3x the 99th percentile (" + formatNumber(h99 * 1e3) +
+                                 " mm): rays through a gap in the backing?");
+
+    std::filesystem::create_directories(outDir);
+    writeElementFiles(rig, pose ? &*pose : nullptr, outDir);
+    check.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::ofstream(outDir + "/check.json") << describeStudyCheck(check) << '\n';
+    if (!skipFigure) makeFigures("plot_check.py", outDir);
+    return check;
+}
+
+std::string describeStudyCheck(const StudyCheck& c) {
+    json pose = json::object();
+    for (const RegionCheck& r : c.regions)
+        pose[r.name] = {{"force_N", r.force},
+                        {"contact_area_mm2", r.contactArea * 1e6},
+                        {"elements_in_contact", r.numInContact},
+                        {"centre_of_pressure_in_insert_mm",
+                         r.numInContact ? json{r.centreOfPressureInI[0] * 1e3, r.centreOfPressureInI[1] * 1e3,
+                                               r.centreOfPressureInI[2] * 1e3}
+                                        : json(nullptr)}};
+    pose["total_force_N"] = c.totalForce;
+    if (!c.staticPoseError.empty()) pose["error"] = c.staticPoseError;
+    json j = {{"static_pose", pose},
+              {"thickness_mm", {{"min", c.thicknessMin * 1e3}, {"median", c.thicknessMedian * 1e3}, {"max", c.thicknessMax * 1e3}}},
+              {"warnings", c.warnings},
+              {"wall_seconds", c.wallSeconds}};
+    if (const auto& f = c.flexionAxisFit) {
+        const SimTK::Vec3 p = f->axis.point * 1e3, d = f->axis.direction;
+        j["flexion_axis"] = {{"point_mm", {p[0], p[1], p[2]}},
+                             {"direction", {d[0], d[1], d[2]}},
+                             {"rms_residual_mm", f->rmsResidual * 1e3},
+                             {"condyle_radii_mm", {f->condyles[0].radius * 1e3, f->condyles[1].radius * 1e3}}};
+    }
+    return j.dump(2);
+}
+
+}  // namespace kneewear

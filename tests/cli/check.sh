@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# `kneewear check`: the default study's static pose in numbers (the load
+# shared by the two condyles of the symmetric default implant), the PNG, and
+# a warning for a condyle that does not touch.
+# Usage: check.sh KNEEWEAR SOURCE_DIR WORK_DIR
+set -euo pipefail
+kneewear=$1 source=$2 work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+
+"$kneewear" check --json --out default > default.json
+python3 - default.json "$source/rigs/amti/default_waveforms.csv" <<'PY'
+import csv, json, sys
+c = json.load(open(sys.argv[1]))
+axial0 = float(next(csv.DictReader(l for l in open(sys.argv[2]) if not l.startswith("#")))["axial_N"])
+m, l = c["static_pose"]["medial"], c["static_pose"]["lateral"]
+# Conservation: the condyles carry the axial load at t = 0 (VV and ML free).
+assert abs(m["force_N"] + l["force_N"] - axial0) < 1e-3 * axial0, (m, l, axial0)
+# Symmetry of the default implant: equal shares and areas.
+assert abs(m["force_N"] - l["force_N"]) < 1e-3 * axial0, (m, l)
+assert abs(m["contact_area_mm2"] - l["contact_area_mm2"]) < 0.02 * m["contact_area_mm2"], (m, l)
+t = c["thickness_mm"]
+assert abs(t["min"] - 7.0) < 0.05 and t["min"] < t["median"] < t["max"], t  # dwell thickness 7 mm
+assert c["warnings"] == [], c["warnings"]
+PY
+test -s default/check.png && test -s default/check_insert.csv
+
+# The axial force line 24 mm medial: nearly all load on the medial condyle.
+sed -e 's|^\[material\]|[station]\naxial_force_medial_offset_mm = 24.0\n\n[material]|' \
+    -e "s|\"\.\./\.\./meshes|\"$source/meshes|g" -e "s|\"default_waveforms.csv\"|\"$source/rigs/amti/default_waveforms.csv\"|" \
+    "$source/rigs/amti/default.toml" > offset.toml
+"$kneewear" check offset.toml --json --no-figures --out offset > offset.json
+python3 - offset.json <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))
+assert any("lateral region carries" in w and "does it touch?" in w for w in c["warnings"]), c["warnings"]
+assert c["static_pose"]["medial"]["force_N"] > 9 * c["static_pose"]["lateral"]["force_N"], c["static_pose"]
+PY
+echo "check.sh: ok"

@@ -1,0 +1,97 @@
+// The AMTI [station]: each tibial axis's control, mass, damping and spring,
+// and the axial force line's medial offset; the ISO station's default
+// offset. Issue 12: "[station] on the AMTI rig is 'no station parameters yet'".
+#include "amti/amti_study.h"
+
+#include <gtest/gtest.h>
+
+#include "common/test_helpers.h"
+#include "iso14243/iso14243_study.h"
+
+namespace kneewear {
+namespace {
+
+using testing::expectInputError;
+
+const std::string kSource = KNEEWEAR_SOURCE_DIR;
+
+Study makeDefaultStudy(const nlohmann::json& station) {
+    Study s = readStudy(kSource + "/rigs/amti/default.toml");
+    s.station = station;
+    return s;
+}
+
+// Centre of pressure's y in the insert frame (m): sum y_i F_z,i / sum F_z,i.
+double calcCentreOfPressureY(double medialOffset) {
+    AmtiStationSpec spec = makeAmtiStationSpec(makeDefaultStudy({{"axial_force_medial_offset_mm", medialOffset * 1e3}}));
+    EXPECT_NEAR(spec.axialForceMedialOffset, medialOffset, 1e-15);
+    AmtiStation station(std::move(spec));
+    const SimTK::State s = station.findStaticPose();
+    const ElasticFoundationContact& contact = station.getContact();
+    const SimTK::Transform X_GI = contact.getLayerBody().getBodyTransform(s);
+    double moment = 0, force = 0;
+    for (const ElementContact& c : contact.getContactReport(s).proximity) {
+        const SimTK::Vec3 p_I = ~X_GI * c.contactPointInG, f_I = ~X_GI.R() * -c.forceOnLayerInG;
+        moment += p_I[1] * f_I[2];
+        force += f_I[2];
+    }
+    return moment / force;
+}
+
+TEST(AmtiStudy, TheAxialForceLineOffsetMovesTheCentreOfPressureMedially) {
+    // VV is free: the contact's moment about it balances the offset load's,
+    // so the centre of pressure moves by the offset towards medial (-y on a
+    // left knee), to the small moment of the contact's ML forces.
+    const double shift = calcCentreOfPressureY(0.005) - calcCentreOfPressureY(0);
+    EXPECT_NEAR(shift, -0.005, 3e-4);
+}
+
+TEST(AmtiStudy, StationSettingsAreReadInTheMachinesUnits) {
+    const AmtiStationSpec spec = makeAmtiStationSpec(makeDefaultStudy(
+        {{"ml", {{"mass_kg", 3.5}, {"stiffness_N_per_mm", 2.0}, {"free_zone_mm", 1.5}, {"damping_N_s_per_m", 40}}},
+         {"vv", {{"stiffness_N_m_per_deg", 0.5}}},
+         {"insert_mass_kg", 0.8}}));
+    const AmtiAxisSpec& ml = spec.axes[static_cast<int>(AmtiAxis::Ml)];
+    EXPECT_EQ(ml.control, AxisControl::Free);
+    EXPECT_EQ(ml.mass, 3.5);
+    EXPECT_NEAR(ml.spring.stiffness, 2000, 1e-12);  // N/m
+    EXPECT_NEAR(ml.spring.freeZone, 0.0015, 1e-15);
+    EXPECT_EQ(ml.damping, 40);
+    EXPECT_NEAR(spec.axes[static_cast<int>(AmtiAxis::Vv)].spring.stiffness, 0.5 * 180 / SimTK::Pi, 1e-12);  // N m/rad
+    EXPECT_EQ(spec.insertMass, 0.8);
+    // Displacement control by default: ap and ie follow the waveforms, si is loaded.
+    EXPECT_EQ(spec.axes[static_cast<int>(AmtiAxis::Ap)].control, AxisControl::Motion);
+    EXPECT_EQ(spec.axes[static_cast<int>(AmtiAxis::Si)].control, AxisControl::Load);
+}
+
+TEST(AmtiStudy, AnAxisUnderAnotherControlReadsItsOwnWaveform) {
+    // AP in force control reads ap_force, not the study's ap column...
+    expectInputError([] { makeAmtiStationSpec(makeDefaultStudy({{"ap", {{"control", "load"}}}})); },
+                     {"unknown field 'waveforms.columns.ap'", "This rig reads: time, flexion, ap_force, axial, ie"});
+    // ...and the default file has no ap_force_N column.
+    Study study = makeDefaultStudy({{"ap", {{"control", "load"}}}});
+    study.columns.erase("ap");
+    expectInputError([&] { makeAmtiStationSpec(study); }, {"default_waveforms.csv", "has no column 'ap_force_N'"});
+    expectInputError([] { makeAmtiStationSpec(makeDefaultStudy({{"ap", {{"spring", 1}}}})); },
+                     {"default.toml", "station.ap.spring"});
+    expectInputError(
+        [] {
+            makeAmtiStationSpec(
+                makeDefaultStudy({{"si", {{"control", "free"}}}, {"axial_force_medial_offset_mm", 3.0}}));
+        },
+        {"station.axial_force_medial_offset_mm", "si.control = \"load\""});
+}
+
+TEST(Iso14243Study, TheAxialForceLineSitsSevenPercentOfTheWidthMedially) {
+    Study s = readStudy(kSource + "/rigs/iso14243/default.toml");
+    const Iso14243StationSpec byDefault = makeIso14243StationSpec(s);
+    EXPECT_NEAR(byDefault.axialForceMedialOffset, 0.07 * byDefault.calcInsertWidth(), 1e-15);
+    EXPECT_NEAR(byDefault.calcInsertWidth(), 0.080, 1e-6);  // the generated insert's ML extent
+    s.station = {{"axial_force_medial_offset_mm", 2.0}};
+    EXPECT_NEAR(makeIso14243StationSpec(s).axialForceMedialOffset, 0.002, 1e-15);
+    s.station = {{"axial_force_medial_offset_mm", 2.0}, {"axial_force_medial_offset_percent_of_width", 5}};
+    expectInputError([&] { makeIso14243StationSpec(s); }, {"both given"});
+}
+
+}  // namespace
+}  // namespace kneewear
