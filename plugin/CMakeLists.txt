@@ -25,6 +25,7 @@ add_library(kneewear
   io/study.cc
   io/study_section.cc
   io/study_inputs.cc
+  io/osim/osim_import.cc
   io/result_files.cc
   machine/waveform_axis.cc
   machine/quasi_static_equilibrium.cc

@@ -85,6 +85,7 @@ target_compile_definitions(registry_test PRIVATE
   KNEEWEAR_TEST_PLUGIN_REGISTERS_NOTHING="$<TARGET_FILE:test_plugin_registers_nothing>")
 kneewear_add_test(iso14243_station_test rigs/iso14243/iso14243_station_test.cc slow)
 kneewear_add_test(study_inputs_test io/study_inputs_test.cc)
+kneewear_add_test(osim_import_test io/osim_import_test.cc)
 kneewear_add_test(knee_kinematics_test machine/knee_kinematics_test.cc)
 
 # SIGKILL partway through `kneewear run`, then --resume: the same result files.

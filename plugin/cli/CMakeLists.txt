@@ -6,6 +6,7 @@ add_executable(kneewear_cli
   cylinder_bench.cc
   run_study.cc
   check_study.cc
+  import_osim.cc
   mesh_implant.cc
   list_rigs.cc
   cycle_bench.cc

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "io/osim/osim_import.h"
 #include "run/study_run.h"
 
 namespace kneewear::cli {
@@ -34,6 +35,12 @@ int runStudy(const std::string& studyPath, const std::string& outDir, const Stud
 /// No static pose ends in std::runtime_error (exit 1) after the report.
 int runCheck(const std::string& studyPath, const std::string& outDir, bool json, bool skipFigure,
              const std::vector<std::string>& plugins, std::ostream& out);
+
+/// `kneewear import osim`: writes the study of an OpenSim JAM knee model
+/// (io/osim/osim_import.h); without options.waveforms, the rig's example
+/// study's waveforms.
+int runImportOsim(const std::string& modelPath, const std::string& studyPath, OsimImportOptions options,
+                  std::ostream& out);
 
 /// Loads rig plug-ins (paths or file names, rigs/registry.h findRigPlugin)
 /// relative to `folder`.

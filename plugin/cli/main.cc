@@ -77,6 +77,21 @@ int main(int argc, char** argv) {
     check->add_flag("--no-figures", checkNoFigure, "Draw no check.png");
     check->add_option("--plugin", checkPlugins, "Rig plug-in to load first; repeatable");
 
+    CLI::App* import = app.add_subcommand("import", "Writes a study from another tool's model");
+    import->require_subcommand(1);
+    CLI::App* importOsim = import->add_subcommand(
+        "osim", "An OpenSim 4 knee model with OpenSim JAM contact meshes (Smith2018ContactMesh) and its knee joint");
+    std::string osimModel, osimStudy;
+    kneewear::OsimImportOptions osimOptions;
+    importOsim->add_option("model", osimModel, "The .osim model")->required();
+    importOsim->add_option("--out", osimStudy, "The study to write (.toml)")->required();
+    importOsim->add_option("--contact", osimOptions.contactForce,
+                           "The Smith2018ArticularContactForce to import (needed when the model has several)");
+    importOsim->add_option("--side", osimOptions.side, "left or right (default: from the joint name's _l or _r)")
+        ->check(CLI::IsMember({"left", "right"}));
+    importOsim->add_option("--rig", osimOptions.rig, "The study's rig (default amti)");
+    importOsim->add_option("--waveforms", osimOptions.waveforms, "Waveform file (default: the rig's example waveforms)");
+
     CLI::App* rigs = app.add_subcommand("rigs", "Lists the simulator machines a study can name (its `rig` field)");
     std::vector<std::string> rigPlugins;
     rigs->add_option("--plugin", rigPlugins, "Rig plug-in to load first; repeatable");
@@ -153,6 +168,7 @@ int main(int argc, char** argv) {
         if (run->parsed()) return kneewear::cli::runStudy(study, runOut, runOptions, runThreads, runPlugins, std::cout);
         if (check->parsed())
             return kneewear::cli::runCheck(checkStudy, checkOut, checkJson, checkNoFigure, checkPlugins, std::cout);
+        if (importOsim->parsed()) return kneewear::cli::runImportOsim(osimModel, osimStudy, osimOptions, std::cout);
         if (rigs->parsed()) return kneewear::cli::runListRigs(rigPlugins, std::cout);
         if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);

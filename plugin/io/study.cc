@@ -1,5 +1,6 @@
 #include "io/study.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -172,6 +173,10 @@ Study readStudy(const std::string& file) {
     if (const double t = implant.number("thickness_mm", 0, 0, 1e3); t > 0) s.thickness = t * 1e-3;
     if (const double t = implant.number("fallback_thickness_mm", 0, 0, 1e3); t > 0) s.fallbackThickness = t * 1e-3;
     s.minThickness = implant.number("min_thickness_mm", 0, 0, 1e3) * 1e-3;
+    if (const double t = implant.number("max_thickness_mm", 0, 0, 1e3); t > 0) s.maxThickness = t * 1e-3;
+    if (!(s.maxThickness > s.minThickness))
+        throw InputError(file, "field 'implant.max_thickness_mm' is not above implant.min_thickness_mm",
+                         "Give a ceiling above the floor");
     s.femoralPose = readPose(implant, "femoral_pose", SimTK::Transform(SimTK::Vec3(0, 0, 0.045)));
     s.insertPose = readPose(implant, "insert_pose", SimTK::Transform());
     s.side = implant.text("side", s.side, {"left", "right"});
@@ -291,6 +296,7 @@ std::string describeStudy(const Study& s) {
     // Only what the run uses: a thickness or a backing, never a dummy of both.
     if (s.thickness) j["implant"]["thickness_mm"] = *s.thickness * 1e3;
     else j["implant"]["backing"] = s.backingMesh, j["implant"]["min_thickness_mm"] = s.minThickness * 1e3;
+    if (!s.thickness && std::isfinite(s.maxThickness)) j["implant"]["max_thickness_mm"] = s.maxThickness * 1e3;
     if (s.fallbackThickness && !s.thickness) j["implant"]["fallback_thickness_mm"] = *s.fallbackThickness * 1e3;
     if (const auto& a = s.flexionAxis) {
         j["implant"]["flexion_axis"] =

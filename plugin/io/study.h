@@ -58,6 +58,7 @@ struct Study {
     std::optional<double> thickness;      ///< constant layer thickness (m) instead of the backing
     std::optional<double> fallbackThickness;  ///< m, for elements whose ray misses the backing
     double minThickness = 0;              ///< m, floor of the measured thickness
+    double maxThickness = SimTK::Infinity;  ///< m, ceiling of the measured thickness
     SimTK::Transform femoralPose;         ///< X_GF0: femoral frame F (origin on the flexion axis) at zero flexion
     SimTK::Transform insertPose;          ///< X_GI0: insert frame with every tibial axis at zero
     std::string side = "left";            ///< "left" (medial is -y) or "right" knee (medial +y)

@@ -34,6 +34,7 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
         BackingThicknessOptions options;
         options.fallbackThickness = study.fallbackThickness;
         options.minThickness = study.minThickness;
+        options.maxThickness = study.maxThickness;
         implant.thickness = calcThicknessToBacking(
             implant.insertInI, load("implant.backing", study.backingMesh, study.insertPlacement), options, warnings);
     }

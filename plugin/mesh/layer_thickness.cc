@@ -87,6 +87,12 @@ std::vector<double> calcThicknessToBacking(const SurfaceMesh& layer, const Surfa
     std::ostringstream floor;
     floor << options.minThickness * 1e3;
     warn(numRaised, "were thinner than the minimum thickness " + floor.str() + " mm and were raised to it");
+    int numLowered = 0;
+    for (double& he : h)
+        if (he > options.maxThickness) he = options.maxThickness, ++numLowered;
+    std::ostringstream ceiling;
+    ceiling << options.maxThickness * 1e3;
+    warn(numLowered, "were thicker than the maximum thickness " + ceiling.str() + " mm and were lowered to it");
     std::vector<double> sorted = h;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     const double median = sorted[sorted.size() / 2];

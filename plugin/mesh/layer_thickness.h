@@ -32,6 +32,9 @@ struct BackingThicknessOptions {
     /// Floor (m): thinner elements are raised to it, with a warning that
     /// counts them. 0: no floor.
     double minThickness = 0;
+    /// Ceiling (m): thicker elements are lowered to it, with a warning that
+    /// counts them (OpenSim JAM's max_thickness). Infinity: none.
+    double maxThickness = SimTK::Infinity;
 };
 
 /// True when every edge of `mesh` is shared by exactly two triangles (the
@@ -43,7 +46,7 @@ bool isClosedSurface(const SurfaceMesh& mesh);
 /// backing, an exit face of a closed one. Throws InputError naming how many
 /// elements missed and where, unless a fallback is given. Appends to
 /// `warnings` how many misses took the fallback, how many elements the floor
-/// raised, and when over 1 % of the elements are under a tenth of the median
+/// raised or the ceiling lowered, and when over 1 % of the elements are under a tenth of the median
 /// thickness (implausibly thin: rays grazing a rim, or a backing that cuts
 /// the layer).
 std::vector<double> calcThicknessToBacking(const SurfaceMesh& layer, const SurfaceMesh& backing,

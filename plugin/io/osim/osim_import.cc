@@ -1,0 +1,304 @@
+#include "io/osim/osim_import.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "common/input_error.h"
+#include "common/simbody.h"
+
+namespace kneewear {
+namespace {
+
+namespace fs = std::filesystem;
+namespace Xml = SimTK::Xml;
+
+// Every element tagged `tag` below `e`, depth first.
+void collect(Xml::Element e, const std::string& tag, std::vector<Xml::Element>& out) {
+    for (Xml::element_iterator it = e.element_begin(); it != e.element_end(); ++it) {
+        if (it->getElementTag() == tag) out.push_back(*it);
+        collect(*it, tag, out);
+    }
+}
+
+std::string getName(Xml::Element e) { return e.getOptionalAttributeValue("name"); }
+
+class OsimModel {
+public:
+    explicit OsimModel(const std::string& path) : m_path(path) {
+        std::error_code ec;
+        if (!fs::is_regular_file(path, ec)) throw InputError(path, "is not a readable file", "Name an OpenSim .osim model");
+        try {
+            m_doc.readFromFile(path);
+        } catch (const std::exception& e) {
+            throw InputError(path, std::string("is not valid XML: ") + e.what(), "Give an OpenSim 4 .osim model");
+        }
+        Xml::Element root = m_doc.getRootElement();
+        const int version = std::atoi(root.getOptionalAttributeValue("Version", "0").c_str());
+        if (root.getElementTag() != "OpenSimDocument" || version < 40000)
+            throw InputError(path, "is not an OpenSim 4 model (OpenSimDocument Version " + std::to_string(version) + ")",
+                             "Open and save it in OpenSim 4 first");
+        m_root = root;
+    }
+
+    const std::string& getPath() const { return m_path; }
+
+    std::vector<Xml::Element> findAll(const std::string& tag) {
+        std::vector<Xml::Element> out;
+        collect(m_root, tag, out);
+        return out;
+    }
+
+    /// The one element of `tag` named `name`; InputError naming `what` otherwise.
+    Xml::Element findNamed(const std::string& tag, const std::string& name, const std::string& what) {
+        std::optional<Xml::Element> found;
+        for (Xml::Element e : findAll(tag))
+            if (getName(e) == name) {
+                if (found) fail(what + ": more than one " + tag + " named '" + name + "'", "Give them distinct names");
+                found = e;
+            }
+        if (!found) fail(what + ": no " + tag + " named '" + name + "'", "Check the model");
+        return *found;
+    }
+
+    std::string text(Xml::Element e, const std::string& tag, const std::string& what) {
+        if (!e.hasElement(tag)) fail(what + " has no <" + tag + ">", "Add it to the model");
+        std::string v = e.getRequiredElementValue(tag);
+        v.erase(0, v.find_first_not_of(" \t\r\n"));
+        v.erase(v.find_last_not_of(" \t\r\n") + 1);
+        return v;
+    }
+
+    std::vector<double> numbers(Xml::Element e, const std::string& tag, size_t count, const std::string& what,
+                                const std::vector<double>& fallback = {}) {
+        if (!e.hasElement(tag) && !fallback.empty()) return fallback;
+        std::istringstream in(text(e, tag, what));
+        std::vector<double> v;
+        for (double x; in >> x;) v.push_back(x);
+        if (v.size() != count || !in.eof())
+            fail(what + " <" + tag + "> is '" + text(e, tag, what) + "'",
+                 "Expected " + std::to_string(count) + " number" + (count > 1 ? "s" : ""));
+        return v;
+    }
+
+    SimTK::Vec3 vec3(Xml::Element e, const std::string& tag, const std::string& what, bool required = false) {
+        const std::vector<double> v = numbers(e, tag, 3, what, required ? std::vector<double>{} : std::vector<double>{0, 0, 0});
+        return {v[0], v[1], v[2]};
+    }
+
+    /// The frame named by `path` (a body, or a PhysicalOffsetFrame, looked
+    /// up by its last path element; `scope` first) as (body, X_BF).
+    std::pair<std::string, SimTK::Transform> resolveFrame(const std::string& path, std::optional<Xml::Element> scope,
+                                                          const std::string& what, int depth = 0) {
+        if (depth > 20) fail(what + ": frame '" + path + "' refers to itself", "Check the model's frames");
+        const std::string name = path.substr(path.find_last_of('/') + 1);
+        for (Xml::Element b : findAll("Body"))
+            if (getName(b) == name) return {name, SimTK::Transform()};
+        std::optional<Xml::Element> frame;
+        if (scope) {
+            std::vector<Xml::Element> local;
+            collect(*scope, "PhysicalOffsetFrame", local);
+            for (Xml::Element f : local)
+                if (getName(f) == name) frame = f;
+        }
+        if (!frame) frame = findNamed("PhysicalOffsetFrame", name, what + " (frame '" + path + "')");
+        const std::string label = "PhysicalOffsetFrame '" + name + "'";
+        const SimTK::Vec3 p = vec3(*frame, "translation", label), a = vec3(*frame, "orientation", label);
+        auto [body, X_BP] = resolveFrame(text(*frame, "socket_parent", label), scope, what, depth + 1);
+        return {body, X_BP * makeTransform(a, p)};
+    }
+
+    static SimTK::Transform makeTransform(const SimTK::Vec3& xyzBodyAngles, const SimTK::Vec3& p) {
+        return {SimTK::Rotation(SimTK::BodyRotationSequence, xyzBodyAngles[0], SimTK::XAxis, xyzBodyAngles[1],
+                                SimTK::YAxis, xyzBodyAngles[2], SimTK::ZAxis),
+                p};
+    }
+
+    /// A mesh file named in the model: beside it, or in its Geometry/ folder.
+    std::string resolveMeshFile(const std::string& file, const std::string& what) {
+        const fs::path dir = fs::absolute(m_path).parent_path();
+        for (const fs::path& candidate : {dir / file, dir / "Geometry" / file})
+            if (fs::exists(candidate)) {
+                if (candidate.extension() == ".vtp")
+                    fail(what + " names " + candidate.string() + ", a VTK PolyData file kneewear does not read",
+                         "Convert it to STL or OBJ (e.g. in ParaView) and name that file");
+                return candidate.lexically_normal().string();
+            }
+        fail(what + " names '" + file + "', found neither beside the model nor in its Geometry/ folder",
+             "Put the mesh beside the model");
+    }
+
+    [[noreturn]] void fail(const std::string& what, const std::string& expected) const {
+        throw InputError(m_path, what, expected);
+    }
+
+private:
+    std::string m_path;
+    Xml::Document m_doc;
+    Xml::Element m_root;
+};
+
+struct ContactMesh {
+    std::string name, body, file;
+    SimTK::Transform X_BM;  // mesh file frame in its body
+    Xml::Element element;
+};
+
+ContactMesh readContactMesh(OsimModel& model, const std::string& socketPath) {
+    const std::string name = socketPath.substr(socketPath.find_last_of('/') + 1);
+    ContactMesh m;
+    m.name = name;
+    m.element = model.findNamed("Smith2018ContactMesh", name, "contact mesh");
+    const std::string what = "Smith2018ContactMesh '" + name + "'";
+    const std::vector<double> scale = model.numbers(m.element, "scale_factors", 3, what, {1, 1, 1});
+    if (scale != std::vector<double>{1, 1, 1})
+        model.fail(what + " has scale_factors other than 1 1 1", "Scale the mesh files themselves");
+    auto [body, X_BF] = model.resolveFrame(model.text(m.element, "socket_frame", what), std::nullopt, what);
+    m.body = body;
+    m.X_BM = X_BF * OsimModel::makeTransform(model.vec3(m.element, "orientation", what), model.vec3(m.element, "location", what));
+    m.file = model.resolveMeshFile(model.text(m.element, "mesh_file", what), what + " <mesh_file>");
+    return m;
+}
+
+std::string formatVec3(const SimTK::Vec3& v) {
+    std::ostringstream s;
+    s << std::setprecision(17) << '[' << v[0] << ", " << v[1] << ", " << v[2] << ']';
+    return s.str();
+}
+
+// `file_frame` table: the file frame M seen from C, as origin_mm and rotation_deg.
+std::string formatPlacement(const SimTK::Transform& X_CM) {
+    const SimTK::Vec3 angles = X_CM.R().convertRotationToBodyFixedXYZ() * (180 / SimTK::Pi);
+    const SimTK::Vec3 origin = (~X_CM).p() * 1e3;  // the file's point at C's origin
+    return "{ unit = \"m\", rotation_deg = " + formatVec3(angles) + ", origin_mm = " + formatVec3(origin) + " }";
+}
+
+std::string quote(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    return out + "\"";
+}
+
+}  // namespace
+
+std::string importOsimModel(const std::string& modelPath, const std::string& studyPath, const OsimImportOptions& options) {
+    OsimModel model(modelPath);
+
+    // The contact pair.
+    std::vector<Xml::Element> forces = model.findAll("Smith2018ArticularContactForce");
+    std::string names;
+    for (Xml::Element f : forces) names += (names.empty() ? "" : ", ") + getName(f);
+    if (forces.empty()) model.fail("has no Smith2018ArticularContactForce", "Import a model with OpenSim JAM articular contact");
+    std::optional<Xml::Element> force;
+    if (options.contactForce.empty() && forces.size() > 1)
+        model.fail("has " + std::to_string(forces.size()) + " Smith2018ArticularContactForce (" + names + ")",
+                   "Choose one with --contact NAME");
+    for (Xml::Element f : forces)
+        if (options.contactForce.empty() || getName(f) == options.contactForce) force = f;
+    if (!force) model.fail("has no Smith2018ArticularContactForce named '" + options.contactForce + "' (it has " + names + ")",
+                           "Name one of those with --contact");
+    const std::string forceWhat = "Smith2018ArticularContactForce '" + getName(*force) + "'";
+    ContactMesh a = readContactMesh(model, model.text(*force, "socket_casting_mesh", forceWhat));
+    ContactMesh b = readContactMesh(model, model.text(*force, "socket_target_mesh", forceWhat));
+
+    // The joint between the two meshes' bodies; its parent side is femoral.
+    std::optional<Xml::Element> joint;
+    SimTK::Transform X_PJ, X_CJc;  // joint parent frame in the parent body, child frame in the child body
+    SimTK::UnitVec3 axisInJ(0, 0, 1);
+    for (const char* type : {"PinJoint", "CustomJoint"})
+        for (Xml::Element j : model.findAll(type)) {
+            const std::string what = std::string(type) + " '" + getName(j) + "'";
+            if (!j.hasElement("socket_parent_frame") || !j.hasElement("socket_child_frame")) continue;
+            auto [parent, X_P] = model.resolveFrame(model.text(j, "socket_parent_frame", what), j, what);
+            auto [child, X_C] = model.resolveFrame(model.text(j, "socket_child_frame", what), j, what);
+            if (!((parent == a.body && child == b.body) || (parent == b.body && child == a.body))) continue;
+            if (parent == b.body) std::swap(a, b);
+            joint = j;
+            X_PJ = X_P;
+            X_CJc = X_C;
+            if (std::string(type) == "CustomJoint") {
+                std::vector<Xml::Element> axes;
+                collect(j, "TransformAxis", axes);
+                if (axes.empty() || getName(axes.front()) != "rotation1")
+                    model.fail(what + " has no TransformAxis 'rotation1' (its flexion axis)", "Check the joint");
+                axisInJ = SimTK::UnitVec3(model.vec3(axes.front(), "axis", what + " rotation1", true));
+            }
+        }
+    if (!joint)
+        model.fail("has no PinJoint or CustomJoint between bodies '" + a.body + "' and '" + b.body + "' (of contact meshes '" +
+                       a.name + "' and '" + b.name + "')",
+                   "Connect the two contact meshes' bodies by the knee joint");
+    const ContactMesh& femoral = a;
+    const ContactMesh& insert = b;
+
+    std::string side = options.side;
+    const std::string jointName = getName(*joint);
+    if (side.empty() && jointName.size() > 2 && jointName.compare(jointName.size() - 2, 2, "_r") == 0) side = "right";
+    if (side.empty() && jointName.size() > 2 && jointName.compare(jointName.size() - 2, 2, "_l") == 0) side = "left";
+    if (side != "left" && side != "right")
+        model.fail("joint '" + jointName + "' does not say its side (no _l or _r suffix)", "Give --side left or --side right");
+
+    // OpenSim's axes (x anterior, y superior, z right) into kneewear's.
+    const SimTK::Rotation R_CJ(SimTK::Mat33(1, 0, 0, 0, 0, -1, 0, 1, 0), true);
+    const SimTK::Transform X_CMfemoral = SimTK::Transform(R_CJ) * ~X_PJ * femoral.X_BM;
+    const SimTK::Transform X_CMinsert = SimTK::Transform(R_CJ) * ~X_CJc * insert.X_BM;
+    const SimTK::Transform X_MJ = ~(~X_PJ * femoral.X_BM);  // J in the femoral file frame
+
+    const std::string insertWhat = "Smith2018ContactMesh '" + insert.name + "'";
+    Xml::Element ins = insert.element;
+    const fs::path studyDir = fs::absolute(studyPath).parent_path();
+    auto relative = [&](const std::string& p) { return fs::relative(p, studyDir).string(); };
+    std::ostringstream t;
+    t << std::setprecision(17);
+    t << "# kneewear study imported from " << fs::absolute(modelPath).lexically_normal().string() << "\n"
+      << "# by `kneewear import osim`: contact " << getName(*force) << ", joint " << jointName << " (" << joint->getElementTag()
+      << ").\n# Meshes in their files' frames, placed into kneewear's component frames (x anterior, y to the\n"
+      << "# patient's left, z superior) from OpenSim's (x anterior, y superior, z right); both frames sit\n"
+      << "# at the joint's origin, the femoral one on its flexion axis. Check it: kneewear check THIS_FILE\n"
+      << "rig = " << quote(options.rig) << "\n\n[implant]\n"
+      << "femoral = " << quote(relative(femoral.file)) << "   # " << femoral.name << " on body " << femoral.body << "\n"
+      << "insert = " << quote(relative(insert.file)) << "   # " << insert.name << " on body " << insert.body << "\n"
+      << "unit = \"m\"\nside = " << quote(side) << "\n"
+      << "femoral_frame = " << formatPlacement(X_CMfemoral) << "\n"
+      << "insert_frame = " << formatPlacement(X_CMinsert) << "\n"
+      << "flexion_axis = { point_mm = " << formatVec3(X_MJ.p() * 1e3)
+      << ", direction = " << formatVec3(SimTK::Vec3(X_MJ.R() * axisInJ)) << " }   # the joint's, in the femoral file\n"
+      << "femoral_pose = { translation_mm = [0.0, 0.0, 0.0] }\n"
+      << "insert_pose = { translation_mm = [0.0, 0.0, 0.0] }\n";
+    const bool variable = ins.hasElement("use_variable_thickness") &&
+                          model.text(ins, "use_variable_thickness", insertWhat) == "true";
+    if (variable) {
+        t << "backing = " << quote(relative(model.resolveMeshFile(model.text(ins, "mesh_back_file", insertWhat),
+                                                                  insertWhat + " <mesh_back_file>")))
+          << "\n";
+        if (ins.hasElement("min_thickness"))
+            t << "min_thickness_mm = " << model.numbers(ins, "min_thickness", 1, insertWhat)[0] * 1e3 << "\n";
+        if (ins.hasElement("max_thickness"))
+            t << "max_thickness_mm = " << model.numbers(ins, "max_thickness", 1, insertWhat)[0] * 1e3 << "\n";
+    } else {
+        t << "thickness_mm = " << model.numbers(ins, "thickness", 1, insertWhat, {0.005})[0] * 1e3
+          << "   # OpenSim JAM's default when absent: 5 mm\n";
+    }
+    const double E = model.numbers(ins, "elastic_modulus", 1, insertWhat, {1e6})[0];
+    const double nu = model.numbers(ins, "poissons_ratio", 1, insertWhat, {0.5})[0];
+    if (!(E > 0) || !(nu >= 0 && nu < 0.5))
+        model.fail(insertWhat + " has elastic_modulus " + std::to_string(E) + " Pa, poissons_ratio " + std::to_string(nu),
+                   "Expected E > 0 and 0 <= nu < 0.5 (the elastic foundation's (1 - 2 nu) factor is 0 at 0.5)");
+    if (options.waveforms.empty())
+        throw std::invalid_argument("importOsimModel: no waveform file; expected the rig's or the user's");
+    const std::string waveforms = fs::absolute(options.waveforms).lexically_normal().string();
+    t << "\n[material]\nmodel = \"linear\"\nyoungs_modulus_MPa = " << E * 1e-6 << "   # " << insert.name
+      << " elastic_modulus\npoissons_ratio = " << nu << "\n\n[waveforms]\nfile = " << quote(relative(waveforms)) << "\n";
+
+    std::ofstream out(studyPath);
+    out << t.str();
+    if (!out) throw InputError(studyPath, "cannot be written", "Check the folder");
+    return "imported " + femoral.name + " (femoral) and " + insert.name + " (insert) about joint " + jointName + " into " +
+           studyPath;
+}
+
+}  // namespace kneewear

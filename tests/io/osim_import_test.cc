@@ -1,0 +1,164 @@
+// `kneewear import osim` on small OpenSim 4 models written here in the
+// OpenSim JAM format: the default implant's meshes in OpenSim frames (y up,
+// z right) on two bodies, each with its own mesh offset, joined by a knee
+// joint with offset frames. The imported study must place the meshes back
+// where the default study has them and give the same static pose.
+#include "io/osim/osim_import.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "common/test_helpers.h"
+#include "io/study_inputs.h"
+#include "mesh/mesh_writer.h"
+#include "registry.h"
+
+namespace kneewear {
+namespace {
+
+using testing::expectInputError;
+using testing::getTestDirectory;
+
+const std::string kSource = KNEEWEAR_SOURCE_DIR;
+const SimTK::Rotation R_CJ(SimTK::Mat33(1, 0, 0, 0, 0, -1, 0, 1, 0), true);  // OpenSim axes into kneewear's
+
+SimTK::Transform makeTransform(const SimTK::Vec3& a, const SimTK::Vec3& p) {
+    return {SimTK::Rotation(SimTK::BodyRotationSequence, a[0], SimTK::XAxis, a[1], SimTK::YAxis, a[2], SimTK::ZAxis), p};
+}
+
+std::string xyz(const SimTK::Vec3& v) {
+    std::ostringstream s;
+    s << std::setprecision(17) << v[0] << ' ' << v[1] << ' ' << v[2];
+    return s.str();
+}
+
+// Offsets of the test model (m, rad): the knee joint's frames on the femur
+// and tibia, and each contact mesh's location and orientation in its body.
+const SimTK::Vec3 kParentP(0.01, -0.40, 0.002), kParentA(0.05, 0.1, -0.02);
+const SimTK::Vec3 kChildP(0.003, 0.02, -0.01), kChildA(-0.03, 0.2, 0.01);
+const SimTK::Vec3 kFemMeshP(0.001, 0.002, 0.003), kFemMeshA(0.3, 0, 0);
+const SimTK::Vec3 kInsMeshP(-0.002, 0.004, 0.001), kInsMeshA(0, -0.25, 0.1);
+
+// Writes the model and its meshes into `dir`; returns the .osim path.
+std::string writeModel(const std::string& dir, const std::string& joint = "knee_r", const std::string& extra = "",
+                       const std::string& version = "40000") {
+    std::filesystem::create_directories(dir + "/Geometry");
+    const std::string meshes = kSource + "/meshes/default/";
+    const SimTK::Transform X_PJ = makeTransform(kParentA, kParentP), X_CJ = makeTransform(kChildA, kChildP);
+    const SimTK::Transform X_FM = makeTransform(kFemMeshA, kFemMeshP), X_TM = makeTransform(kInsMeshA, kInsMeshP);
+    // Native: femoral frame F = J at zero flexion; the insert frame 45 mm below.
+    const SimTK::Transform X_JC(~R_CJ), X_FI(SimTK::Vec3(0, 0, -0.045));
+    auto write = [&](const std::string& file, const SimTK::Transform& X_MC, const std::string& name) {
+        const SurfaceMesh inC = loadSurfaceMesh(meshes + file, {LengthUnit::Millimetre, {}});
+        writeSurfaceMesh(transformSurfaceMesh(inC, X_MC), dir + "/Geometry/" + name, MeshFormat::StlBinary, LengthUnit::Metre);
+    };
+    write("femoral_component.stl", ~X_FM * X_PJ * X_JC, "fem.stl");
+    write("insert_articular.stl", ~X_TM * X_CJ * X_JC * X_FI, "ins.stl");
+    write("insert_backing.stl", ~X_TM * X_CJ * X_JC * X_FI, "back.stl");
+    auto mesh = [&](const std::string& name, const std::string& body, const SimTK::Vec3& p, const SimTK::Vec3& a,
+                    const std::string& file, const std::string& more) {
+        return "<Smith2018ContactMesh name=\"" + name + "\"><socket_frame>/bodyset/" + body + "</socket_frame><location>" +
+               xyz(p) + "</location><orientation>" + xyz(a) + "</orientation><mesh_file>" + file + "</mesh_file>" + more +
+               "</Smith2018ContactMesh>\n";
+    };
+    const std::string osim = dir + "/knee.osim";
+    std::ofstream(osim)
+        << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<OpenSimDocument Version=\"" << version << "\">\n<Model name=\"tkr\">\n"
+        << "<BodySet><objects><Body name=\"femur_r\"/><Body name=\"tibia_r\"/></objects></BodySet>\n"
+        << "<JointSet><objects><PinJoint name=\"" << joint << "\">"
+        << "<socket_parent_frame>femur_offset</socket_parent_frame><socket_child_frame>tibia_offset</socket_child_frame>"
+        << "<frames><PhysicalOffsetFrame name=\"femur_offset\"><socket_parent>/bodyset/femur_r</socket_parent><translation>"
+        << xyz(kParentP) << "</translation><orientation>" << xyz(kParentA) << "</orientation></PhysicalOffsetFrame>"
+        << "<PhysicalOffsetFrame name=\"tibia_offset\"><socket_parent>/bodyset/tibia_r</socket_parent><translation>"
+        << xyz(kChildP) << "</translation><orientation>" << xyz(kChildA) << "</orientation></PhysicalOffsetFrame></frames>"
+        << "</PinJoint></objects></JointSet>\n<ForceSet><objects>"
+        << "<Smith2018ArticularContactForce name=\"tf_contact\"><socket_target_mesh>/contactgeometryset/insert"
+        << "</socket_target_mesh><socket_casting_mesh>/contactgeometryset/femoral_component</socket_casting_mesh>"
+        << "</Smith2018ArticularContactForce>" << extra << "</objects></ForceSet>\n<ContactGeometrySet><objects>\n"
+        << mesh("femoral_component", "femur_r", kFemMeshP, kFemMeshA, "fem.stl", "<elastic_modulus>2.1e11</elastic_modulus>")
+        << mesh("insert", "tibia_r", kInsMeshP, kInsMeshA, "ins.stl",
+                "<elastic_modulus>463000000</elastic_modulus><poissons_ratio>0.46</poissons_ratio>"
+                "<use_variable_thickness>true</use_variable_thickness><mesh_back_file>back.stl</mesh_back_file>"
+                "<min_thickness>0.001</min_thickness><max_thickness>0.05</max_thickness>")
+        << "</objects></ContactGeometrySet>\n</Model>\n</OpenSimDocument>\n";
+    return osim;
+}
+
+OsimImportOptions makeOptions() {
+    OsimImportOptions o;
+    o.waveforms = kSource + "/rigs/amti/default_waveforms.csv";
+    return o;
+}
+
+TEST(OsimImport, TheImportedStudyPlacesTheImplantAsTheDefaultStudyDoes) {
+    const std::string dir = getTestDirectory();
+    OsimImportOptions options = makeOptions();
+    options.side = "left";  // the default study's side, to compare region by region
+    const std::string study = dir + "/study/imported.toml";
+    std::filesystem::create_directories(dir + "/study");
+    importOsimModel(writeModel(dir), study, options);
+    const Study imported = readStudy(study), native = readStudy(kSource + "/rigs/amti/default.toml");
+    EXPECT_EQ(imported.side, "left");
+    EXPECT_EQ(imported.material.law, FoundationMaterial::Law::Linear);
+    EXPECT_NEAR(imported.material.youngsModulus, 463e6, 1e-3);
+    EXPECT_NEAR(imported.material.poissonsRatio, 0.46, 1e-15);
+    EXPECT_NEAR(imported.minThickness, 0.001, 1e-15);
+    const KneeImplant a = loadKneeImplant(imported), b = loadKneeImplant(native);
+    // The femoral frame on the joint's axis is the native F; the insert frame
+    // sits at the joint's origin, 45 mm above the native I.
+    ASSERT_EQ(a.femoralInF.getNumElements(), b.femoralInF.getNumElements());
+    ASSERT_EQ(a.insertInI.getNumElements(), b.insertInI.getNumElements());
+    double femoral = 0, insert = 0, thickness = 0;
+    for (int e = 0; e < a.femoralInF.getNumElements(); ++e)
+        femoral = std::max(femoral, (a.femoralInF.centroids[e] - b.femoralInF.centroids[e]).norm());
+    for (int e = 0; e < a.insertInI.getNumElements(); ++e) {
+        insert = std::max(insert, (a.insertInI.centroids[e] - b.insertInI.centroids[e] - SimTK::Vec3(0, 0, -0.045)).norm());
+        thickness = std::max(thickness, std::abs(a.thickness[e] - b.thickness[e]));
+    }
+    EXPECT_LT(femoral, 1e-7);  // float metres in the files
+    EXPECT_LT(insert, 1e-7);
+    EXPECT_LT(thickness, 1e-6);
+
+    // The same static pose: each condyle carries what it does natively (the
+    // free ML, SI and VV reach the same poses about any VV pivot height).
+    auto condyleForces = [](const Study& s) {
+        std::unique_ptr<Rig> rig = makeRig(s);
+        const SimTK::State pose = rig->findStaticPose();
+        const ContactReport& r = rig->getContact().getContactReport(pose);
+        return std::vector<double>{r.regions[0].forceOnLayerInG.norm(), r.regions[1].forceOnLayerInG.norm()};
+    };
+    const std::vector<double> fa = condyleForces(imported), fb = condyleForces(native);
+    for (int k = 0; k < 2; ++k) EXPECT_NEAR(fa[k] / fb[k], 1, 1e-3) << k;
+}
+
+TEST(OsimImport, TheSideComesFromTheJointNameOrMustBeGiven) {
+    const std::string dir = getTestDirectory();
+    importOsimModel(writeModel(dir), dir + "/r.toml", makeOptions());
+    EXPECT_EQ(readStudy(dir + "/r.toml").side, "right");
+    expectInputError([&] { importOsimModel(writeModel(dir + "/k", "knee"), dir + "/k.toml", makeOptions()); },
+                     {"knee.osim", "joint 'knee' does not say its side", "--side"});
+}
+
+TEST(OsimImport, ModelsItCannotReadAreClearErrors) {
+    const std::string dir = getTestDirectory();
+    expectInputError([&] { importOsimModel(writeModel(dir + "/v3", "knee_r", "", "30000"), dir + "/s.toml", makeOptions()); },
+                     {"knee.osim", "not an OpenSim 4 model", "Version 30000"});
+    const std::string twoForces = "<Smith2018ArticularContactForce name=\"pf_contact\"/>";
+    expectInputError([&] { importOsimModel(writeModel(dir + "/two", "knee_r", twoForces), dir + "/s.toml", makeOptions()); },
+                     {"2 Smith2018ArticularContactForce (tf_contact, pf_contact)", "--contact"});
+    OsimImportOptions missing = makeOptions();
+    missing.contactForce = "pf";
+    expectInputError([&] { importOsimModel(writeModel(dir + "/m"), dir + "/s.toml", missing); },
+                     {"no Smith2018ArticularContactForce named 'pf' (it has tf_contact)"});
+    const std::string model = writeModel(dir + "/gone");
+    std::filesystem::remove(dir + "/gone/Geometry/ins.stl");
+    expectInputError([&] { importOsimModel(model, dir + "/s.toml", makeOptions()); },
+                     {"Smith2018ContactMesh 'insert' <mesh_file> names 'ins.stl'", "Geometry/ folder"});
+    std::ofstream(dir + "/broken.osim") << "<OpenSimDocument Version=\"40000\"><Model>";
+    expectInputError([&] { importOsimModel(dir + "/broken.osim", dir + "/s.toml", makeOptions()); },
+                     {"broken.osim", "not valid XML"});
+}
+
+}  // namespace
+}  // namespace kneewear
