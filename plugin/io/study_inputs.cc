@@ -12,6 +12,8 @@
 
 namespace kneewear {
 
+double getAnatomicalSign(const Study& study) { return study.side == "right" ? 1.0 : -1.0; }
+
 KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnings,
                             std::optional<FlexionAxisFit>* fittedAxis) {
     const std::string where = study.source.empty() ? "(study)" : study.source;
@@ -65,8 +67,8 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
     implant.material = study.material;
     implant.contactThreads = study.threads;
     // Ground y points to the patient's left: a left knee's medial side is -y.
-    const bool medialNegative = study.side == "left";
-    implant.medialInI = SimTK::UnitVec3(0, medialNegative ? -1 : 1, 0);
+    const bool medialNegative = getAnatomicalSign(study) < 0;
+    implant.medialInI = SimTK::UnitVec3(0, getAnatomicalSign(study), 0);
     implant.regions = ContactRegions::splitByPlane(implant.insertInI, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0),
                                                    medialNegative ? "medial" : "lateral",
                                                    medialNegative ? "lateral" : "medial");
@@ -100,6 +102,8 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
         it->scale = given.scale;
         it->offset = given.offset;
     }
+    for (WaveformChannel& c : inputs)
+        if (c.sided) c.scale *= getAnatomicalSign(study), c.offset *= getAnatomicalSign(study);
     Waveforms waveforms(table, study.timing, inputs, warnings);
     checkFrameSampling(study, waveforms, warnings);
     return waveforms;

@@ -13,6 +13,12 @@
 
 namespace kneewear {
 
+/// +1 for a right knee, -1 for a left: the factor from the machine's +z
+/// rotation, +x rotation and +y translation of the tibia to internal
+/// rotation, varus and medial translation (ground y points to the patient's
+/// left, so a right knee's medial side is +y).
+double getAnatomicalSign(const Study& study);
+
 /// The [implant] of a study in SI: loads the meshes and places each in its
 /// component frame (femoral_frame, insert_frame); measures the thickness
 /// against the backing (open underside or closed insert solid, with the
@@ -27,7 +33,8 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
 /// The rig's waveforms: `inputs` are the channels it reads, each with its
 /// default column and unit; [waveforms.columns] may rename any of them and
 /// give its unit (of the same quantity), scale and offset; an OpenSim file's
-/// inDegrees sets the unit of angle channels the study leaves unset. The
+/// inDegrees sets the unit of angle channels the study leaves unset; a
+/// `sided` channel is then multiplied by getAnatomicalSign(study). The
 /// study's timing applies (waveforms.h); closing blends are appended to
 /// `warnings`. Throws InputError for a column key the rig does not read (listing
 /// the ones it does), for every Waveforms check and for too few frames per

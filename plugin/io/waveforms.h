@@ -56,6 +56,10 @@ struct WaveformChannel {
     std::string unit;        ///< the column's unit (getWaveformUnitToSi), e.g. "deg"
     double scale = 1;        ///< multiplies each cell (-1 flips a sign), dimensionless
     double offset = 0;       ///< added after the scale, in `unit`
+    /// Anatomical and so side-dependent (internal rotation, varus, medial
+    /// positive): readStudyWaveforms turns it into the machine's axes by the
+    /// study's side (getAnatomicalSign).
+    bool sided = false;
 };
 
 enum class WaveformTimeUnit { Second, Millisecond, PercentOfCycle };

@@ -23,6 +23,10 @@ struct KneeImplant {
 
     /// Pose of I in F at the zero pose (the measurement joint's reference).
     SimTK::Transform calcX_FI0() const { return ~X_GF0 * X_GI0; }
+    /// +1 for a right knee, -1 for a left (medialInI's y): the machine's +z,
+    /// +x rotations and +y translation of the tibia as internal rotation,
+    /// varus and medial translation.
+    double getAnatomicalSign() const { return medialInI[1]; }
     /// The insert's medial-lateral width (m): the extent of its surface along I's y.
     double calcInsertWidth() const;
     /// Moment (N m) about the vv axis (I's x) of an axial force `axialForce`

@@ -15,11 +15,11 @@ KneeKinematics calcKneeKinematics(const SimTK::Transform& X_GF, const SimTK::Tra
     return {-a[2], -a[1], -a[0], d[0], d[1], d[2]};
 }
 
-std::vector<FrameOutput> getFrameOutputs(const KneeKinematics& k) {
-    const double deg = 180 / SimTK::Pi;
+std::vector<FrameOutput> getFrameOutputs(const KneeKinematics& k, double anatomicalSign) {
+    const double deg = 180 / SimTK::Pi, s = anatomicalSign;
     return {{"flexion_deg", k.flexion * deg}, {"ap_mm", k.anteriorPosterior * 1e3},
-            {"ie_deg", k.internalExternal * deg}, {"vv_deg", k.varusValgus * deg},
-            {"ml_mm", k.medialLateral * 1e3}, {"si_mm", k.superiorInferior * 1e3}};
+            {"ie_deg", s * k.internalExternal * deg}, {"vv_deg", s * k.varusValgus * deg},
+            {"ml_mm", s * k.medialLateral * 1e3}, {"si_mm", k.superiorInferior * 1e3}};
 }
 
 }  // namespace kneewear

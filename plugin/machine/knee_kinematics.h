@@ -27,8 +27,11 @@ struct KneeKinematics {
 KneeKinematics calcKneeKinematics(const SimTK::Transform& X_GF, const SimTK::Transform& X_GI,
                                   const SimTK::Transform& X_FI0);
 
-/// The kinematics as frame outputs, in the units of their names:
-/// flexion_deg, ap_mm, ie_deg, vv_deg, ml_mm, si_mm.
-std::vector<FrameOutput> getFrameOutputs(const KneeKinematics& k);
+/// The kinematics as frame outputs, in the units of their names and
+/// anatomical signs: flexion_deg (flexion), ap_mm (tibia anterior), ie_deg
+/// (tibial internal rotation), vv_deg (varus), ml_mm (tibia medial), si_mm
+/// (superior). `anatomicalSign` (+1 right knee, -1 left; getAnatomicalSign)
+/// turns the machine's +z, +x rotations and +y translation into them.
+std::vector<FrameOutput> getFrameOutputs(const KneeKinematics& k, double anatomicalSign);
 
 }  // namespace kneewear

@@ -110,7 +110,7 @@ KneeKinematics AmtiStation::calcKinematics(const SimTK::State& s) const {
 }
 
 std::vector<FrameOutput> AmtiStation::calcFrameOutputs(const SimTK::State& s) const {
-    std::vector<FrameOutput> out = getFrameOutputs(calcKinematics(s));
+    std::vector<FrameOutput> out = getFrameOutputs(calcKinematics(s), m_spec.getAnatomicalSign());
     out.push_back({"axial_load_N", calcAppliedLoad(s, AmtiAxis::Si)});
     return out;
 }

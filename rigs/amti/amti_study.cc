@@ -11,12 +11,14 @@ namespace {
 struct AxisChannels {
     WaveformChannel motion, load;
 };
+// Anatomical signs: ap anterior, ml medial, si superior, ie internal, vv
+// varus positive (ml, ie and vv turn with the side).
 const AxisChannels kAxisChannels[kNumAmtiAxes] = {
     {{"ap", "ap_mm", "mm"}, {"ap_force", "ap_force_N", "N"}},
-    {{"ml", "ml_mm", "mm"}, {"ml_force", "ml_force_N", "N"}},
+    {{"ml", "ml_mm", "mm", 1, 0, true}, {"ml_force", "ml_force_N", "N", 1, 0, true}},
     {{"si", "si_mm", "mm"}, {"axial", "axial_N", "N"}},
-    {{"ie", "ie_deg", "deg"}, {"ie_torque", "ie_torque_Nm", "N m"}},
-    {{"vv", "vv_deg", "deg"}, {"vv_torque", "vv_torque_Nm", "N m"}},
+    {{"ie", "ie_deg", "deg", 1, 0, true}, {"ie_torque", "ie_torque_Nm", "N m", 1, 0, true}},
+    {{"vv", "vv_deg", "deg", 1, 0, true}, {"vv_torque", "vv_torque_Nm", "N m", 1, 0, true}},
 };
 
 // The AMTI station in displacement control (ISO 14243-3).

@@ -100,16 +100,18 @@ KneeKinematics Iso14243Station::calcKinematics(const SimTK::State& s) const {
 std::vector<FrameOutput> Iso14243Station::calcFrameOutputs(const SimTK::State& s) const {
     const Model& m = *m_model;
     const double t = s.getTime();
-    std::vector<FrameOutput> out = getFrameOutputs(calcKinematics(s));
+    // Anatomical signs (internal rotation and torque positive), as the inputs.
+    const double sign = m_spec.getAnatomicalSign();
+    std::vector<FrameOutput> out = getFrameOutputs(calcKinematics(s), sign);
     out.push_back({"axial_load_N", m_spec.axialForce.calcValue(t)});
     out.push_back({"ap_force_N", m_spec.apForce.calcValue(t)});
-    out.push_back({"ie_torque_Nm", m_spec.ieTorque.calcValue(t)});
+    out.push_back({"ie_torque_Nm", sign * m_spec.ieTorque.calcValue(t)});
     const double apAxis = m.axes[Ap].getOneQ(s, 0), ieAxis = m.axes[Ie].getOneQ(s, 0);
     out.push_back({"ap_restraint_N", calcRestraintForce(apAxis, m_spec.restraints.ap)});
-    out.push_back({"ie_restraint_Nm", calcRestraintForce(ieAxis, m_spec.restraints.ie)});
+    out.push_back({"ie_restraint_Nm", sign * calcRestraintForce(ieAxis, m_spec.restraints.ie)});
     // The actuators' own readings: what a displacement-controlled station replays.
     out.push_back({"ap_axis_mm", apAxis * 1e3});
-    out.push_back({"ie_axis_deg", ieAxis * 180 / SimTK::Pi});
+    out.push_back({"ie_axis_deg", sign * ieAxis * 180 / SimTK::Pi});
     return out;
 }
 

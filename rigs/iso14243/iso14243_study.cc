@@ -10,7 +10,7 @@ std::vector<WaveformChannel> getIso14243Inputs() {
     return {{"flexion", "flexion_deg", "deg"},
             {"axial", "axial_N", "N"},
             {"ap_force", "ap_force_N", "N"},
-            {"ie_torque", "ie_torque_Nm", "N m"}};
+            {"ie_torque", "ie_torque_Nm", "N m", 1, 0, true}};  // internal torque on the tibia positive
 }
 
 Iso14243StationSpec makeIso14243StationSpec(const Study& study, std::vector<std::string>* warnings) {

@@ -17,7 +17,9 @@ m, l = c["static_pose"]["medial"], c["static_pose"]["lateral"]
 assert abs(m["force_N"] + l["force_N"] - axial0) < 1e-3 * axial0, (m, l, axial0)
 # Symmetry of the default implant: equal shares and areas.
 assert abs(m["force_N"] - l["force_N"]) < 1e-3 * axial0, (m, l)
-assert abs(m["contact_area_mm2"] - l["contact_area_mm2"]) < 0.02 * m["contact_area_mm2"], (m, l)
+# Areas count elements in contact: the triangulation is not mirror-symmetric,
+# so they agree to two of the insert's largest triangles (0.37 mm^2 each).
+assert abs(m["contact_area_mm2"] - l["contact_area_mm2"]) < 2 * 0.37, (m, l)
 t = c["thickness_mm"]
 assert abs(t["min"] - 7.0) < 0.05 and t["min"] < t["median"] < t["max"], t  # dwell thickness 7 mm
 assert c["warnings"] == [], c["warnings"]
@@ -25,7 +27,7 @@ PY
 test -s default/check.png && test -s default/check_insert.csv
 
 # The axial force line 24 mm medial: nearly all load on the medial condyle.
-sed -e 's|^\[material\]|[station]\naxial_force_medial_offset_mm = 24.0\n\n[material]|' \
+sed -e 's|^axial_force_medial_offset_mm = 0.0|axial_force_medial_offset_mm = 24.0|' \
     -e "s|\"\.\./\.\./meshes|\"$source/meshes|g" -e "s|\"default_waveforms.csv\"|\"$source/rigs/amti/default_waveforms.csv\"|" \
     "$source/rigs/amti/default.toml" > offset.toml
 "$kneewear" check offset.toml --json --no-figures --out offset > offset.json

@@ -36,12 +36,23 @@ TEST(KneeKinematics, FrameOutputsCarryTheirUnits) {
     KneeKinematics k;
     k.flexion = SimTK::Pi / 2;
     k.anteriorPosterior = 2e-3;
-    const std::vector<FrameOutput> o = getFrameOutputs(k);
+    k.internalExternal = 0.1;
+    k.varusValgus = -0.02;
+    k.medialLateral = 1e-3;
+    const std::vector<FrameOutput> o = getFrameOutputs(k, 1);
     ASSERT_EQ(o.size(), 6u);
     EXPECT_EQ(o[0].name, "flexion_deg");
     EXPECT_NEAR(o[0].value, 90, 1e-12);
     EXPECT_EQ(o[1].name, "ap_mm");
     EXPECT_NEAR(o[1].value, 2, 1e-12);
+    // A left knee (sign -1): +z, +x rotations and +y translation of the tibia
+    // are external rotation, valgus and lateral; flexion, AP and SI do not turn.
+    const std::vector<FrameOutput> left = getFrameOutputs(k, -1);
+    for (size_t i = 0; i < o.size(); ++i) {
+        const bool sided = o[i].name == "ie_deg" || o[i].name == "vv_deg" || o[i].name == "ml_mm";
+        EXPECT_EQ(left[i].value, sided ? -o[i].value : o[i].value) << o[i].name;
+    }
+    EXPECT_NEAR(o[2].value, 0.1 * 180 / SimTK::Pi, 1e-12);  // ie_deg: internal on a right knee
 }
 
 }  // namespace kneewear

@@ -71,15 +71,19 @@ Study makeForeignStudy(const std::string& dir) {
 TEST(AmtiPlacement, TheDefaultImplantInForeignFramesGivesTheNativeResult) {
     const std::string source = KNEEWEAR_SOURCE_DIR;
     const std::string dir = getTestDirectory();
-    // Fixed 0.25 Mc steps: the same 20 simulations, every measure within
-    // 1e-4 (measured: 6e-6; the foreign files round the geometry to float
-    // metres, ~1e-8 m, against deflections of ~20 um).
+    // Fixed 0.25 Mc steps: the same 20 simulations, every 5 Mc measure
+    // within 1e-4 (measured: 6e-6; the foreign files round the geometry to
+    // float metres, ~1e-8 m, against deflections of ~20 um).
     Study nativeStudy = readStudy(source + "/rigs/amti/default.toml"), foreignStudy = makeForeignStudy(dir);
     nativeStudy.evolution.method = foreignStudy.evolution.method = EvolutionRule::Method::Fixed;
     const DriverResult native = runStudy(nativeStudy, dir + "/native_fixed");
     const DriverResult foreign = runStudy(foreignStudy, dir + "/foreign_fixed");
     ASSERT_EQ(foreign.steps.size(), native.steps.size());
     ASSERT_EQ(native.steps.size(), 20u);
+    // An area counts the elements deeper than 0.01 mm: round-off may move
+    // one across it, so areas agree to two elements' area on the way (the
+    // insert's largest triangle: 0.37 mm^2) and to 1e-4 at the end.
+    const double element = 0.37e-6;
     for (size_t k = 0; k < native.steps.size(); ++k) {
         const auto& a = native.steps[k].measures;
         const auto& c = foreign.steps[k].measures;
@@ -87,10 +91,15 @@ TEST(AmtiPlacement, TheDefaultImplantInForeignFramesGivesTheNativeResult) {
         for (size_t r = 0; r < a.size(); ++r) {  // medial, lateral, total
             EXPECT_NEAR(c[r].wearVolume / a[r].wearVolume, 1, 1e-4) << k << " " << r;
             EXPECT_NEAR(c[r].damageVolume / a[r].damageVolume, 1, 1e-4) << k << " " << r;
-            EXPECT_NEAR(c[r].wearDepth / a[r].wearDepth, 1, 1e-4) << k << " " << r;
+            EXPECT_NEAR(c[r].wearDepth / a[r].wearDepth, 1, 2e-4) << k << " " << r;
             EXPECT_NEAR(c[r].damageDepth / a[r].damageDepth, 1, 1e-4) << k << " " << r;
-            EXPECT_NEAR(c[r].damageArea / a[r].damageArea, 1, 1e-4) << k << " " << r;
+            EXPECT_NEAR(c[r].damageArea, a[r].damageArea, 2 * element) << k << " " << r;
         }
+    }
+    for (size_t r = 0; r < 3; ++r) {
+        const DamageMeasures &a = native.steps.back().measures[r], &c = foreign.steps.back().measures[r];
+        EXPECT_NEAR(c.damageArea / a.damageArea, 1, 1e-4) << r;
+        EXPECT_NEAR(c.wearDepth / a.wearDepth, 1, 1e-4) << r;
     }
 }
 

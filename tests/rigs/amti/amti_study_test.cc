@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "common/test_helpers.h"
+#include "driver/damage_driver.h"
 #include "iso14243/iso14243_study.h"
 
 namespace kneewear {
@@ -80,6 +81,33 @@ TEST(AmtiStudy, AnAxisUnderAnotherControlReadsItsOwnWaveform) {
                 makeDefaultStudy({{"si", {{"control", "free"}}}, {"axial_force_medial_offset_mm", 3.0}}));
         },
         {"station.axial_force_medial_offset_mm", "si.control = \"load\""});
+}
+
+// The signs are anatomical: one waveform file on a left and on a right knee
+// of a mirror-symmetric implant gives mirrored motion, so the medial condyle
+// wears alike on both (to the triangulation, which is not mirror-symmetric).
+TEST(AmtiStudy, ALeftAndARightKneeWearAlikeCondyleByCondyle) {
+    auto wear = [](const std::string& side) {
+        Study s = makeDefaultStudy(nullptr);
+        s.side = side;
+        AmtiStation station(makeAmtiStationSpec(s));
+        DriverSettings settings;
+        settings.laws.wearFactor = s.laws.wearFactor;
+        settings.evolution.method = EvolutionRule::Method::None;
+        settings.totalCycles = 1e6;
+        settings.framesPerCycle = 50;
+        const std::vector<DamageMeasures> m = DamageDriver(station, settings).run().steps.back().measures;
+        const std::vector<std::string>& names = station.getContact().getParameters().regions.names;
+        const bool medialFirst = names[0] == "medial";
+        return std::pair<double, double>{m[medialFirst ? 0 : 1].wearVolume, m[medialFirst ? 1 : 0].wearVolume};
+    };
+    const auto [leftMedial, leftLateral] = wear("left");
+    const auto [rightMedial, rightLateral] = wear("right");
+    // Measured: 5e-5 apart; the condyles themselves differ by 1.6 %, so a
+    // lost sign (the right knee's medial wearing as the left's lateral) fails.
+    EXPECT_NEAR(rightMedial / leftMedial, 1, 1e-3);
+    EXPECT_NEAR(rightLateral / leftLateral, 1, 1e-3);
+    EXPECT_GT(std::abs(leftMedial / leftLateral - 1), 0.01);
 }
 
 TEST(Iso14243Study, TheAxialForceLineSitsSevenPercentOfTheWidthMedially) {

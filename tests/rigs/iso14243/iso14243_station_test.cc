@@ -99,13 +99,16 @@ TEST(Iso14243Station, AmtiReplayingItsKinematicsPredictsTheSameWear) {
         for (const SimTK::State& s : v.frames) {
             const std::vector<FrameOutput> o = iso.calcFrameOutputs(s);
             t.push_back(s.getTime());
+            // The outputs are anatomical (internal rotation positive); the
+            // AMTI spec takes the machine's +z rotation.
             ap.push_back(getOutput(o, "ap_axis_mm") * 1e-3);
-            ie.push_back(getOutput(o, "ie_axis_deg") * SimTK::Pi / 180);
+            ie.push_back(iso.getSpec().getAnatomicalSign() * getOutput(o, "ie_axis_deg") * SimTK::Pi / 180);
         }
     });
     AmtiStationSpec spec = makeAmtiStationSpec(readStudy(KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml"));
     spec.flexion = iso.getSpec().flexion;
     spec.setDisplacementControl(PeriodicSpline(t, ap, 1.0), PeriodicSpline(t, ie, 1.0), iso.getSpec().axialForce);
+    spec.axialForceMedialOffset = iso.getSpec().axialForceMedialOffset;  // the same load line
     AmtiStation amti(spec);
     const DriverResult amtiResult = DamageDriver(amti, makeOneSimulation(n)).run();
     const double isoVolume = isoResult.steps.back().measures.back().wearVolume;
