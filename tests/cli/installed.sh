@@ -23,4 +23,7 @@ sed -e 's/^method = "variable"/method = "none"/' -e 's/^cycles_Mc = 5.0/cycles_M
 for f in summary.json evolution.csv wear_volume.png depth_area.png damage_map.png; do
   [ -s "$work/out/$f" ] || fail "installed run wrote no $f"
 done
-echo "installed command: data under $prefix/share/kneewear, a run with figures"
+# The installed check draws its picture from the installed plotting script.
+(cd "$work" && "$kneewear" check --out check) > "$work/check.log" 2>&1 || fail "installed check: $(tail -5 "$work/check.log")"
+[ -s "$work/check/check.png" ] || fail "installed check drew no check.png"
+echo "installed command: data under $prefix/share/kneewear, a run with figures, a check with its picture"

@@ -127,3 +127,28 @@ TEST(StudyInputs, InDegreesSetsAngleUnitsAndColumnUnitsMustMatchTheQuantity) {
 }
 
 }  // namespace kneewear
+
+namespace kneewear {
+
+TEST(StudyInputs, AFittedFlexionAxisPutsTheFemoralFrameOnTheArcCentre) {
+    // The default femur's arc centre is its frame's origin: the fitted frame
+    // moves it by the fit's error only, and the fit is returned.
+    Study fitted = readStudy(KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml");
+    const KneeImplant native = loadKneeImplant(fitted);
+    fitted.flexionAxis = Study::FlexionAxisInput{true, {}, 10 * SimTK::Pi / 180, 90 * SimTK::Pi / 180};
+    std::optional<FlexionAxisFit> fit;
+    const KneeImplant placed = loadKneeImplant(fitted, nullptr, &fit);
+    ASSERT_TRUE(fit.has_value());
+    EXPECT_LT(fit->rmsResidual, 1e-4);
+    double moved = 0;
+    for (int e = 0; e < native.femoralInF.getNumElements(); ++e)
+        moved = std::max(moved, (placed.femoralInF.centroids[e] - native.femoralInF.centroids[e]).norm());
+    EXPECT_LT(moved, 1e-4);  // 0.1 mm: the fit's error times the femur's size
+    // A given axis 5 mm posterior: the frame's origin moves there.
+    Study given = fitted;
+    given.flexionAxis = Study::FlexionAxisInput{false, {SimTK::Vec3(-0.005, 0, 0), SimTK::UnitVec3(0, 1, 0)}, 0, 0};
+    const KneeImplant off = loadKneeImplant(given);
+    EXPECT_NEAR((off.femoralInF.centroids[0] - native.femoralInF.centroids[0] - SimTK::Vec3(0.005, 0, 0)).norm(), 0, 1e-12);
+}
+
+}  // namespace kneewear
