@@ -43,6 +43,65 @@ std::vector<double> QuasiStaticEquilibrium::calcResiduals(const SimTK::State& s)
     return r;
 }
 
+std::vector<double> QuasiStaticEquilibrium::calcResidualScales(const SimTK::State& s) const {
+    const double forceScale =
+        std::max(10.0, m_settings.calcForceScale ? std::abs(m_settings.calcForceScale(s)) : 0.0);
+    std::vector<double> scale;
+    for (const EquilibriumAxis& a : m_unknowns) scale.push_back(a.rotational ? m_settings.momentArm * forceScale : forceScale);
+    return scale;
+}
+
+namespace {
+
+// sum (r_i / scale_i)^2: converged below 1e-8.
+double calcMerit(const std::vector<double>& r, const std::vector<double>& scale) {
+    double sum = 0;
+    for (size_t i = 0; i < r.size(); ++i) sum += (r[i] / scale[i]) * (r[i] / scale[i]);
+    return sum;
+}
+
+}  // namespace
+
+double QuasiStaticEquilibrium::calcEnergy(const SimTK::State& s) const {
+    m_system.realize(s, SimTK::Stage::Dynamics);
+    double e = m_system.calcPotentialEnergy(s);
+    for (const EquilibriumAxis& a : m_unknowns)
+        if (a.calcAppliedLoad) e -= a.calcAppliedLoad(s) * a.mobod.getOneQ(s, 0);
+    return e;
+}
+
+void QuasiStaticEquilibrium::relax(SimTK::State& s) const {
+    const int n = static_cast<int>(m_unknowns.size());
+    std::vector<double> q(n), compliance(n), limit(n);
+    const std::vector<double> scale = calcResidualScales(s);
+    for (int i = 0; i < n; ++i) q[i] = m_unknowns[i].mobod.getOneQ(s, 0);
+    // C = 1 / |K_ii|, K from central differences over 0.1 mm or 1 mrad: a
+    // secant across the surface's kinks.
+    for (int i = 0; i < n; ++i) {
+        const EquilibriumAxis& a = m_unknowns[i];
+        const double h = a.rotational ? 1e-3 : 1e-4;
+        limit[i] = a.rotational ? 0.02 : 5e-4;
+        a.mobod.setOneQ(s, 0, q[i] + h);
+        const double plus = calcResiduals(s)[i];
+        a.mobod.setOneQ(s, 0, q[i] - h);
+        const double minus = calcResiduals(s)[i];
+        a.mobod.setOneQ(s, 0, q[i]);
+        compliance[i] = 2 * h / std::max(std::abs(plus - minus), 1e-9);
+    }
+    // Overdamped pseudo-dynamics, dq/dtau = C r, by half steps (a Jacobi
+    // iteration, contracting where K is diagonally dominant); keeps the
+    // pose of least residual.
+    std::vector<double> best = q;
+    double bestMerit = calcMerit(calcResiduals(s), scale);
+    for (int iter = 0; iter < 400 && bestMerit > 1e-8; ++iter) {
+        const std::vector<double> r = calcResiduals(s);
+        for (int i = 0; i < n; ++i) q[i] += std::clamp(0.5 * compliance[i] * r[i], -limit[i], limit[i]);
+        for (int i = 0; i < n; ++i) m_unknowns[i].mobod.setOneQ(s, 0, q[i]);
+        if (const double m = calcMerit(calcResiduals(s), scale); m < bestMerit) bestMerit = m, best = q;
+    }
+    for (int i = 0; i < n; ++i) m_unknowns[i].mobod.setOneQ(s, 0, best[i]);
+}
+
 bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
     if (!local) return solve(s, false, false);
     // Reusing the Jacobian is about twice as fast; where it fails (it can
@@ -59,12 +118,10 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
 bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobian) const {
     const int n = static_cast<int>(m_unknowns.size());
     if (n == 0) return true;
-    const double forceScale =
-        std::max(10.0, m_settings.calcForceScale ? std::abs(m_settings.calcForceScale(s)) : 0.0);
-    std::vector<double> scale(n), q(n), step(n), lo(n), hi(n);
+    const std::vector<double> scale = calcResidualScales(s);
+    std::vector<double> q(n), step(n), lo(n), hi(n);
     for (int i = 0; i < n; ++i) {
         const EquilibriumAxis& a = m_unknowns[i];
-        scale[i] = a.rotational ? m_settings.momentArm * forceScale : forceScale;
         step[i] = a.rotational ? 1e-5 : 1e-6;
         q[i] = a.mobod.getOneQ(s, 0);
         const double region = local ? a.trustRegion : SimTK::Infinity;
@@ -74,18 +131,8 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobi
     auto setQ = [&](const std::vector<double>& x) {
         for (int i = 0; i < n; ++i) m_unknowns[i].mobod.setOneQ(s, 0, x[i]);
     };
-    auto merit = [&](const std::vector<double>& r) {
-        double sum = 0;
-        for (int i = 0; i < n; ++i) sum += (r[i] / scale[i]) * (r[i] / scale[i]);
-        return sum;
-    };
-    auto energy = [&] {
-        m_system.realize(s, SimTK::Stage::Dynamics);
-        double e = m_system.calcPotentialEnergy(s);
-        for (const EquilibriumAxis& a : m_unknowns)
-            if (a.calcAppliedLoad) e -= a.calcAppliedLoad(s) * a.mobod.getOneQ(s, 0);
-        return e;
-    };
+    auto merit = [&](const std::vector<double>& r) { return calcMerit(r, scale); };
+    auto energy = [&] { return calcEnergy(s); };
     std::vector<double> r = calcResiduals(s);
     double e = energy();
     double mu = 1e-6;
@@ -223,7 +270,12 @@ SimTK::State QuasiStaticEquilibrium::findStaticPose() const {
     m_system.realize(s, SimTK::Stage::Time);
     m_system.prescribe(s);
     seat(s);
-    if (!solve(s, false)) throwNoEquilibrium(s);
+    // Where Newton stalls on a worn surface's kinks, relax to rest along
+    // the generalized forces and let Newton finish from there.
+    if (!solve(s, false)) {
+        relax(s);
+        if (!solve(s, false)) throwNoEquilibrium(s);
+    }
     m_system.realize(s, SimTK::Stage::Velocity);
     return s;
 }

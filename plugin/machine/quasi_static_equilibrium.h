@@ -92,6 +92,20 @@ private:
     bool solve(SimTK::State& s, bool local, bool reuseJacobian) const;
     void advance(SimTK::State& s, double t, int depth) const;
     void seat(SimTK::State& s) const;
+    /// Residual scale per unknown: the force scale (N), times the moment arm
+    /// for a rotational axis (N m).
+    std::vector<double> calcResidualScales(const SimTK::State& s) const;
+    /// V: the system's potential energy minus each applied load times its q (J).
+    double calcEnergy(const SimTK::State& s) const;
+    /// The static pose's fallback where Newton stalls on the kinks of a worn
+    /// surface: overdamped pseudo-dynamics to rest, q += C r / 2 (C the
+    /// inverse diagonal of a secant stiffness over 0.1 mm / 1 mrad, each step
+    /// at most 0.5 mm or 0.02 rad), for up to 400 steps, ending at the pose
+    /// of least residual, where Newton finishes. No energy test: the
+    /// contact's generalized force is not exactly minus the gradient of its
+    /// strain energy in sliding (measured: the opposite sign in AP and ML at
+    /// one stalled pose), so V cannot judge those steps.
+    void relax(SimTK::State& s) const;
     [[noreturn]] void throwNoEquilibrium(const SimTK::State& s) const;
 
     const SimTK::MultibodySystem& m_system;

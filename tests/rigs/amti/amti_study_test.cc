@@ -8,6 +8,7 @@
 #include "common/test_helpers.h"
 #include "driver/damage_driver.h"
 #include "iso14243/iso14243_study.h"
+#include "registry.h"
 
 namespace kneewear {
 namespace {
@@ -108,6 +109,24 @@ TEST(AmtiStudy, ALeftAndARightKneeWearAlikeCondyleByCondyle) {
     EXPECT_NEAR(rightMedial / leftMedial, 1, 1e-3);
     EXPECT_NEAR(rightLateral / leftLateral, 1, 1e-3);
     EXPECT_GT(std::abs(leftMedial / leftLateral - 1), 0.01);
+}
+
+// The right knee on the ISO station stopped in simulation 6 (3.7 kc): the
+// worn static pose stalled Newton at a kink (residual si = -4.0 N of 168 N),
+// until the static pose relaxed to rest first (QuasiStaticEquilibrium::relax).
+TEST(Iso14243Study, ARightKneeWornStaticPoseIsFound) {
+    Study s = readStudy(kSource + "/rigs/iso14243/default.toml");
+    s.side = "right";
+    s.totalCycles = 2e4;
+    std::unique_ptr<Rig> rig = makeRig(s);
+    DriverSettings settings;
+    settings.laws = s.laws;
+    settings.evolution = s.evolution;
+    settings.totalCycles = s.totalCycles;
+    settings.framesPerCycle = s.framesPerCycle;
+    const DriverResult result = DamageDriver(*rig, settings).run();
+    EXPECT_GT(result.steps.size(), 6u);
+    EXPECT_NEAR(result.steps.back().startCycles + result.steps.back().cycles, 2e4, 1e-6);
 }
 
 TEST(Iso14243Study, TheAxialForceLineSitsSevenPercentOfTheWidthMedially) {
