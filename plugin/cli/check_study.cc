@@ -11,11 +11,11 @@
 
 namespace kneewear::cli {
 
-int runCheck(const std::string& studyPath, const std::string& outDir, bool json, bool skipFigure,
-             const std::vector<std::string>& plugins, std::ostream& out) {
+int runCheck(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
+             bool json, bool skipFigure, const std::vector<std::string>& plugins, std::ostream& out) {
     namespace fs = std::filesystem;
     const auto start = std::chrono::steady_clock::now();
-    const Study study = readStudy(studyPath);
+    const Study study = readStudy(studyPath, overrides);
     loadRigPlugins(study.plugins, fs::absolute(studyPath).parent_path().string());
     loadRigPlugins(plugins, fs::current_path().string());
     std::vector<std::string> warnings;

@@ -27,14 +27,15 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out);
 /// for and not made end in std::runtime_error (exit 1) after every output
 /// was written.
 /// `threads`: per contact evaluation, 0 for one per processor (Study::threads).
-int runStudy(const std::string& studyPath, const std::string& outDir, const StudyRunOptions& options, int threads,
-             const std::vector<std::string>& plugins, std::ostream& out);
+/// `overrides`: `--set SECTION.FIELD=VALUE` (readStudy).
+int runStudy(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
+             const StudyRunOptions& options, int threads, const std::vector<std::string>& plugins, std::ostream& out);
 
 /// `kneewear check`: makes the study's rig, solves its static pose and
 /// reports it (run/study_check.h) into `outDir`, as text or JSON on `out`.
 /// No static pose ends in std::runtime_error (exit 1) after the report.
-int runCheck(const std::string& studyPath, const std::string& outDir, bool json, bool skipFigure,
-             const std::vector<std::string>& plugins, std::ostream& out);
+int runCheck(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
+             bool json, bool skipFigure, const std::vector<std::string>& plugins, std::ostream& out);
 
 /// `kneewear import osim`: writes the study of an OpenSim JAM knee model
 /// (io/osim/osim_import.h); without options.waveforms, the rig's example

@@ -50,7 +50,11 @@ int main(int argc, char** argv) {
     kneewear::StudyRunOptions runOptions;
     int runThreads = 0;
     std::vector<std::string> runPlugins;
+    std::vector<std::string> runOverrides;
     run->add_option("study", study, "Study file (.toml or .json)");
+    run->add_option("--set", runOverrides,
+                    "SECTION.FIELD=VALUE: a study field as if the file said so (a TOML value, or a string); repeatable")
+        ->allow_extra_args(false);
     run->add_option("--out", runOut, "Output folder (created)");
     run->add_flag("--resume", runOptions.resume, "Continue from the folder's checkpoint");
     run->add_flag("--overwrite", runOptions.overwrite,
@@ -71,7 +75,9 @@ int main(int argc, char** argv) {
     std::string checkStudy = kneewear::getDataDirectory() + "/rigs/amti/default.toml", checkOut = "kneewear-check";
     bool checkJson = false, checkNoFigure = false;
     std::vector<std::string> checkPlugins;
+    std::vector<std::string> checkOverrides;
     check->add_option("study", checkStudy, "Study file (.toml or .json)");
+    check->add_option("--set", checkOverrides, "SECTION.FIELD=VALUE, as for run; repeatable")->allow_extra_args(false);
     check->add_option("--out", checkOut, "Folder for check.json, the element files and check.png (created)");
     check->add_flag("--json", checkJson, "Print the report as JSON");
     check->add_flag("--no-figures", checkNoFigure, "Draw no check.png");
@@ -165,9 +171,9 @@ int main(int argc, char** argv) {
         return kExitBadInput;
     }
     try {
-        if (run->parsed()) return kneewear::cli::runStudy(study, runOut, runOptions, runThreads, runPlugins, std::cout);
+        if (run->parsed()) return kneewear::cli::runStudy(study, runOverrides, runOut, runOptions, runThreads, runPlugins, std::cout);
         if (check->parsed())
-            return kneewear::cli::runCheck(checkStudy, checkOut, checkJson, checkNoFigure, checkPlugins, std::cout);
+            return kneewear::cli::runCheck(checkStudy, checkOverrides, checkOut, checkJson, checkNoFigure, checkPlugins, std::cout);
         if (importOsim->parsed()) return kneewear::cli::runImportOsim(osimModel, osimStudy, osimOptions, std::cout);
         if (rigs->parsed()) return kneewear::cli::runListRigs(rigPlugins, std::cout);
         if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, std::cout);

@@ -10,10 +10,10 @@
 
 namespace kneewear::cli {
 
-int runStudy(const std::string& studyPath, const std::string& outDir, const StudyRunOptions& options, int threads,
-             const std::vector<std::string>& plugins, std::ostream& out) {
+int runStudy(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
+             const StudyRunOptions& options, int threads, const std::vector<std::string>& plugins, std::ostream& out) {
     namespace fs = std::filesystem;
-    Study study = readStudy(studyPath);
+    Study study = readStudy(studyPath, overrides);
     study.threads = threads;
     loadRigPlugins(study.plugins, fs::absolute(studyPath).parent_path().string());
     loadRigPlugins(plugins, fs::current_path().string());

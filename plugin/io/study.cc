@@ -121,9 +121,43 @@ Study::Column readColumn(StudySection& cols, const std::string& key, const json&
     return c;
 }
 
+// Applies one "a.b.c=VALUE" to the study's tree.
+void applyOverride(json& root, const std::string& file, const std::string& override) {
+    const size_t eq = override.find('=');
+    const std::string key = override.substr(0, eq);
+    auto fail = [&](const std::string& what) {
+        throw InputError(file, "--set " + override + ": " + what,
+                         "Give SECTION.FIELD=VALUE, e.g. --set run.cycles_Mc=0.5 (fields as in rigs/amti/default.toml)");
+    };
+    if (eq == std::string::npos || key.empty()) fail("no '=' after a field name");
+    std::vector<std::string> path;
+    for (size_t start = 0;;) {
+        const size_t dot = key.find('.', start);
+        path.push_back(key.substr(start, dot - start));
+        if (path.back().empty()) fail("an empty field name");
+        if (dot == std::string::npos) break;
+        start = dot + 1;
+    }
+    json value;
+    try {
+        value = toJson(toml::parse("v = " + override.substr(eq + 1)))["v"];
+    } catch (const toml::parse_error&) {
+        value = override.substr(eq + 1);  // not a TOML value: a bare string such as a path
+    }
+    if (!root.is_object()) root = json::object();
+    json* node = &root;
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+        json& next = (*node)[path[i]];
+        if (next.is_null()) next = json::object();
+        if (!next.is_object()) fail("'" + path[i] + "' is a value, not a table");
+        node = &next;
+    }
+    (*node)[path.back()] = value;
+}
+
 }  // namespace
 
-Study readStudy(const std::string& file) {
+Study readStudy(const std::string& file, const std::vector<std::string>& overrides) {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (!fs::exists(file, ec)) throw InputError(file, "study file does not exist", "Check the path");
@@ -145,11 +179,13 @@ Study readStudy(const std::string& file) {
     } catch (const json::exception& e) {
         throw InputError(file, std::string("is not valid JSON: ") + e.what(), "Fix the syntax");
     }
+    for (const std::string& o : overrides) applyOverride(root, file, o);
     const fs::path dir = fs::absolute(file).parent_path();
     auto resolve = [&](const std::string& p) { return p.empty() ? p : (dir / p).lexically_normal().string(); };
 
     Study s;
     s.source = file;
+    s.overrides = overrides;
     StudySection top(root, "", file);
     s.rig = top.text("rig", s.rig);
     s.plugins = top.texts("plugins");
@@ -312,6 +348,7 @@ std::string describeStudy(const Study& s) {
                                              : json{{"column", c.column}, {"unit", c.unit}, {"scale", c.scale},
                                                     {"offset", c.offset}};
     if (!s.station.is_null()) j["station"] = s.station;
+    if (!s.overrides.empty()) j["overrides"] = s.overrides;
     return j.dump();
 }
 

@@ -41,6 +41,8 @@ struct Study {
     /// The tables the file gives ("implant", "station", ...), for the rig's
     /// check that it reads every one (RigType::sections).
     std::vector<std::string> sectionsGiven;
+    /// The `--set` overrides applied, as given (echoed in describeStudy).
+    std::vector<std::string> overrides;
 
     // [implant] (paths resolved against the study file's folder)
     std::string femoralMesh, insertMesh, backingMesh;
@@ -95,7 +97,12 @@ struct Study {
 };
 
 /// Reads a .toml or .json study. Throws InputError naming the file and field.
-Study readStudy(const std::string& path);
+/// `overrides` ("SECTION.FIELD=VALUE", e.g. "run.cycles_Mc=0.5" or
+/// "station.ap.control=load") replace or add fields as if the file said so:
+/// VALUE is read as a TOML value (0.5, true, "text", [1, 2, 3], { ... }),
+/// or as a string when it is not one (a path), then typed and checked with
+/// the file's fields; relative paths resolve against the study's folder.
+Study readStudy(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// The study as run, in the file's units (for summary.json and fingerprints).
 std::string describeStudy(const Study& study);

@@ -26,11 +26,9 @@ assert c["warnings"] == [], c["warnings"]
 PY
 test -s default/check.png && test -s default/check_insert.csv
 
-# The axial force line 24 mm medial: nearly all load on the medial condyle.
-sed -e 's|^axial_force_medial_offset_mm = 0.0|axial_force_medial_offset_mm = 24.0|' \
-    -e "s|\"\.\./\.\./meshes|\"$source/meshes|g" -e "s|\"default_waveforms.csv\"|\"$source/rigs/amti/default_waveforms.csv\"|" \
-    "$source/rigs/amti/default.toml" > offset.toml
-"$kneewear" check offset.toml --json --no-figures --out offset > offset.json
+# The axial force line 24 mm medial (a --set override of the default
+# study): nearly all load on the medial condyle.
+"$kneewear" check --set station.axial_force_medial_offset_mm=24.0 --json --no-figures --out offset > offset.json
 python3 - offset.json <<'PY'
 import json, sys
 c = json.load(open(sys.argv[1]))

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "common/input_error.h"
@@ -126,6 +127,40 @@ TEST(Study, TheRunFingerprintChangesWithAnInputFilesContents) {
     const std::string after = describeRunFingerprint(readStudy(path));
     EXPECT_NE(after, before);
     EXPECT_EQ(after.find("waveforms.file"), before.find("waveforms.file"));
+}
+
+}  // namespace kneewear
+
+namespace kneewear {
+
+// Issue 15: `--set SECTION.FIELD=VALUE`, typed and checked like the file.
+TEST(Study, OverridesAreReadAsIfTheFileSaidSo) {
+    const std::string file = writeTestFile("base.toml", kMinimal);
+    const Study s = readStudy(file, {"run.cycles_Mc=0.5", "run.frames_per_cycle=12", "wear.creep=false",
+                                     "implant.side=right", "waveforms.file=other.csv",
+                                     "station.ap={ control = \"load\" }", "wear.factor_mm3_per_Nm=3.1e-7"});
+    EXPECT_EQ(s.totalCycles, 5e5);
+    EXPECT_EQ(s.framesPerCycle, 12);
+    EXPECT_FALSE(s.laws.creepEnabled);
+    EXPECT_EQ(s.side, "right");
+    // A bare string is a path, resolved against the study's folder as in the file.
+    EXPECT_EQ(s.waveformsFile, (std::filesystem::path(file).parent_path() / "other.csv").string());
+    EXPECT_EQ(s.station["ap"]["control"], "load");
+    EXPECT_NEAR(s.laws.wearFactor, 3.1e-16, 1e-30);
+    // The effective study is what the run records, with the overrides.
+    const std::string described = describeStudy(s);
+    EXPECT_NE(described.find("\"cycles_Mc\":0.5"), std::string::npos) << described;
+    EXPECT_NE(described.find("\"overrides\":[\"run.cycles_Mc=0.5\""), std::string::npos) << described;
+    EXPECT_EQ(describeStudy(readStudy(file)).find("overrides"), std::string::npos);  // none: as before
+
+    // Checked like the file: the field, the value and what was expected.
+    expectInputError([&] { readStudy(file, {"run.cycles=0.5"}); }, {"base.toml", "unknown field 'run.cycles'"});
+    expectInputError([&] { readStudy(file, {"run.cycles_Mc=lots"}); }, {"base.toml", "run.cycles_Mc"});
+    expectInputError([&] { readStudy(file, {"run.frames_per_cycle=12.5"}); }, {"run.frames_per_cycle", "12.5"});
+    expectInputError([&] { readStudy(file, {"run"}); }, {"--set run", "no '='"});
+    const std::string named = writeTestFile("named.toml", std::string("rig = \"amti\"\n") + kMinimal);
+    expectInputError([&] { readStudy(named, {"rig.name=x"}); }, {"--set rig.name=x", "'rig' is a value, not a table"});
+    expectInputError([&] { readStudy(file, {"run..x=1"}); }, {"an empty field name"});
 }
 
 }  // namespace kneewear
