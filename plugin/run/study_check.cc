@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
-#include "io/study_inputs.h"
+#include "mesh/placement.h"
 #include "run/figures.h"
 
 namespace kneewear {
@@ -69,7 +69,11 @@ StudyCheck checkStudy(const Study& study, Rig& rig, const std::vector<std::strin
     check.thicknessMin = h.front();
     check.thicknessMax = h.back();
     check.thicknessMedian = h[h.size() / 2];
-    if (study.flexionAxis && study.flexionAxis->fit) loadKneeImplant(study, nullptr, &check.flexionAxisFit);
+    // The rig fitted the axis while it was made; the fit alone is one mesh
+    // load, not the whole implant again.
+    if (study.flexionAxis && study.flexionAxis->fit)
+        check.flexionAxisFit = fitFlexionAxis(loadPlacedSurfaceMesh(study.femoralMesh, study.femoralPlacement),
+                                              study.flexionAxis->minFlexion, study.flexionAxis->maxFlexion);
 
     std::optional<SimTK::State> pose;
     try {
