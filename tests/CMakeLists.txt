@@ -51,6 +51,7 @@ kneewear_add_test(implant_geometry_test mesh/implant_geometry_test.cc)
 kneewear_add_test(amti_station_test rigs/amti/amti_station_test.cc slow)
 kneewear_add_test(amti_study_test rigs/amti/amti_study_test.cc)
 kneewear_add_test(amti_placement_test rigs/amti/amti_placement_test.cc slow)
+kneewear_add_test(study_run_test run/study_run_test.cc)
 
 # The .vtp files must open in a real VTK reader (python3-vtk9). The test
 # reruns ResultFiles.* under its own root folder, so the discovered copy of

@@ -1,5 +1,7 @@
 // `kneewear bench cycle`: cost of one simulated cycle of the AMTI station
-// (static pose + 50 quasi-static frames) and of one contact evaluation, on
+// (static pose + 50 quasi-static frames), its contact evaluations per frame
+// with the exact-stiffness solver and the round-1 differences solver side by
+// side, and the cost of one contact evaluation, on
 // the default implant geometry with inserts of about 4k, 16k and 64k
 // elements (the femoral mesh as shipped), with peak memory, on one thread
 // and on all processors side by side.
@@ -26,18 +28,23 @@ namespace {
 // peak load, on `threads` threads per evaluation.
 struct CycleTiming {
     double cycleSeconds = 0, staticSeconds = 0, evaluationSeconds = 0, inContact = 0;
+    double evaluationsPerFrame = 0;  ///< contact evaluations of the cycle's frames, per frame
 };
 
-CycleTiming timeCycle(AmtiStationSpec spec, int threads, int frames, double secondsPerCase) {
+CycleTiming timeCycle(AmtiStationSpec spec, int threads, int frames, double secondsPerCase,
+                      EquilibriumJacobian jacobian = EquilibriumJacobian::Exact) {
     spec.contactThreads = threads;
+    spec.equilibriumJacobian = jacobian;
     AmtiStation station(spec);
     CycleTiming t;
     auto start = std::chrono::steady_clock::now();
     const SimTK::State pose = station.findStaticPose();
     t.staticSeconds = getSeconds(start);
+    const long before = station.getContact().getNumEvaluations();
     start = std::chrono::steady_clock::now();
     const std::vector<SimTK::State> cycle = station.simulateCycle(pose, frames);
     t.cycleSeconds = getSeconds(start) + t.staticSeconds;
+    t.evaluationsPerFrame = double(station.getContact().getNumEvaluations() - before) / frames;
     for (const SimTK::State& s : cycle) t.inContact += station.getContact().getContactReport(s).total.numInContact;
     t.inContact /= frames;
 
@@ -100,7 +107,8 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
             << std::setw(12) << "cycle_s_" + std::to_string(threads) << std::setw(12) << "static_s"
             << std::setw(12) << "eval_us_1" << std::setw(12) << "eval_us_" + std::to_string(threads)
             << std::setw(10) << "speedup" << std::setw(16) << "us_per_contact" << std::setw(14)
-            << "peak_rss_MB" << '\n';
+            << "peak_rss_MB" << std::setw(11) << "evals_fr" << std::setw(12) << "cycle_s_fd" << std::setw(14)
+            << "evals_fr_fd" << '\n';
     for (const int cellsMl : {56, 110, 220}) {
         CruciateRetainingImplantSpec implant;
         implant.insertCellsMl = cellsMl;
@@ -113,6 +121,8 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
                                                     "medial", "lateral");
         const CycleTiming one = timeCycle(spec, 1, frames, secondsPerCase);
         const CycleTiming many = timeCycle(spec, threads, frames, secondsPerCase);
+        // The round-1 solver (differences), one thread, side by side.
+        const CycleTiming differences = timeCycle(spec, 1, frames, secondsPerCase, EquilibriumJacobian::Differences);
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
         const double peakMb = usage.ru_maxrss / 1024.0;
@@ -129,7 +139,10 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
                                   {"evaluation_us_threads", many.evaluationSeconds * 1e6},
                                   {"evaluation_speedup", speedup},
                                   {"us_per_element_in_contact", one.evaluationSeconds * 1e6 / one.inContact},
-                                  {"peak_rss_MB", peakMb}}
+                                  {"peak_rss_MB", peakMb},
+                                  {"evaluations_per_frame", one.evaluationsPerFrame},
+                                  {"cycle_seconds_1_thread_differences", differences.cycleSeconds},
+                                  {"evaluations_per_frame_differences", differences.evaluationsPerFrame}}
                        .dump()
                 << '\n';
         } else {
@@ -139,6 +152,8 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
                 << one.evaluationSeconds * 1e6 << std::setw(12) << many.evaluationSeconds * 1e6 << std::setw(10)
                 << std::setprecision(2) << speedup << std::setw(16) << std::setprecision(3)
                 << one.evaluationSeconds * 1e6 / one.inContact << std::setw(14) << std::setprecision(1) << peakMb
+                << std::setw(11) << one.evaluationsPerFrame << std::setw(12) << std::setprecision(3)
+                << differences.cycleSeconds << std::setw(14) << std::setprecision(1) << differences.evaluationsPerFrame
                 << '\n';
         }
     }

@@ -154,6 +154,8 @@ public:
         return report;
     }
 
+    long getNumEvaluations() const { return m_numEvaluations; }
+
     ContactReport calcReportUncached(const SimTK::State& s) const {
         ContactReport report;
         calcReport(s, nullptr, report);
@@ -277,6 +279,7 @@ private:
     mutable std::unique_ptr<ForkJoinPool> m_pool;
     mutable std::mutex m_scratchMutex;
     mutable SimTK::CacheEntryIndex m_reportIndex, m_hintsIndex;
+    mutable std::atomic<long> m_numEvaluations{0};
 };
 
 // Dual traversal of the layer's segment tree (in B) from `layerRoot` and the
@@ -451,6 +454,11 @@ ElementContact ElasticFoundationContact::Impl::calcElementContact(int e, const R
     const double d = c.deflection;
     const SimTK::Vec3 n_G = k.X_GB.R() * SimTK::Vec3(m_layer.normals[e]);
     c.contactPointInG = k.X_GB * m_layer.centroids[e] + hit.t * n_G;
+    c.layerNormalInG = n_G;
+    // Slip is tangent to the rigid surface: in contact the layer is pressed
+    // into the rigid shape, so the interface is the rigid surface.
+    const SimTK::Vec3 nRigid_G = k.X_GA.R() * SimTK::Vec3(m_rigid.normals[hit.triangle]);
+    c.rigidNormalInG = nRigid_G;
     if (d <= delta) return c;
 
     const FoundationMaterial& mat = m_params.material;
@@ -461,13 +469,18 @@ ElementContact ElasticFoundationContact::Impl::calcElementContact(int e, const R
     const SimTK::Vec3 v_GQB = k.V_GB[1] + SimTK::cross(k.V_GB[0], p_GQ - k.X_GB.p());
     const SimTK::Vec3 v_rel = v_GQA - v_GQB;
     const double v_n = SimTK::dot(v_rel, n_G);
-    // Slip is tangent to the rigid surface: in contact the layer is pressed
-    // into the rigid shape, so the interface is the rigid surface.
-    const SimTK::Vec3 nRigid_G = k.X_GA.R() * SimTK::Vec3(m_rigid.normals[hit.triangle]);
     const SimTK::Vec3 v_t = v_rel - SimTK::dot(v_rel, nRigid_G) * nRigid_G;
-    if (m_params.dampingCoefficient > 0)
-        p = std::max(0.0, p * (1 - m_params.dampingCoefficient * v_n));
+    // dp/dd = (dp/ds) / (h - delta), dp/ds = E_t(p) / c (the confined law);
+    // damping scales it as it scales p.
+    double slope = calcTangentModulus(mat, p) /
+                   (calcConfinementFactor(mat.poissonsRatio) * (h - delta));
+    if (m_params.dampingCoefficient > 0) {
+        const double scale = 1 - m_params.dampingCoefficient * v_n;
+        p = std::max(0.0, p * scale);
+        slope *= scale;
+    }
     if (p <= 0) return c;
+    c.normalStiffness = slope * m_layer.areas[e];
 
     const double area = m_layer.areas[e];
     SimTK::Vec3 F = -p * area * n_G;
@@ -486,6 +499,7 @@ ElementContact ElasticFoundationContact::Impl::calcElementContact(int e, const R
 void ElasticFoundationContact::Impl::calcReport(const SimTK::State& s,
                                                 std::vector<int>* hints,
                                                 ContactReport& r) const {
+    ++m_numEvaluations;
     RelativePose k;
     k.X_GA = m_rigidBody.getBodyTransform(s);
     k.X_GB = m_layerBody.getBodyTransform(s);
@@ -568,6 +582,29 @@ const SimTK::MobilizedBody& ElasticFoundationContact::getLayerBody() const { ret
 const ContactReport& ElasticFoundationContact::getContactReport(const SimTK::State& s) const {
     return getImpl().getReport(s);
 }
+SimTK::Mat66 calcContactStiffnessInG(const ContactReport& report) {
+    SimTK::Mat66 K(0);
+    for (const ElementContact& c : report.proximity) {
+        if (!c.isInContact()) continue;
+        const SimTK::Vec3& n = c.layerNormalInG;
+        const SimTK::Vec3& m = c.rigidNormalInG;
+        const SimTK::Vec3& Q = c.contactPointInG;
+        // Rays hit only triangles facing them, so n . m < 0; a grazing hit
+        // (n . m -> 0) is a steep wall the element slides along.
+        const double k = c.normalStiffness / SimTK::dot(n, m);
+        const SimTK::Vec3 Qn = SimTK::cross(Q, n), Qm = SimTK::cross(Q, m);
+        const SimTK::Vec6 g(Qn[0], Qn[1], Qn[2], n[0], n[1], n[2]);
+        const SimTK::Vec6 h(Qm[0], Qm[1], Qm[2], m[0], m[1], m[2]);
+        K += (k * g) * ~h;
+    }
+    return K;
+}
+
+SimTK::Mat66 ElasticFoundationContact::calcStiffnessInG(const SimTK::State& s) const {
+    return calcContactStiffnessInG(getContactReport(s));
+}
+
+long ElasticFoundationContact::getNumEvaluations() const { return getImpl().getNumEvaluations(); }
 ContactReport ElasticFoundationContact::calcContactReportUncached(const SimTK::State& s) const {
     return getImpl().calcReportUncached(s);
 }

@@ -76,6 +76,9 @@ struct ElementContact {
     SimTK::Vec3 forceOnLayerInG{0};      ///< element force on B (N)
     SimTK::Vec3 contactPointInG{0};      ///< Q = ray hit, where the element force acts (m)
     double strainEnergy = 0;             ///< elastic energy of the layer under the element (J)
+    SimTK::Vec3 layerNormalInG{0};       ///< n: the element's original unit normal, the ray's direction (-)
+    SimTK::Vec3 rigidNormalInG{0};       ///< m: unit normal of the rigid triangle hit, facing the layer (-)
+    double normalStiffness = 0;          ///< A dp/dd (N/m): the element force's rate with deflection, in contact; 0 otherwise
     bool isInContact() const { return pressure > 0; }
 };
 
@@ -93,6 +96,21 @@ struct ContactReport {
     /// The entry for `element`, or nullptr if its ray meets nothing in reach.
     const ElementContact* findElement(int element) const;
 };
+
+/// The contact stiffness of `report` (contact/README.md, "Stiffness"):
+///     dw_B = K_G xi,   K_G = sum_e k_e [Q x n; n] [Q x m; m]^T,
+///     k_e = A_e (dp/dd) / (n . m)   (ElementContact::normalStiffness over n . m),
+/// where w_B = [sum Q x F; sum F] is the wrench on the layer body B about G's
+/// origin (N m; N) and xi = [theta; eps] a small rigid motion of A relative
+/// to B that moves A's point x by theta x x + eps (rad; m), both in G. Rows
+/// and columns are [angular; linear]: units N m/rad, N m/m (= N), N/rad, N/m.
+/// Exact for the frictionless, undamped element forces while no element
+/// enters or leaves contact and no ray crosses a rigid triangle's edge: the
+/// ray from the centroid c along n meets the rigid triangle's plane at
+/// t = (p - c) . m / (n . m), so dd = -(theta x Q + eps) . m / (n . m), and Q
+/// moves along n, parallel to F, adding no moment. K_G is not symmetric
+/// unless n = m: the layer pushes along its own normal, not the rigid one.
+SimTK::Mat66 calcContactStiffnessInG(const ContactReport& report);
 
 /// Simbody force element for elastic-foundation contact (thin handle).
 class ElasticFoundationContact : public SimTK::Force::Custom {
@@ -124,6 +142,16 @@ public:
     /// or warm starts: one full ray cast per element. The reference the fast
     /// path must reproduce exactly.
     ContactReport calcContactReportUncached(const SimTK::State& state) const;
+
+    /// The contact's stiffness at `state` (realized to Velocity): the change
+    /// of the wrench on B per small rigid motion of A relative to B, both in G
+    /// about G's origin, in Simbody's [rotation; translation] order (see
+    /// calcContactStiffnessInG). Costs one pass over the cached report.
+    SimTK::Mat66 calcStiffnessInG(const SimTK::State& state) const;
+
+    /// How many contact reports (ray casts over the layer) this element has
+    /// computed so far, cached and uncached: the unit of a solver's cost.
+    long getNumEvaluations() const;
 
     class Impl;
 

@@ -42,7 +42,8 @@ std::string describeCheckpoint(const std::string& path, int simulations) {
     if (path.empty()) return "no checkpoint was requested";
     if (simulations == 0) return "no simulation had completed, so there is no checkpoint";
     return "the last good checkpoint (after simulation " + std::to_string(simulations) + ") is " + path +
-           "; fix the cause and run again with --resume";
+           "; fix the cause and run again with --resume (numerical settings such as run.frames_per_cycle, "
+           "run.equilibrium_jacobian and [evolution] may change, e.g. with --set)";
 }
 
 // Largest damage relative to the layer thickness, minus one: >= 0 where
@@ -114,15 +115,23 @@ DriverResult DamageDriver::run(bool resume,
     if (resume) {
         Checkpoint c = readCheckpoint(
             checkpointPath, {field.getNumElements(), static_cast<int>(regions.names.size()) + 1, total});
-        if (c.fingerprint != m_settings.fingerprint)
-            throw InputError(checkpointPath,
-                             "was written by a different run: " +
-                                 describeFingerprintDifference(c.fingerprint, m_settings.fingerprint),
-                             "Resume with the study and input files that wrote it, or run without --resume");
+        // Numerical settings may change from the next simulation on; anything
+        // that changes what already ran may not.
+        if (c.fingerprint != m_settings.fingerprint) {
+            const std::string other = describeFingerprintDifference(c.fingerprint, m_settings.fingerprint);
+            if (!other.empty())
+                throw InputError(checkpointPath, "was written by a different run: " + other,
+                                 "Resume with the study and input files that wrote it (only run.cycles_Mc, "
+                                 "run.frames_per_cycle, run.equilibrium_jacobian and [evolution] may change), "
+                                 "or run without --resume");
+            const std::string changed = findResumableChanges(c.fingerprint, m_settings.fingerprint);
+            if (changed != "{}") c.resumeChanges = appendResumeChange(c.resumeChanges, c.state.simulations + 1, changed);
+        }
         field.commit(std::move(c.state));
         result.steps = std::move(c.steps);
         result.probes = std::move(c.probes);
         result.earlierWallSeconds = c.wallSeconds;
+        result.resumeChanges = std::move(c.resumeChanges);
     }
     result.finalState = field.getState();
 
@@ -191,7 +200,8 @@ DriverResult DamageDriver::run(bool resume,
             const double wall =
                 result.earlierWallSeconds +
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - m_settings.startTime).count();
-            writeCheckpoint(checkpointPath, {m_settings.fingerprint, wall, field.getState(), result.steps, result.probes});
+            writeCheckpoint(checkpointPath,
+                            {m_settings.fingerprint, wall, field.getState(), result.steps, result.probes, result.resumeChanges});
         }
         if (wornThrough)
             throw WearThroughError(step.simulation, field.getState().cycles,

@@ -63,6 +63,8 @@ struct DriverResult {
     /// Wall time of the earlier processes of a resumed run (s), from its
     /// checkpoint; 0 for a run started afresh.
     double earlierWallSeconds = 0;
+    /// The resumes that changed a numerical setting (Checkpoint::resumeChanges, JSON).
+    std::string resumeChanges = "[]";
 };
 
 /// A simulation could not be completed (no equilibrium, integrator failure,

@@ -1,5 +1,6 @@
 #include "io/checkpoint.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +16,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kVersion = 2;
+constexpr int kVersion = 3;
 
 json toJson(const std::vector<DamageMeasures>& measures) {
     json a = json::array();
@@ -130,7 +131,8 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
                 {"creep_depth_m", c.state.creepDepth},
                 {"pressure_cycle_sum_Pa_cycles", c.state.pressureCycleSum}}},
               {"steps", steps},
-              {"probes", probes}};
+              {"probes", probes},
+              {"resume_changes", json::parse(c.resumeChanges)}};
     j["checksum"] = calcFnv1aHex(j.dump());
 
     const std::string tmp = path + ".tmp";
@@ -170,8 +172,9 @@ Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape)
     const Reader r(path);
     if (!j.is_object() || j.value("format", json()) != "kneewear-checkpoint")
         throw InputError(path, "is not a kneewear checkpoint (field 'format')", "Run without --resume to start anew");
-    if (j.value("version", json()) != kVersion)
-        throw InputError(path, "field 'version' = " + j.value("version", json()).dump() + "; this kneewear reads version " +
+    const json version = j.value("version", json());
+    if (version != kVersion && version != 2)
+        throw InputError(path, "field 'version' = " + version.dump() + "; this kneewear reads versions 2 and " +
                                    std::to_string(kVersion),
                          "Run without --resume to start anew");
     const json& stored = r.at(j, "checksum", "");
@@ -228,7 +231,65 @@ Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape)
         c.probes.push_back({r.number(probes[i], "cycles", f, 0, c.state.cycles),
                             r.measures(probes[i], f, shape.measuresPerRecord)});
     }
+    if (version == kVersion) {
+        const json& changes = r.at(j, "resume_changes", "");
+        if (!changes.is_array()) r.fail("resume_changes", "must be an array");
+        for (size_t i = 0; i < changes.size(); ++i) {
+            const std::string f = "resume_changes[" + std::to_string(i) + "]";
+            r.integer(changes[i], "from_simulation", f, 1, c.state.simulations + 1);
+            if (!r.at(changes[i], "changed", f).is_object()) r.fail(f + ".changed", "must be an object");
+        }
+        c.resumeChanges = changes.dump();
+    }
     return c;
+}
+
+namespace {
+
+// A flattened fingerprint's key ("/study/run/frames_per_cycle") as a study field, or "".
+std::string getStudyField(const std::string& pointer) {
+    const std::string prefix = "/study/";
+    if (pointer.rfind(prefix, 0) != 0) return "";
+    std::string name = pointer.substr(prefix.size());
+    for (char& ch : name)
+        if (ch == '/') ch = '.';
+    return name;
+}
+
+// Differences a resume may have: the resumable fields and the --set echo.
+bool isResumable(const std::string& pointer) {
+    const std::string field = getStudyField(pointer);
+    const std::vector<std::string>& ok = getResumableFields();
+    return field.rfind("overrides", 0) == 0 || std::find(ok.begin(), ok.end(), field) != ok.end();
+}
+
+}  // namespace
+
+const std::vector<std::string>& getResumableFields() {
+    static const std::vector<std::string> fields = {"run.cycles_Mc",        "run.frames_per_cycle",
+                                                    "run.equilibrium_jacobian", "evolution.method",
+                                                    "evolution.threshold_percent", "evolution.interval_Mc"};
+    return fields;
+}
+
+std::string findResumableChanges(const std::string& checkpoint, const std::string& current) {
+    const json a = json::parse(checkpoint, nullptr, false), b = json::parse(current, nullptr, false);
+    json changed = json::object();
+    if (!a.is_object() || !b.is_object()) return changed.dump();
+    const json fa = a.flatten(), fb = b.flatten();
+    for (const std::string& field : getResumableFields()) {
+        std::string pointer = "/study/" + field;
+        std::replace(pointer.begin(), pointer.end(), '.', '/');
+        const json was = fa.contains(pointer) ? fa[pointer] : json(), now = fb.contains(pointer) ? fb[pointer] : json();
+        if (was != now) changed[field] = {{"was", was}, {"now", now}};
+    }
+    return changed.dump();
+}
+
+std::string appendResumeChange(const std::string& changes, int fromSimulation, const std::string& changed) {
+    json a = json::parse(changes);
+    a.push_back({{"from_simulation", fromSimulation}, {"changed", json::parse(changed)}});
+    return a.dump();
 }
 
 std::string describeFingerprintDifference(const std::string& checkpoint, const std::string& current) {
@@ -239,10 +300,10 @@ std::string describeFingerprintDifference(const std::string& checkpoint, const s
     const json fa = a.flatten(), fb = b.flatten();
     std::vector<std::string> fields;
     for (const auto& [key, value] : fa.items())
-        if (!fb.contains(key) || fb[key] != value) fields.push_back(key);
+        if ((!fb.contains(key) || fb[key] != value) && !isResumable(key)) fields.push_back(key);
     for (const auto& [key, value] : fb.items())
-        if (!fa.contains(key)) fields.push_back(key);
-    if (fields.empty()) return "its fingerprint differs only in layout";
+        if (!fa.contains(key) && !isResumable(key)) fields.push_back(key);
+    if (fields.empty()) return "";
     std::ostringstream msg;
     for (size_t i = 0; i < fields.size() && i < 3; ++i) {
         std::string name = fields[i].substr(1);  // a JSON pointer: "/inputs/implant.insert"

@@ -3,7 +3,7 @@
 //
 // Format (JSON, one object; doubles printed by nlohmann::json's shortest
 // round-trip form, so they read back exactly):
-//   format        "kneewear-checkpoint"      version   2
+//   format        "kneewear-checkpoint"      version   3 (2 is read too)
 //   fingerprint   string identifying the run (the study as run and a hash
 //                 of every input file's contents)
 //   elements      number of layer elements
@@ -12,6 +12,8 @@
 //                   pressure_cycle_sum_Pa_cycles[] }
 //   steps[]       { simulation, start_cycles, cycles, measures[] }
 //   probes[]      { cycles, measures[] }
+//   resume_changes[] { from_simulation, changed { field: { was, now } } }:
+//                 the resumes that changed a numerical setting (version 3)
 //   measures[]    { wear_volume_m3, damage_volume_m3, wear_depth_m,
 //                   damage_depth_m, wear_area_m2, damage_area_m2 } per region, then total
 //   checksum      FNV-1a 64-bit of the object's dump without this field (hex)
@@ -25,6 +27,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "driver/damage_driver.h"
 
@@ -36,6 +39,9 @@ struct Checkpoint {
     DamageState state;
     std::vector<StepRecord> steps;
     std::vector<ProbeRecord> probes;
+    /// JSON array of the resumes that changed a numerical setting, oldest
+    /// first: { "from_simulation": k, "changed": { field: { "was", "now" } } }.
+    std::string resumeChanges = "[]";
 };
 
 /// What the resuming run expects of a checkpoint.
@@ -56,7 +62,21 @@ Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape)
 
 /// Why two fingerprints differ, for the refusal of a resume: when both are
 /// JSON objects, the first three fields that differ with both values
-/// ("field 'inputs.waveforms.file' ..."); otherwise both, shortened.
+/// ("field 'inputs.waveforms.file' ..."), leaving out the resumable ones and
+/// the echo of --set; otherwise both, shortened. "" when nothing else differs.
 std::string describeFingerprintDifference(const std::string& checkpoint, const std::string& current);
+
+/// Study fields a resume may change, as dotted names: numerical settings
+/// that change how the simulations still to run are computed, never what
+/// already ran (run.cycles_Mc, run.frames_per_cycle, run.equilibrium_jacobian,
+/// evolution.method, evolution.threshold_percent, evolution.interval_Mc).
+const std::vector<std::string>& getResumableFields();
+
+/// The resumable fields that differ between two fingerprints (describeRunFingerprint),
+/// as a JSON object { field: { "was": ..., "now": ... } }; "{}" when none.
+std::string findResumableChanges(const std::string& checkpoint, const std::string& current);
+
+/// `changes` (a resume_changes array) with { from_simulation, changed } appended.
+std::string appendResumeChange(const std::string& changes, int fromSimulation, const std::string& changed);
 
 }  // namespace kneewear

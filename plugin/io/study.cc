@@ -264,6 +264,7 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
     s.totalCycles = run.number("cycles_Mc", 5, 1e-9, 1e6) * 1e6;
     s.framesPerCycle = run.integer("frames_per_cycle", 50, 1, 100000);
     s.dynamic = run.text("forward", "quasi-static", {"quasi-static", "dynamic"}) == "dynamic";
+    s.equilibriumJacobian = run.text("equilibrium_jacobian", "exact", {"exact", "differences"});
     s.detectionThreshold = run.number("detection_threshold_mm", 0.01, 0, 100) * 1e-3;
     run.rejectUnknown();
     top.rejectUnknown();
@@ -328,6 +329,7 @@ std::string describeStudy(const Study& s) {
                {{"cycles_Mc", s.totalCycles / 1e6},
                 {"frames_per_cycle", s.framesPerCycle},
                 {"forward", s.dynamic ? "dynamic" : "quasi-static"},
+                {"equilibrium_jacobian", s.equilibriumJacobian},
                 {"detection_threshold_mm", s.detectionThreshold * 1e3}}}};
     // Only what the run uses: a thickness or a backing, never a dummy of both.
     if (s.thickness) j["implant"]["thickness_mm"] = *s.thickness * 1e3;

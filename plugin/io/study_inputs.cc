@@ -66,6 +66,8 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
     implant.X_GI0 = study.insertPose;
     implant.material = study.material;
     implant.contactThreads = study.threads;
+    implant.equilibriumJacobian =
+        study.equilibriumJacobian == "differences" ? EquilibriumJacobian::Differences : EquilibriumJacobian::Exact;
     // Ground y points to the patient's left: a left knee's medial side is -y.
     const bool medialNegative = getAnatomicalSign(study) < 0;
     implant.medialInI = SimTK::UnitVec3(0, getAnatomicalSign(study), 0);

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Dense>
+
 #include "common/root_finding.h"
 
 namespace kneewear {
@@ -70,6 +72,79 @@ double QuasiStaticEquilibrium::calcEnergy(const SimTK::State& s) const {
     return e;
 }
 
+std::vector<double> QuasiStaticEquilibrium::calcFrozenContactResiduals(const SimTK::SpatialVec& W_B) const {
+    SimTK::State& f = m_frozenState;
+    m_system.realize(f, SimTK::Stage::Dynamics);
+    const SimTK::MobilizedBody& A = m_contact.getRigidBody();
+    const SimTK::MobilizedBody& B = m_contact.getLayerBody();
+    SimTK::Vector_<SimTK::SpatialVec> bodyForces = m_system.getRigidBodyForces(f, SimTK::Stage::Dynamics);
+    const SimTK::Vec3 F = B.getBodyRotation(f) * W_B[1], M_Bo = B.getBodyRotation(f) * W_B[0];
+    bodyForces[B.getMobilizedBodyIndex()] += SimTK::SpatialVec(M_Bo, F);
+    bodyForces[A.getMobilizedBodyIndex()] -=
+        SimTK::SpatialVec(M_Bo + SimTK::cross(B.getBodyOriginLocation(f) - A.getBodyOriginLocation(f), F), F);
+    SimTK::Vector g;
+    m_system.getMatterSubsystem().multiplyBySystemJacobianTranspose(f, bodyForces, g);
+    g += m_system.getMobilityForces(f, SimTK::Stage::Dynamics);
+    std::vector<double> r;
+    for (const EquilibriumAxis& a : m_unknowns) r.push_back(g[a.mobod.getFirstUIndex(f)]);
+    return r;
+}
+
+SimTK::Matrix QuasiStaticEquilibrium::calcStiffness(const SimTK::State& s) const {
+    const int n = static_cast<int>(m_unknowns.size());
+    m_system.realize(s, SimTK::Stage::Dynamics);
+    const ContactReport& report = m_contact.getContactReport(s);
+    const SimTK::Mat66 K_G = calcContactStiffnessInG(report);
+    const SimTK::MobilizedBody& A = m_contact.getRigidBody();
+    const SimTK::MobilizedBody& B = m_contact.getLayerBody();
+
+    // Xi_k: A's motion relative to B per unit u_k (= q_k, 1-dof axes), in G
+    // about G's origin: [w_A - w_B; (v_A - w_A x p_GA) - (v_B - w_B x p_GB)].
+    std::vector<SimTK::Vec6> xi;
+    for (const EquilibriumAxis& a : m_unknowns) {
+        SimTK::Vector u(s.getNU(), 0.0);
+        u[a.mobod.getFirstUIndex(s)] = 1;
+        SimTK::Vector_<SimTK::SpatialVec> V;
+        m_system.getMatterSubsystem().multiplyBySystemJacobian(s, u, V);
+        const SimTK::SpatialVec& V_A = V[A.getMobilizedBodyIndex()];
+        const SimTK::SpatialVec& V_B = V[B.getMobilizedBodyIndex()];
+        const SimTK::Vec3 w = V_A[0] - V_B[0];
+        const SimTK::Vec3 v = V_A[1] - SimTK::cross(V_A[0], A.getBodyOriginLocation(s)) - V_B[1] +
+                              SimTK::cross(V_B[0], B.getBodyOriginLocation(s));
+        xi.emplace_back(w[0], w[1], w[2], v[0], v[1], v[2]);
+    }
+    // The contact's wrench on B, about B's origin, in B: frozen below.
+    const SimTK::Rotation& R_GB = B.getBodyRotation(s);
+    const SimTK::Vec3& F_G = report.total.forceOnLayerInG;
+    const SimTK::SpatialVec W_B(~R_GB * (report.total.momentOnLayerInG - SimTK::cross(B.getBodyOriginLocation(s), F_G)),
+                                ~R_GB * F_G);
+    if (!m_hasFrozenState) {
+        m_frozenState = s;
+        m_contact.disable(m_frozenState);
+        m_hasFrozenState = true;
+    }
+    SimTK::State& f = m_frozenState;
+    f.updTime() = s.getTime();
+    f.updQ() = s.getQ();
+    f.updU() = s.getU();
+
+    SimTK::Matrix K(n, n);
+    for (int j = 0; j < n; ++j) {
+        // Smooth in q (trigonometry and springs): central differences to ~1e-10.
+        const EquilibriumAxis& a = m_unknowns[j];
+        const double q = a.mobod.getOneQ(s, 0), h = a.rotational ? 1e-6 : 1e-7;
+        a.mobod.setOneQ(f, 0, q + h);
+        const std::vector<double> plus = calcFrozenContactResiduals(W_B);
+        a.mobod.setOneQ(f, 0, q - h);
+        const std::vector<double> minus = calcFrozenContactResiduals(W_B);
+        a.mobod.setOneQ(f, 0, q);
+        const SimTK::Vec6 dW = K_G * xi[j];
+        // r_k = -W . Xi_k for the contact, so its part of dr_k/dq_j is -Xi_k . K_G Xi_j.
+        for (int k = 0; k < n; ++k) K(k, j) = ~xi[k] * dW - (plus[k] - minus[k]) / (2 * h);
+    }
+    return K;
+}
+
 void QuasiStaticEquilibrium::relax(SimTK::State& s) const {
     const int n = static_cast<int>(m_unknowns.size());
     std::vector<double> q(n), compliance(n), limit(n);
@@ -103,7 +178,7 @@ void QuasiStaticEquilibrium::relax(SimTK::State& s) const {
 }
 
 bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
-    if (!local) return solve(s, false, false);
+    if (!local || m_settings.jacobian == EquilibriumJacobian::Exact) return solve(s, local, false);
     // Reusing the Jacobian is about twice as fast; where it fails (it can
     // wander off on a worn surface), the fresh-Jacobian solve decides.
     // Only the unknowns' q change in a solve: restoring them restores the start.
@@ -138,12 +213,19 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobi
     double mu = 1e-6;
     for (int iter = 0; iter < 60; ++iter) {
         if (merit(r) < 1e-8) return true;
-        // The Jacobian of the last accepted step, Broyden-updated, until a
-        // step fails with it; then forward differences, then central ones
-        // (the soft AP-IE mode of a force-controlled station makes the
+        // Exact: -K at q (s holds q here), fresh at every iteration and final.
+        // Differences: the Jacobian of the last accepted step, Broyden-updated,
+        // until a step fails with it; then forward differences, then central
+        // ones (the soft AP-IE mode of a force-controlled station makes the
         // Newton step sensitive to the forward differences' O(h) error).
         SimTK::Matrix& J = m_jacobian;
+        const bool exact = m_settings.jacobian == EquilibriumJacobian::Exact;
         auto calcJacobian = [&](bool central) {
+            if (exact) {
+                J = calcStiffness(s);
+                J *= -1;
+                return;
+            }
             J.resize(n, n);
             for (int k = 0; k < n; ++k) {
                 std::vector<double> qk = q;
@@ -159,23 +241,22 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobi
                 for (int i = 0; i < n; ++i) J(i, k) = (rPlus[i] - rMinus[i]) / (central ? 2 * step[k] : step[k]);
             }
         };
-        bool fresh = false, central = false;
-        if (J.nrow() != n || !reuseJacobian) {
+        bool fresh = false, central = exact;
+        if (J.nrow() != n || !reuseJacobian || exact) {
             calcJacobian(false);
             fresh = true;
         }
-        // (K + mu diag|K|) dx = r: small mu is Newton; large mu steps along
-        // the generalized force, downhill in V.
         bool improved = false;
         for (int tries = 0; tries < 10 && !improved; ++tries) {
-            SimTK::Matrix A(n, n);
-            SimTK::Vector rhs(n), dx;
+            Eigen::MatrixXd A(n, n);
+            Eigen::VectorXd rhs(n);
             for (int a = 0; a < n; ++a) {
                 rhs[a] = r[a];
                 for (int b = 0; b < n; ++b) A(a, b) = -J(a, b) + (a == b ? mu * std::abs(J(a, a)) : 0.0);
             }
-            SimTK::FactorLU(A).solve(rhs, dx);
-            if (!std::isfinite(dx.normRMS())) {
+            const Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+            const Eigen::VectorXd dx = lu.solve(rhs);
+            if (!lu.isInvertible() || !dx.allFinite()) {
                 mu *= 10;
                 continue;
             }
@@ -201,7 +282,7 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobi
                         Ddq[a] = dq[a] / (step[a] * step[a]);
                         dqDdq += dq[a] * Ddq[a];
                     }
-                    if (dqDdq > 0)
+                    if (!exact && dqDdq > 0)
                         for (int i = 0; i < n; ++i) {
                             double residual = rt[i] - r[i];
                             for (int b = 0; b < n; ++b) residual -= J(i, b) * dq[b];
@@ -230,15 +311,48 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobi
 
 void QuasiStaticEquilibrium::throwNoEquilibrium(const SimTK::State& s) const {
     const std::vector<double> r = calcResiduals(s);
+    const std::vector<double> scale = calcResidualScales(s);
     std::ostringstream msg;
     msg << m_settings.owner << ": no quasi-static equilibrium at t = " << s.getTime() << " s; residuals";
     for (size_t i = 0; i < r.size(); ++i) msg << ' ' << m_unknowns[i].name << '=' << r[i];
-    m_system.realize(s, SimTK::Stage::Velocity);
     const ContactReport& report = m_contact.getContactReport(s);
     msg << " (N or N m), " << report.total.numInContact << " elements in contact carrying "
         << report.total.forceOnLayerInG.norm() << " N";
     if (m_settings.calcForceScale) msg << " against a force scale of " << m_settings.calcForceScale(s) << " N";
-    msg << ". The contact may be lost or the free axes unstable at this point of the cycle";
+    msg << '.';
+    // The axis that runs away: the largest share of the softest mode of K's
+    // symmetric part, in units of the residual scales and of 1 mm or 0.02 rad.
+    const int n = static_cast<int>(m_unknowns.size());
+    if (n > 0) {
+        const SimTK::Matrix K = calcStiffness(s);
+        Eigen::MatrixXd Ks(n, n);
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+                const double li = m_unknowns[i].rotational ? 0.02 : 1e-3, lj = m_unknowns[j].rotational ? 0.02 : 1e-3;
+                Ks(i, j) = 0.5 * (K(i, j) * lj / scale[i] + K(j, i) * li / scale[j]);
+            }
+        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> modes(Ks);
+        const Eigen::VectorXd v = modes.eigenvectors().col(0);
+        int axis = 0;
+        for (int i = 1; i < n; ++i)
+            if (std::abs(v[i]) > std::abs(v[axis])) axis = i;
+        const double softest = modes.eigenvalues()[0], stiffest = modes.eigenvalues()[n - 1];
+        if (softest <= 1e-3 * std::abs(stiffest))
+            msg << " The " << m_unknowns[axis].name << " axis runs away: nothing restores it here (stiffness "
+                << (softest < 0 ? "negative" : "about zero") << " along it, " << K(axis, axis)
+                << (m_unknowns[axis].rotational ? " N m/rad" : " N/m") << " on the axis alone).";
+        else
+            msg << " Its softest direction is mostly the " << m_unknowns[axis].name << " axis.";
+    }
+    // Each region's share of the load: a condyle that carries (almost) nothing has lifted off.
+    const std::vector<std::string>& names = m_contact.getParameters().regions.names;
+    const double total = report.total.forceOnLayerInG.norm();
+    for (size_t j = 0; j < report.regions.size() && names.size() > 1; ++j) {
+        const double share = report.regions[j].forceOnLayerInG.norm();
+        msg << " The " << names[j] << " region carries " << share << " N";
+        msg << (share < 0.05 * total ? " (lifted off)." : ".");
+    }
+    msg << " The contact may be lost or the free axes unstable at this point of the cycle";
     throw std::runtime_error(msg.str());
 }
 
@@ -280,13 +394,28 @@ SimTK::State QuasiStaticEquilibrium::findStaticPose() const {
     return s;
 }
 
-void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, int depth) const {
+void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, int depth, const std::vector<double>* rate) const {
     const SimTK::State before = s;
     s.updTime() = t;
     m_system.realize(s, SimTK::Stage::Time);
     m_system.prescribe(s);
+    if (rate) {
+        // Start from the secant prediction; where it fails, from the last pose.
+        for (size_t k = 0; k < m_unknowns.size(); ++k)
+            m_unknowns[k].mobod.setOneQ(s, 0, m_unknowns[k].mobod.getOneQ(before, 0) + (*rate)[k] * (t - before.getTime()));
+        if (solve(s, true)) return;
+        s = before;
+        s.updTime() = t;
+        m_system.realize(s, SimTK::Stage::Time);
+        m_system.prescribe(s);
+    }
     if (solve(s, true)) return;
-    if (depth >= 8) throwNoEquilibrium(s);
+    if (depth >= 8) {
+        // The branch cannot be followed in time: relax to rest from here.
+        relax(s);
+        if (solve(s, false)) return;
+        throwNoEquilibrium(s);
+    }
     s = before;
     advance(s, 0.5 * (before.getTime() + t), depth + 1);
     advance(s, t, depth + 1);
@@ -302,8 +431,13 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     std::vector<SimTK::State> frames;
     frames.reserve(numFrames);
     SimTK::State s = start;
+    // Each frame starts from the last two frames' secant (from the second on).
+    std::vector<double> rate(m_unknowns.size());
     for (int i = 0; i <= numFrames; ++i) {
-        if (i > 0) advance(s, start.getTime() + i * dt, 0);
+        if (i > 0) advance(s, start.getTime() + i * dt, 0, i > 1 ? &rate : nullptr);
+        if (i > 0)
+            for (size_t k = 0; k < m_unknowns.size(); ++k)
+                rate[k] = (m_unknowns[k].mobod.getOneQ(s, 0) - m_unknowns[k].mobod.getOneQ(frames[i - 1], 0)) / dt;
         if (i < numFrames) frames.push_back(s);
     }
     // s is now the pose one period on: q_{-1} = q_{n-1} + (q_0 - q_n) keeps

@@ -6,11 +6,13 @@
 // contact, restraint springs and applied loads included.
 //
 // Solver: Levenberg-Marquardt on the stiffness K = -dr/dq, each step halved
-// up to three times before the damping grows. Within a cycle K is first the
-// last one, Broyden-updated after every accepted step (across frames too),
-// until a step fails with it; then forward differences, then central ones.
-// If that solve fails it is repeated from its start with fresh differences
-// at every iteration, as the static pose always is. Far from equilibrium (residual above 10 % of the force
+// up to three times before the damping grows. K is exact (calcStiffness):
+// the contact's part from its analytic stiffness, the rest from kinematics,
+// fresh at every iteration for about one contact evaluation. (The previous
+// solver, kept for comparison as EquilibriumJacobian::Differences, reused a
+// Broyden-updated K across frames and fell back to forward, then central
+// differences, 3 to 10 contact evaluations per Jacobian.) Far from
+// equilibrium (residual above 10 % of the force
 // scale) a step is accepted only if it lowers the potential energy at frozen
 // time, V = sum of the system's potential energies (layer strain energy,
 // springs) - sum_k f_k(t) q_k (applied loads): energy descent heads for a
@@ -19,7 +21,8 @@
 // (the ray-cast contact force is V's gradient only up to the angle between
 // the layer and rigid normals). Converged when every force residual is below
 // 1e-4 of the force scale and every moment below that times the moment arm
-// (a weighted norm).
+// (a weighted norm). Where Newton stalls (kinks of a worn surface), damped
+// pseudo-dynamics relax the pose to rest and Newton finishes from there.
 // Within a cycle each frame starts from the last, inside a trust region per
 // axis, and the time step is halved (up to 8 times) when a frame is too far
 // to reach: the solution follows one equilibrium branch.
@@ -50,6 +53,12 @@ struct EquilibriumAxis {
     std::function<double(const SimTK::State&)> calcAppliedLoad;
 };
 
+/// How the solver gets the stiffness K = -dr/dq.
+enum class EquilibriumJacobian {
+    Exact,        ///< calcStiffness at every iteration (default)
+    Differences,  ///< Broyden updates, forward then central differences (the round-1 solver)
+};
+
 struct EquilibriumSettings {
     std::string owner = "rig";                 ///< names the rig in messages
     /// Force scale at the state's time (N), e.g. the applied axial load;
@@ -61,6 +70,7 @@ struct EquilibriumSettings {
     /// [q - seatBelow, q + seatAbove] (m or rad), so the solve starts in contact.
     int seatAxis = -1;
     double seatBelow = 2e-3, seatAbove = 4e-3;
+    EquilibriumJacobian jacobian = EquilibriumJacobian::Exact;
 };
 
 class QuasiStaticEquilibrium {
@@ -76,6 +86,17 @@ public:
     /// realizes s to Dynamics.
     std::vector<double> calcResiduals(const SimTK::State& s) const;
 
+    /// K = -dr/dq on the unknown axes at s (N/m, N/rad, N m/m, N m/rad; row
+    /// = residual, column = axis, in the unknowns' order); realizes s to
+    /// Dynamics. The contact's part is Xi^T K_G Xi, with K_G its exact
+    /// stiffness (ElasticFoundationContact::calcStiffnessInG) and Xi_k the
+    /// motion of the femoral body relative to the insert's per unit q_k. The
+    /// rest (the axes turning the contact's wrench as q moves, springs,
+    /// applied loads) is the central difference of the residual with the
+    /// contact's wrench frozen on the insert body, on a copy of s with the
+    /// contact disabled: kinematics only, no ray cast.
+    SimTK::Matrix calcStiffness(const SimTK::State& s) const;
+
     /// Static analysis from the system's default state at time 0 (the
     /// default q as the first guess). Throws std::runtime_error naming the
     /// time, residuals and contact when there is no equilibrium.
@@ -90,7 +111,9 @@ private:
     // reuses the Jacobian, then retries from the start with a fresh one.
     bool solve(SimTK::State& s, bool local) const;
     bool solve(SimTK::State& s, bool local, bool reuseJacobian) const;
-    void advance(SimTK::State& s, double t, int depth) const;
+    /// Moves the equilibrium s to time t; `rate` (dq/dt per unknown, or
+    /// null) predicts the first guess.
+    void advance(SimTK::State& s, double t, int depth, const std::vector<double>* rate = nullptr) const;
     void seat(SimTK::State& s) const;
     /// Residual scale per unknown: the force scale (N), times the moment arm
     /// for a rotational axis (N m).
@@ -106,6 +129,12 @@ private:
     /// strain energy in sliding (measured: the opposite sign in AP and ML at
     /// one stalled pose), so V cannot judge those steps.
     void relax(SimTK::State& s) const;
+    /// Residuals at m_frozenState's q with the contact replaced by the wrench
+    /// `wrenchOnBInB` (moment about B's origin; force; in B) fixed on the
+    /// layer body B, and its opposite on A: kinematics only.
+    std::vector<double> calcFrozenContactResiduals(const SimTK::SpatialVec& wrenchOnBInB) const;
+    /// The error when no equilibrium is found from s: the residuals, the
+    /// axis that runs away (the softest mode of K), each condyle's load.
     [[noreturn]] void throwNoEquilibrium(const SimTK::State& s) const;
 
     const SimTK::MultibodySystem& m_system;
@@ -115,6 +144,10 @@ private:
     // The last Jacobian (empty: none), reused across iterations and frames
     // of one cycle; cleared when a cycle starts.
     mutable SimTK::Matrix m_jacobian;
+    // A copy of a state with the contact disabled, for calcStiffness's
+    // kinematic differences; made on first use.
+    mutable SimTK::State m_frozenState;
+    mutable bool m_hasFrozenState = false;
 };
 
 }  // namespace kneewear

@@ -310,6 +310,7 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
                               {"density_g_per_cm3", gramsPerCubicCentimetreFromKilogramsPerCubicMetre(study.density)},
                               {"fingerprint", nlohmann::json::parse(settings.fingerprint)}};
     if (!stopped.empty()) summary["stopped_because"] = stopped;
+    summary["resume_changes"] = nlohmann::json::parse(result.resumeChanges);
     if (!result.steps.empty()) {
         const std::vector<DamageMeasures>& final = result.steps.back().measures;
         for (size_t k = 0; k < regionNames.size(); ++k) summary[regionNames[k]] = toJson(final[k], cycles, study.density);

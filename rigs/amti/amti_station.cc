@@ -76,6 +76,7 @@ AmtiStation::AmtiStation(AmtiStationSpec spec) : m_spec(std::move(spec)), m_mode
     std::vector<EquilibriumAxis> unknowns;
     EquilibriumSettings settings;
     settings.owner = "AmtiStation";
+    settings.jacobian = m_spec.equilibriumJacobian;
     settings.calcForceScale = [this](const SimTK::State& s) { return calcAppliedLoad(s, AmtiAxis::Si); };
     for (int k = 0; k < kNumAmtiAxes; ++k) {
         const AmtiAxis axis = AmtiAxis(k);
@@ -93,6 +94,7 @@ AmtiStation::AmtiStation(AmtiStationSpec spec) : m_spec(std::move(spec)), m_mode
 AmtiStation::~AmtiStation() = default;
 
 const ElasticFoundationContact& AmtiStation::getContact() const { return *m_model->contact; }
+const QuasiStaticEquilibrium& AmtiStation::getEquilibrium() const { return *m_model->equilibrium; }
 const SimTK::MultibodySystem& AmtiStation::getSystem() const { return m_model->system; }
 
 double AmtiStation::calcAppliedLoad(const SimTK::State& s, AmtiAxis axis) const {

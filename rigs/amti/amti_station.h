@@ -25,6 +25,7 @@
 #include "driver/rig.h"
 #include "io/periodic_spline.h"
 #include "machine/knee_implant.h"
+#include "machine/quasi_static_equilibrium.h"
 #include "machine/knee_kinematics.h"
 #include "machine/restraint_spring.h"
 #include "machine/tibial_axes.h"
@@ -71,6 +72,8 @@ public:
 
     std::string getName() const override { return "amti"; }
     const ElasticFoundationContact& getContact() const override;
+    /// The quasi-static solver over the station's non-motion axes.
+    const QuasiStaticEquilibrium& getEquilibrium() const;
     DamageField& updDamageField() override { return *m_damage; }
     double getCycleDuration() const override { return m_spec.flexion.getPeriod(); }
     SimTK::State findStaticPose() override;

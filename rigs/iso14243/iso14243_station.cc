@@ -73,6 +73,7 @@ Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
     }
     EquilibriumSettings settings;
     settings.owner = "Iso14243Station";
+    settings.jacobian = m_spec.equilibriumJacobian;
     settings.calcForceScale = [this](const SimTK::State& s) { return m_spec.axialForce.calcValue(s.getTime()); };
     settings.seatAxis = Si;
     m.equilibrium = std::make_unique<QuasiStaticEquilibrium>(m.system, *m.contact, std::move(unknowns), settings);
@@ -81,6 +82,7 @@ Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
 Iso14243Station::~Iso14243Station() = default;
 
 const ElasticFoundationContact& Iso14243Station::getContact() const { return *m_model->contact; }
+const QuasiStaticEquilibrium& Iso14243Station::getEquilibrium() const { return *m_model->equilibrium; }
 
 SimTK::State Iso14243Station::findStaticPose() { return m_model->equilibrium->findStaticPose(); }
 

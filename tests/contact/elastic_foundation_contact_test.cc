@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "indenter/sphere_indenter.h"
+#include "mesh/implant_geometry.h"
 #include "mesh/layer_thickness.h"
 #include "mesh/mesh_generators.h"
 
@@ -217,6 +218,116 @@ TEST(ElasticFoundationContact, ForceIsMinusGradientOfStrainEnergy) {
         const double Eminus = rig.getSystem().calcPotentialEnergy(rig.makeState(delta - dz));
         EXPECT_NEAR((Eplus - Eminus) / (2 * dz) / F, 1, 1e-5);
     }
+}
+
+// The stiffness against central differences of the wrench on B (about G's
+// origin, in G) under small rigid motions of A: rotations theta about G's
+// origin, translations eps. Compared in units of a length L (rotations times
+// L, moments over L). The wrench is only piecewise smooth (an element enters
+// contact, a ray crosses a rigid edge), so each column's step is the largest
+// of 1e-8, 1e-9, 1e-10 m of motion at L that keeps every element in contact
+// on the same rigid triangle; returns the largest column error over the
+// scaled ||K||_F (1 if a column found no such step).
+double calcStiffnessError(FreeBodiesRig& rig, const SimTK::Transform& X_GB, const SimTK::Transform& X_GA,
+                          double L) {
+    SimTK::State s = rig.system.getDefaultState();
+    if (rig.layerBody.isInSubsystem()) rig.layerBody.setQToFitTransform(s, X_GB);
+    // The wrench at motion xi, and the elements in contact with their triangles.
+    auto evaluate = [&](const SimTK::Vec6& xi, std::vector<std::pair<int, int>>* active = nullptr) {
+        const SimTK::Vec3 theta(xi[0], xi[1], xi[2]), eps(xi[3], xi[4], xi[5]);
+        const SimTK::Rotation R = theta.norm() > 0 ? SimTK::Rotation(theta.norm(), SimTK::UnitVec3(theta))
+                                                   : SimTK::Rotation();
+        rig.rigid.setQToFitTransform(s, SimTK::Transform(R * X_GA.R(), R * X_GA.p() + eps));
+        rig.system.realize(s, SimTK::Stage::Velocity);
+        const ContactReport& r = rig.contact->getContactReport(s);
+        if (active) {
+            active->clear();
+            for (const ElementContact& c : r.proximity)
+                if (c.isInContact()) active->emplace_back(c.element, c.triangle);
+        }
+        const ContactSummary& total = r.total;
+        return SimTK::Vec6(total.momentOnLayerInG[0], total.momentOnLayerInG[1], total.momentOnLayerInG[2],
+                           total.forceOnLayerInG[0], total.forceOnLayerInG[1], total.forceOnLayerInG[2]);
+    };
+    std::vector<std::pair<int, int>> active0, plus, minus;
+    evaluate(SimTK::Vec6(0), &active0);
+    EXPECT_GT(active0.size(), 50u);
+    const SimTK::Mat66 K = rig.contact->calcStiffnessInG(s);
+    auto unit = [&](int i, int j) { return (i < 3 ? 1 / L : 1.0) * (j < 3 ? 1 / L : 1.0); };
+    double norm = 0;
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) norm += SimTK::square(K(i, j) * unit(i, j));
+    norm = std::sqrt(norm);
+    double worst = 0;
+    for (int j = 0; j < 6; ++j) {
+        double error = 1;
+        for (const double h : {1e-8, 1e-9, 1e-10}) {
+            SimTK::Vec6 xi(0);
+            xi[j] = j < 3 ? h / L : h;
+            const SimTK::Vec6 column = (evaluate(xi, &plus) - evaluate(-xi, &minus)) / (2 * xi[j]);
+            if (plus != active0 || minus != active0) continue;
+            error = 0;
+            for (int i = 0; i < 6; ++i) error += SimTK::square((column[i] - K(i, j)) * unit(i, j));
+            error = std::sqrt(error) / norm;
+            break;
+        }
+        worst = std::max(worst, error);
+    }
+    return worst;
+}
+
+TEST(ElasticFoundationContact, StiffnessMatchesCentralDifferencesOnSphereAndCylinder) {
+    // Layer on a free body at a general pose; every law, worn and unworn.
+    const SimTK::Transform X_GB(SimTK::Rotation(0.3, SimTK::UnitVec3(1, 2, 3)), SimTK::Vec3(0.1, -0.2, 0.3));
+    const SurfaceMesh plate = makeRectangleMesh(0.04, 0.04, 60, 60);
+    for (const FoundationMaterial& material : {FoundationMaterial::linearUhmwpe(), FoundationMaterial::nonlinearUhmwpe()})
+        for (const bool worn : {false, true}) {
+            ElasticFoundationParameters p = makeParams(plate, 0.006, material);
+            if (worn) {  // depths up to 0.1 mm in a ramp: some elements lose contact
+                auto damage = std::make_shared<DamageField>(plate.getNumElements());
+                DamageState next(plate.getNumElements());
+                for (int e = 0; e < plate.getNumElements(); ++e) next.wearDepth[e] = 1e-4 * e / plate.getNumElements();
+                damage->commit(next);
+                p.damage = damage;
+            }
+            FreeBodiesRig sphere(makeIcosphereMesh(0.02, 5), plate, p, true);
+            const SimTK::Transform X_BA(SimTK::Rotation(0.7, SimTK::UnitVec3(0.2, -0.1, 1)),
+                                        SimTK::Vec3(0.003, -0.002, 0.02 - 3e-4));
+            EXPECT_LT(calcStiffnessError(sphere, X_GB, X_GB * X_BA, 0.02), 1e-5) << worn;
+            // A cylinder lying across the plate, axis along B's y, at an angle.
+            FreeBodiesRig cylinder(makeCylinderMesh(0.03, 0.03, 720, 30), plate, p, true);
+            const SimTK::Transform X_BC(SimTK::Rotation(0.1, SimTK::ZAxis) * SimTK::Rotation(0.2, SimTK::YAxis),
+                                        SimTK::Vec3(0.001, 0.002, 0.03 - 2e-4));
+            EXPECT_LT(calcStiffnessError(cylinder, X_GB, X_GB * X_BC, 0.03), 1e-5) << worn;
+        }
+}
+
+TEST(ElasticFoundationContact, StiffnessMatchesCentralDifferencesOnTheImplant) {
+    // The default implant's femur on its insert (thickness to the backing) at
+    // 30 deg of flexion with some AP, ML and IE offset; unworn, then worn by
+    // a quarter of each element's deflection.
+    const ImplantMeshes implant = makeCruciateRetainingImplant(CruciateRetainingImplantSpec{});
+    const double H = CruciateRetainingImplantSpec{}.calcFlexionAxisHeight();
+    ElasticFoundationParameters p;
+    p.material = FoundationMaterial::nonlinearUhmwpe();
+    p.thickness = calcThicknessToBacking(implant.insertSurface, implant.insertBacking);
+    auto damage = std::make_shared<DamageField>(implant.insertSurface.getNumElements());
+    p.damage = damage;
+    FreeBodiesRig rig(implant.femoral, implant.insertSurface, p, true);
+    const SimTK::Transform X_GB(SimTK::Rotation(-0.2, SimTK::ZAxis), SimTK::Vec3(0.01, 0.02, -0.03));
+    const SimTK::Transform X_BA(SimTK::Rotation(0.05, SimTK::ZAxis) * SimTK::Rotation(-0.52, SimTK::YAxis),
+                                SimTK::Vec3(0.002, 0.001, H - 1.5e-4));
+    EXPECT_LT(calcStiffnessError(rig, X_GB, X_GB * X_BA, 0.03), 1e-5);
+
+    SimTK::State s = rig.system.getDefaultState();
+    rig.layerBody.setQToFitTransform(s, X_GB);
+    rig.rigid.setQToFitTransform(s, X_GB * X_BA);
+    rig.system.realize(s, SimTK::Stage::Velocity);
+    DamageState worn(implant.insertSurface.getNumElements());
+    for (const ElementContact& c : rig.contact->getContactReport(s).proximity)
+        worn.wearDepth[c.element] = std::max(0.0, 0.25 * c.deflection);
+    damage->commit(worn);
+    EXPECT_LT(calcStiffnessError(rig, X_GB, X_GB * X_BA, 0.03), 1e-5);
 }
 
 TEST(ElasticFoundationContact, SpinningCylinderSlipsAtOmegaR) {

@@ -114,7 +114,7 @@ TEST(Checkpoint, ForgedFieldsAreCheckedBeforeUse) {
     expectInputError([] { readCheckpoint(writeForged("regions", [](json& j) { j["steps"][0]["measures"].erase(1); }), kShape); },
                      {"regions.checkpoint.json", "field 'steps[0].measures'", "2 regions"});
     expectInputError([] { readCheckpoint(writeForged("v1", [](json& j) { j["version"] = 1; }), kShape); },
-                     {"v1.checkpoint.json", "field 'version' = 1", "reads version 2"});
+                     {"v1.checkpoint.json", "field 'version' = 1", "reads versions 2 and 3"});
     expectInputError([] { readCheckpoint(writeForged("number", [](json& j) { j["steps"][0]["simulation"] = 2; }), kShape); },
                      {"number.checkpoint.json", "field 'steps[0].simulation'"});
 }

@@ -12,6 +12,7 @@
 #include "io/waveforms.h"
 #include "mesh/implant_geometry.h"
 #include "mesh/layer_thickness.h"
+#include "machine/stiffness_check.h"
 #include "units/units.h"
 
 namespace kneewear {
@@ -50,6 +51,17 @@ DriverSettings makeSettings(EvolutionRule::Method method, double cycles = 1e6) {
 }
 
 }  // namespace
+
+// The solver's exact stiffness (contact part analytic, kinematics and springs
+// by differences without ray casts) against central differences of the
+// residuals, at frames through the cycle, unworn and worn (a quarter of each
+// element's deflection at the static pose, committed as wear).
+TEST(AmtiStation, StiffnessOnTheUnknownAxesMatchesCentralDifferences) {
+    AmtiStation station(makeCoarseSpec(100));  // the default mesh: ~60 elements in contact
+    testing::expectStiffnessMatchesDifferencesThroughTheCycle(station, [&](const SimTK::State& s) {
+        return station.calcAppliedLoad(s, AmtiAxis::Si);
+    });
+}
 
 TEST(AmtiStation, QuasiStaticContactCarriesTheAxialLoadAtEveryFrame) {
     AmtiStation station(makeCoarseSpec());

@@ -10,6 +10,7 @@
 #include "amti/amti_study.h"
 #include "driver/damage_driver.h"
 #include "iso14243/iso14243_study.h"
+#include "machine/stiffness_check.h"
 #include "units/units.h"
 
 namespace kneewear {
@@ -52,6 +53,17 @@ DriverSettings makeOneSimulation(int frames) {
 }
 
 }  // namespace
+
+// The solver's exact stiffness (contact part analytic, kinematics and springs
+// by differences without ray casts) against central differences of the
+// residuals, at frames through the cycle, unworn and worn (a quarter of each
+// element's deflection at the static pose, committed as wear).
+TEST(Iso14243Station, StiffnessOnTheUnknownAxesMatchesCentralDifferences) {
+    Iso14243Station station(makeDefaultSpec());
+    testing::expectStiffnessMatchesDifferencesThroughTheCycle(station, [&](const SimTK::State& s) {
+        return station.getSpec().axialForce.calcValue(s.getTime());
+    });
+}
 
 TEST(Iso14243Station, EveryFrameBalancesTheAppliedLoadsWithContactAndSprings) {
     Iso14243Station station(makeDefaultSpec());

@@ -1,0 +1,112 @@
+// The run pipeline (plugin/run/study_run.h): a run that stops still hands
+// over everything it finished, and a resume may change numerical settings
+// (recorded as provenance) but nothing that changes what already ran.
+#include "run/study_run.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "amti/amti_study.h"
+#include "common/test_helpers.h"
+#include "io/study.h"
+#include "registry.h"
+
+namespace kneewear {
+namespace {
+
+using nlohmann::json;
+using testing::getTestDirectory;
+
+// The default study, short: 0.75 Mc in fixed 0.25 Mc steps at 12 frames.
+Study makeShortStudy(std::vector<std::string> more = {}) {
+    std::vector<std::string> overrides = {"run.cycles_Mc=0.75", "evolution.method=fixed", "evolution.interval_Mc=0.25",
+                                          "run.frames_per_cycle=12"};
+    overrides.insert(overrides.end(), more.begin(), more.end());
+    return readStudy(KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml", overrides);
+}
+
+// The AMTI station, whose forward analysis fails from its `failAt`-th cycle on.
+class FailingStation : public AmtiStation {
+public:
+    FailingStation(const Study& study, int failAt) : AmtiStation(makeAmtiStationSpec(study)), m_failAt(failAt) {}
+    std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int n) override {
+        if (++m_calls >= m_failAt) throw std::runtime_error("AmtiStation: no quasi-static equilibrium at t = 0.3 s");
+        return AmtiStation::simulateCycle(start, n);
+    }
+
+private:
+    int m_failAt, m_calls = 0;
+};
+
+json readJson(const std::string& path) { return json::parse(std::ifstream(path)); }
+
+int countLines(const std::string& path) {
+    std::ifstream in(path);
+    int n = 0;
+    for (std::string line; std::getline(in, line);) ++n;
+    return n;
+}
+
+StudyRunResult runPipeline(const Study& study, Rig& rig, const std::string& out, bool resume) {
+    StudyRunOptions options;
+    options.resume = resume;
+    options.overwrite = !resume;
+    options.skipFigures = true;
+    std::ostringstream log;
+    return runStudyPipeline(study, rig, out, options, log);
+}
+
+}  // namespace
+
+TEST(StudyRun, AStoppedRunWritesEverythingItFinishedAndResumesWithNewNumericalSettings) {
+    const std::string out = getTestDirectory() + "/run";
+    const Study study = makeShortStudy();
+    {
+        FailingStation station(study, 3);
+        const StudyRunResult r = runPipeline(study, station, out, false);
+        EXPECT_FALSE(r.isComplete());
+        EXPECT_EQ(r.driver.steps.size(), 2u);
+    }
+    // The two finished simulations: summary (incomplete, with the error),
+    // evolution table, frames and insert maps.
+    const json stopped = readJson(out + "/summary.json");
+    EXPECT_EQ(stopped["complete"], false);
+    EXPECT_EQ(stopped["simulations"], 2);
+    EXPECT_DOUBLE_EQ(stopped["cycles"].get<double>(), 5e5);
+    EXPECT_NE(stopped["stopped_because"].get<std::string>().find("no quasi-static equilibrium at t = 0.3 s"),
+              std::string::npos);
+    EXPECT_GT(stopped["total"]["wear_volume_mm3"].get<double>(), 0);
+    EXPECT_EQ(countLines(out + "/evolution.csv"), 1 + 2);
+    for (const char* f : {"/simulation_001_insert.vtp", "/simulation_002_insert.vtp", "/insert.pvd"})
+        EXPECT_TRUE(std::filesystem::exists(out + f)) << f;
+
+    // A study change that alters what already ran is refused, naming the field.
+    {
+        const Study other = makeShortStudy({"material.poissons_ratio=0.4", "run.frames_per_cycle=16"});
+        std::unique_ptr<Rig> rig = makeRig(other);
+        testing::expectInputError([&] { runPipeline(other, *rig, out, true); },
+                                  {"checkpoint.json", "'study.material.poissons_ratio' was 0.46, is now 0.4"});
+    }
+    // Numerical settings may change: the run continues from simulation 3
+    // with 16 frames and says so.
+    const Study resumed = makeShortStudy({"run.frames_per_cycle=16"});
+    std::unique_ptr<Rig> rig = makeRig(resumed);
+    const StudyRunResult r = runPipeline(resumed, *rig, out, true);
+    EXPECT_TRUE(r.isComplete()) << r.stoppedBecause;
+    const json done = readJson(out + "/summary.json");
+    EXPECT_EQ(done["complete"], true);
+    EXPECT_EQ(done["simulations"], 3);
+    EXPECT_EQ(countLines(out + "/evolution.csv"), 1 + 3);
+    EXPECT_EQ(done["resume_changes"],
+              json::parse(R"([{"from_simulation": 3, "changed": {"run.frames_per_cycle": {"was": 12, "now": 16}}}])"));
+    EXPECT_EQ(done["fingerprint"]["study"]["run"]["frames_per_cycle"], 16);
+    // The first two simulations' records are the stopped run's.
+    EXPECT_EQ(done["simulations"], 3);
+    EXPECT_GT(done["total"]["wear_volume_mm3"].get<double>(), stopped["total"]["wear_volume_mm3"].get<double>());
+}
+
+}  // namespace kneewear
