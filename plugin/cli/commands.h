@@ -51,8 +51,9 @@ void loadRigPlugins(const std::vector<std::string>& names, const std::string& fo
 /// their example studies.
 int runListRigs(const std::vector<std::string>& plugins, std::ostream& out);
 
-/// Writes the default parametric implant's meshes (binary STL, mm) to `outDir`.
-int runMeshImplant(const std::string& outDir, std::ostream& out);
+/// Writes the parametric implant's meshes, or a named variant's
+/// (makeImplantVariant), as binary STL in mm to `outDir`.
+int runMeshImplant(const std::string& outDir, const std::string& variant, std::ostream& out);
 
 /// Wall time of single cylinder-on-plate runs (best of `repeats`).
 int runCylinderBench(bool json, int repeats, std::ostream& out);

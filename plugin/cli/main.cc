@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "mesh/implant_geometry.h"
 #include "common/input_error.h"
 #include "common/installation.h"
 
@@ -104,9 +105,15 @@ int main(int argc, char** argv) {
 
     CLI::App* mesh = app.add_subcommand("mesh", "Writes generated meshes");
     mesh->require_subcommand(1);
-    CLI::App* meshImplant = mesh->add_subcommand("implant", "The default parametric cruciate-retaining implant");
-    std::string meshOut;
+    CLI::App* meshImplant = mesh->add_subcommand("implant", "The parametric cruciate-retaining implant, or a named variant");
+    std::string meshOut, meshVariant = "default";
     meshImplant->add_option("--out", meshOut, "Folder for the STL files (created)")->required();
+    meshImplant
+        ->add_option("--variant", meshVariant,
+                     "default, flat-on-flat, low-conformity, j-curve, asymmetric, coarse or fine "
+                     "(plugin/mesh/implant_geometry.h)")
+        ->capture_default_str()
+        ->check(CLI::IsMember(kneewear::getImplantVariantNames()));
 
     CLI::App* demo = app.add_subcommand("demo", "Runs a demonstration");
     CLI::App* demoContact = demo->add_subcommand(
@@ -176,7 +183,7 @@ int main(int argc, char** argv) {
             return kneewear::cli::runCheck(checkStudy, checkOverrides, checkOut, checkJson, checkNoFigure, checkPlugins, std::cout);
         if (importOsim->parsed()) return kneewear::cli::runImportOsim(osimModel, osimStudy, osimOptions, std::cout);
         if (rigs->parsed()) return kneewear::cli::runListRigs(rigPlugins, std::cout);
-        if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, std::cout);
+        if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, meshVariant, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
         if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);
         if (benchCycle->parsed()) return kneewear::cli::runCycleBench(json, seconds, std::cout);

@@ -1,5 +1,6 @@
-// `kneewear mesh implant`: writes the parametric cruciate-retaining implant
-// (plugin/mesh/implant_geometry.h) as binary STL in millimetres.
+// `kneewear mesh implant [--variant NAME]`: writes the parametric
+// cruciate-retaining implant or a named variant (plugin/mesh/implant_geometry.h)
+// as binary STL in millimetres.
 #include <filesystem>
 
 #include "cli/commands.h"
@@ -9,11 +10,11 @@
 
 namespace kneewear::cli {
 
-int runMeshImplant(const std::string& outDir, std::ostream& out) {
+int runMeshImplant(const std::string& outDir, const std::string& variant, std::ostream& out) {
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);
     if (ec) throw InputError(outDir, "output folder cannot be created: " + ec.message(), "Choose a writable --out folder");
-    const CruciateRetainingImplantSpec spec;
+    const CruciateRetainingImplantSpec spec = makeImplantVariant(variant);
     const ImplantMeshes m = makeCruciateRetainingImplant(spec);
     for (const ImplantFile& f : getImplantFiles(m)) {
         writeSurfaceMesh(f.mesh, outDir + "/" + f.name, MeshFormat::StlBinary, LengthUnit::Millimetre);

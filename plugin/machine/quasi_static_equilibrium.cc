@@ -248,15 +248,24 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobi
         }
         bool improved = false;
         for (int tries = 0; tries < 10 && !improved; ++tries) {
+            // (K + mu diag) dx = r in units of the residual scales and of 1 mm
+            // or 0.02 rad, solved for the least-norm dx: a direction without
+            // stiffness (a neutral axis: flat-on-flat ML inside its play)
+            // gets no step instead of an unbounded one that would scale
+            // every other axis's step down to nothing.
             Eigen::MatrixXd A(n, n);
-            Eigen::VectorXd rhs(n);
+            Eigen::VectorXd rhs(n), length(n);
+            for (int a = 0; a < n; ++a) length[a] = m_unknowns[a].rotational ? 0.02 : 1e-3;
             for (int a = 0; a < n; ++a) {
-                rhs[a] = r[a];
-                for (int b = 0; b < n; ++b) A(a, b) = -J(a, b) + (a == b ? mu * std::abs(J(a, a)) : 0.0);
+                rhs[a] = r[a] / scale[a];
+                for (int b = 0; b < n; ++b)
+                    A(a, b) = (-J(a, b) + (a == b ? mu * std::abs(J(a, a)) : 0.0)) * length[b] / scale[a];
             }
-            const Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
-            const Eigen::VectorXd dx = lu.solve(rhs);
-            if (!lu.isInvertible() || !dx.allFinite()) {
+            Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(A.rows(), A.cols());
+            solver.setThreshold(1e-7);
+            solver.compute(A);
+            const Eigen::VectorXd dx = length.cwiseProduct(solver.solve(rhs));
+            if (!dx.allFinite() || dx.norm() == 0) {
                 mu *= 10;
                 continue;
             }
@@ -306,7 +315,13 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobi
         if (!improved) break;
     }
     setQ(q);
-    return merit(calcResiduals(s)) < 1e-8;
+    // Stalled: no step lowers the residual. The discretised contact's
+    // residual has kinks (elements entering contact, rays crossing rigid
+    // edges: many at once on flat-on-flat condyles) and its least value near
+    // them need not be 0; within 1e-3 of the force scale (0.17 N of the
+    // 167.6 N swing load) that is an equilibrium for the wear. (The
+    // differences solver keeps round 1's criterion.)
+    return merit(calcResiduals(s)) < (m_settings.jacobian == EquilibriumJacobian::Exact ? 1e-6 : 1e-8);
 }
 
 void QuasiStaticEquilibrium::throwNoEquilibrium(const SimTK::State& s) const {

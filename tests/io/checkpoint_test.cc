@@ -130,4 +130,32 @@ TEST(Checkpoint, FingerprintDifferencesNameTheFields) {
     EXPECT_NE(e.find("'new run'"), std::string::npos) << e;
 }
 
+TEST(Checkpoint, AResumeMayChangeOnlyTheNumericalSettings) {
+    const std::string a =
+        R"({"study":{"run":{"cycles_Mc":5,"frames_per_cycle":50,"equilibrium_jacobian":"exact"},"overrides":[],)"
+        R"("evolution":{"method":"variable","threshold_percent":0.5},"material":{"poissons_ratio":0.46}}})";
+    const std::string b =
+        R"({"study":{"run":{"cycles_Mc":10,"frames_per_cycle":100,"equilibrium_jacobian":"exact"},)"
+        R"("overrides":["run.cycles_Mc=10"],"evolution":{"method":"fixed","threshold_percent":0.5},)"
+        R"("material":{"poissons_ratio":0.46}}})";
+    // Nothing else differs (the --set echo does not count).
+    EXPECT_EQ(describeFingerprintDifference(a, b), "");
+    EXPECT_EQ(nlohmann::json::parse(findResumableChanges(a, b)),
+              nlohmann::json::parse(R"({"run.cycles_Mc":{"was":5,"now":10},"run.frames_per_cycle":{"was":50,"now":100},)"
+                                    R"("evolution.method":{"was":"variable","now":"fixed"}})"));
+    EXPECT_EQ(findResumableChanges(a, a), "{}");
+    // A material change is named, the numerical ones are not.
+    std::string c = b;
+    c.replace(c.find("0.46"), 4, "0.40");
+    const std::string d = describeFingerprintDifference(a, c);
+    EXPECT_NE(d.find("'study.material.poissons_ratio' was 0.46, is now 0.4"), std::string::npos) << d;
+    EXPECT_EQ(d.find("frames_per_cycle"), std::string::npos) << d;
+    // Provenance accumulates resume by resume.
+    const std::string once = appendResumeChange("[]", 4, findResumableChanges(a, b));
+    const nlohmann::json twice = nlohmann::json::parse(appendResumeChange(once, 9, R"({"run.cycles_Mc":{"was":10,"now":12}})"));
+    ASSERT_EQ(twice.size(), 2u);
+    EXPECT_EQ(twice[0]["from_simulation"], 4);
+    EXPECT_EQ(twice[1]["changed"]["run.cycles_Mc"]["now"], 12);
+}
+
 }  // namespace kneewear

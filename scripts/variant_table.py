@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""Runs the solver's test family (issue 13) and prints its table.
+
+Every named implant variant (`kneewear mesh implant --variant`), on both
+knee stations, with the default and the in-vivo-like waveforms, at the
+default numerical settings and at each of the settings below, a full
+`kneewear run` each. Prints one Markdown row per run: simulations, wall time,
+total wear, and the error of a run that stopped.
+
+    /usr/bin/python3 scripts/variant_table.py --kneewear build/bin/kneewear \
+        --out /tmp/variants [--quick] [--variants flat-on-flat,coarse]
+
+--quick runs only the default settings (50 frames, 0.5 % variable). Each
+run's folder stays in --out. Commands are argument lists, never shell
+strings.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = os.path.dirname(HERE)
+VARIANTS = ["default", "flat-on-flat", "low-conformity", "j-curve", "asymmetric", "coarse", "fine"]
+RIGS = ["amti", "iso14243"]
+WAVEFORMS = ["default_waveforms.csv", "invivo_like_waveforms.csv"]
+# (label, --set overrides): the default first, then one change each.
+SETTINGS = [
+    ("50 fr, 0.5 %", []),
+    ("12 fr", ["run.frames_per_cycle=12"]),
+    ("25 fr", ["run.frames_per_cycle=25"]),
+    ("100 fr", ["run.frames_per_cycle=100"]),
+    ("0.25 %", ["evolution.threshold_percent=0.25"]),
+    ("1 %", ["evolution.threshold_percent=1"]),
+    ("0.25 Mc fixed", ["evolution.method=fixed", "evolution.interval_Mc=0.25"]),
+]
+
+
+def run(kneewear, study, out, overrides):
+    args = [kneewear, "run", study, "--out", out, "--overwrite", "--no-figures"]
+    for o in overrides:
+        args += ["--set", o]
+    start = time.monotonic()
+    p = subprocess.run(args, capture_output=True, text=True)
+    seconds = time.monotonic() - start
+    summary_path = os.path.join(out, "summary.json")
+    summary = json.load(open(summary_path)) if os.path.exists(summary_path) else {}
+    error = ""
+    if p.returncode != 0:
+        lines = [l for l in p.stderr.splitlines() if "error" in l]
+        error = (lines[-1] if lines else p.stderr.strip()[-300:])[:300]
+    return summary, seconds, error
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--kneewear", required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--variants", default=",".join(VARIANTS))
+    parser.add_argument("--rigs", default=",".join(RIGS))
+    parser.add_argument("--waveforms", default=",".join(WAVEFORMS))
+    a = parser.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    settings = SETTINGS[:1] if a.quick else SETTINGS
+    print("| variant | station | waveforms | settings | complete | simulations | wall (s) | s/simulation | wear (mm^3) | stopped because |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    failures = 0
+    for variant in a.variants.split(","):
+        meshes = os.path.join(a.out, "meshes", variant)
+        subprocess.run([a.kneewear, "mesh", "implant", "--variant", variant, "--out", meshes], check=True,
+                       capture_output=True)
+        implant = [f"implant.femoral={meshes}/femoral_component.stl", f"implant.insert={meshes}/insert_articular.stl",
+                   f"implant.backing={meshes}/insert_backing.stl"]
+        for rig in a.rigs.split(","):
+            study = os.path.join(SOURCE, "rigs", rig, "default.toml")
+            for waveforms in a.waveforms.split(","):
+                wave = [f"waveforms.file={os.path.join(SOURCE, 'rigs', rig, waveforms)}"]
+                for label, overrides in settings:
+                    name = "_".join([variant, rig, waveforms.split("_")[0], label.replace(" ", "").replace("%", "pc")])
+                    summary, seconds, error = run(a.kneewear, study, os.path.join(a.out, name),
+                                                  implant + wave + overrides)
+                    complete = bool(summary.get("complete")) and not error
+                    failures += not complete
+                    sims = summary.get("simulations", 0)
+                    wear = summary.get("total", {}).get("wear_volume_mm3", float("nan"))
+                    per = seconds / sims if sims else float("nan")
+                    print(f"| {variant} | {rig} | {waveforms.split('_')[0]} | {label} | {'yes' if complete else 'NO'} "
+                          f"| {sims} | {seconds:.1f} | {per:.2f} | {wear:.2f} | {error} |", flush=True)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
