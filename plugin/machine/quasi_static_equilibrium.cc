@@ -1,6 +1,7 @@
 #include "machine/quasi_static_equilibrium.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -147,34 +148,42 @@ SimTK::Matrix QuasiStaticEquilibrium::calcStiffness(const SimTK::State& s) const
 
 void QuasiStaticEquilibrium::relax(SimTK::State& s) const {
     const int n = static_cast<int>(m_unknowns.size());
-    std::vector<double> q(n), compliance(n), limit(n);
     const std::vector<double> scale = calcResidualScales(s);
-    for (int i = 0; i < n; ++i) q[i] = m_unknowns[i].mobod.getOneQ(s, 0);
-    // C = 1 / |K_ii|, K from central differences over 0.1 mm or 1 mrad: a
-    // secant across the surface's kinks.
-    for (int i = 0; i < n; ++i) {
-        const EquilibriumAxis& a = m_unknowns[i];
-        const double h = a.rotational ? 1e-3 : 1e-4;
-        limit[i] = a.rotational ? 0.02 : 5e-4;
-        a.mobod.setOneQ(s, 0, q[i] + h);
-        const double plus = calcResiduals(s)[i];
-        a.mobod.setOneQ(s, 0, q[i] - h);
-        const double minus = calcResiduals(s)[i];
-        a.mobod.setOneQ(s, 0, q[i]);
-        compliance[i] = 2 * h / std::max(std::abs(plus - minus), 1e-9);
+    RootOptions options;
+    options.maxIterations = 40;
+    for (int sweep = 0; sweep < 12 && calcMerit(calcResiduals(s), scale) > 1e-8; ++sweep) {
+        bool moved = false;
+        for (int k = 0; k < n; ++k) {
+            const EquilibriumAxis& a = m_unknowns[k];
+            const double q0 = a.mobod.getOneQ(s, 0);
+            const auto residual = [&](double q) {
+                a.mobod.setOneQ(s, 0, q);
+                return calcResiduals(s)[k];
+            };
+            const double r0 = residual(q0);
+            if (std::abs(r0) < 1e-5 * scale[k]) continue;
+            // Along the generalized force (downhill), doubling from 10 um or
+            // 0.2 mrad to 2 mm or 0.05 rad, to the first change of sign.
+            const double direction = r0 > 0 ? 1 : -1, reach = a.rotational ? 0.05 : 2e-3;
+            double step = a.rotational ? 2e-4 : 1e-5, last = q0;
+            std::optional<double> root;
+            for (; step <= reach && !root; step *= 2) {
+                const double q = q0 + direction * step;
+                if (residual(q) * r0 <= 0) {
+                    options.absTolerance = a.rotational ? 1e-8 : 1e-9;
+                    try {
+                        root = findRoot(residual, std::min(last, q), std::max(last, q), a.name, options);
+                    } catch (const std::runtime_error&) {
+                        root = q;  // the iteration limit on a kink: the bracket's end will do
+                    }
+                }
+                last = q;
+            }
+            a.mobod.setOneQ(s, 0, root ? *root : q0);  // no sign change: a neutral or runaway axis stays
+            moved = moved || root.has_value();
+        }
+        if (!moved) break;
     }
-    // Overdamped pseudo-dynamics, dq/dtau = C r, by half steps (a Jacobi
-    // iteration, contracting where K is diagonally dominant); keeps the
-    // pose of least residual.
-    std::vector<double> best = q;
-    double bestMerit = calcMerit(calcResiduals(s), scale);
-    for (int iter = 0; iter < 400 && bestMerit > 1e-8; ++iter) {
-        const std::vector<double> r = calcResiduals(s);
-        for (int i = 0; i < n; ++i) q[i] += std::clamp(0.5 * compliance[i] * r[i], -limit[i], limit[i]);
-        for (int i = 0; i < n; ++i) m_unknowns[i].mobod.setOneQ(s, 0, q[i]);
-        if (const double m = calcMerit(calcResiduals(s), scale); m < bestMerit) bestMerit = m, best = q;
-    }
-    for (int i = 0; i < n; ++i) m_unknowns[i].mobod.setOneQ(s, 0, best[i]);
 }
 
 bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
@@ -425,12 +434,15 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, int depth, const
         m_system.prescribe(s);
     }
     if (solve(s, true)) return;
-    if (depth >= 8) {
-        // The branch cannot be followed in time: relax to rest from here.
+    // Stalled close in (within about 3 % of the force scale): the kinks of a
+    // worn or flat surface; move the axes one by one to their own balance and
+    // let Newton finish. Stopped far away: the frame is too far, halve the
+    // time step (the deepest level tries the relaxation too).
+    if (depth >= 8 || calcMerit(calcResiduals(s), calcResidualScales(s)) < 1e-3) {
         relax(s);
-        if (solve(s, false)) return;
-        throwNoEquilibrium(s);
+        if (solve(s, true)) return;
     }
+    if (depth >= 8) throwNoEquilibrium(s);
     s = before;
     advance(s, 0.5 * (before.getTime() + t), depth + 1);
     advance(s, t, depth + 1);

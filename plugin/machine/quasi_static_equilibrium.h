@@ -5,27 +5,28 @@
 //     r_k(q, t) = [J^T F_bodies + f_mobility]_k = 0     for each unknown axis k,
 // contact, restraint springs and applied loads included.
 //
-// Solver: Levenberg-Marquardt on the stiffness K = -dr/dq, each step halved
-// up to three times before the damping grows. K is exact (calcStiffness):
-// the contact's part from its analytic stiffness, the rest from kinematics,
-// fresh at every iteration for about one contact evaluation. (The previous
-// solver, kept for comparison as EquilibriumJacobian::Differences, reused a
-// Broyden-updated K across frames and fell back to forward, then central
-// differences, 3 to 10 contact evaluations per Jacobian.) Far from
-// equilibrium (residual above 10 % of the force
-// scale) a step is accepted only if it lowers the potential energy at frozen
-// time, V = sum of the system's potential energies (layer strain energy,
-// springs) - sum_k f_k(t) q_k (applied loads): energy descent heads for a
-// stable equilibrium where a residual descent can climb to an unstable one or
-// stall on the kinks of a worn surface. Close in, the residual norm decides
-// (the ray-cast contact force is V's gradient only up to the angle between
-// the layer and rigid normals). Converged when every force residual is below
-// 1e-4 of the force scale and every moment below that times the moment arm
-// (a weighted norm). Where Newton stalls (kinks of a worn surface), damped
-// pseudo-dynamics relax the pose to rest and Newton finishes from there.
-// Within a cycle each frame starts from the last, inside a trust region per
-// axis, and the time step is halved (up to 8 times) when a frame is too far
-// to reach: the solution follows one equilibrium branch.
+// Solver: Levenberg-Marquardt on the stiffness K = -dr/dq, each step the
+// least-norm solution in units of the residual scales and of 1 mm or 0.02 rad
+// (a neutral axis gets no step), halved up to three times before the damping
+// grows. K is exact (calcStiffness): the contact's part from its analytic
+// stiffness, the rest from kinematics, fresh at every iteration for about one
+// contact evaluation. (The round-1 solver, kept for comparison as
+// EquilibriumJacobian::Differences, reused a Broyden-updated K across frames
+// and fell back to forward, then central differences.) Far from equilibrium
+// (residual above 10 % of the force scale) a step is accepted only if it
+// lowers the potential energy at frozen time, V = sum of the system's
+// potential energies (layer strain energy, springs) - sum_k f_k(t) q_k
+// (applied loads): energy descent heads for a stable equilibrium where a
+// residual descent can climb to an unstable one. Close in, the residual norm
+// decides (the ray-cast contact force is V's gradient only up to the angle
+// between the layer and rigid normals). Converged when every force residual
+// is below 1e-4 of the force scale and every moment below that times the
+// moment arm (a weighted norm); a solve that stalls (no step lowers the
+// residual: the kinks of a worn or flat surface) is accepted within 1e-3.
+// Within a cycle each frame starts from the secant of the last two, inside a
+// trust region per axis. Where Newton stalls, the axes are moved one by one
+// to their own balance (relax) and Newton tries again; then the time step is
+// halved (up to 8 times): the solution follows one equilibrium branch.
 //
 // Velocities: frames are returned realized to Velocity. Motion axes carry
 // their waveforms' exact rates; the unknown axes get the periodic central
@@ -120,14 +121,15 @@ private:
     std::vector<double> calcResidualScales(const SimTK::State& s) const;
     /// V: the system's potential energy minus each applied load times its q (J).
     double calcEnergy(const SimTK::State& s) const;
-    /// The static pose's fallback where Newton stalls on the kinks of a worn
-    /// surface: overdamped pseudo-dynamics to rest, q += C r / 2 (C the
-    /// inverse diagonal of a secant stiffness over 0.1 mm / 1 mrad, each step
-    /// at most 0.5 mm or 0.02 rad), for up to 400 steps, ending at the pose
-    /// of least residual, where Newton finishes. No energy test: the
-    /// contact's generalized force is not exactly minus the gradient of its
-    /// strain energy in sliding (measured: the opposite sign in AP and ML at
-    /// one stalled pose), so V cannot judge those steps.
+    /// The fallback where Newton stalls on the kinks of a worn or flat
+    /// surface: Gauss-Seidel sweeps of 1-D bracketed root searches (TOMS
+    /// 748, which kinks do not stop), each axis moved along its generalized
+    /// force to where its own residual changes sign, the others held; up to
+    /// 12 sweeps or until converged. An axis whose residual keeps its sign
+    /// within 2 mm or 0.05 rad (neutral, or running away) stays; Newton
+    /// finishes from the result. No energy test: the contact's generalized
+    /// force is not exactly minus the gradient of its strain energy in
+    /// sliding (the layer pushes along its own normal, calcContactStiffnessInG).
     void relax(SimTK::State& s) const;
     /// Residuals at m_frozenState's q with the contact replaced by the wrench
     /// `wrenchOnBInB` (moment about B's origin; force; in B) fixed on the

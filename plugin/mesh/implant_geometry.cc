@@ -75,15 +75,18 @@ ImplantMeshes makeCruciateRetainingImplant(const CruciateRetainingImplantSpec& s
         std::vector<SimTK::Vec3> v;
         std::vector<std::array<int, 3>> t;
         const double Rs = s.insertSagittalRadius, Rf = s.insertFrontalRadius;
-        // A smaller +y condyle sits lower: its dish rises by the difference.
+        // A smaller +y condyle sits higher: its dish rises by the difference,
+        // on a ramp across the ridge (|y| < 8 mm, between the condyles) so
+        // the surface stays a height field with upward normals.
         const double raisePlusY =
             s.femoralSagittalRadiusPlusY > 0 ? s.femoralSagittalRadius - s.femoralSagittalRadiusPlusY : 0.0;
+        const auto calcRaise = [&](double y) { return raisePlusY * std::clamp((y + 0.008) / 0.016, 0.0, 1.0); };
         const auto p = [&](double u, double w) {
             const double x = (u - 0.5) * s.insertLength, y = (w - 0.5) * s.insertWidth;
             const double yc = (y < 0 ? -1 : 1) * s.dwellSpacing / 2;
             const double frontal = Rf > 0 ? Rf - std::sqrt(Rf * Rf - (y - yc) * (y - yc)) : 0.0;
             return SimTK::Vec3(x, y,
-                               s.dwellThickness + (y > 0 ? raisePlusY : 0.0) + (Rs - std::sqrt(Rs * Rs - x * x)) +
+                               s.dwellThickness + calcRaise(y) + (Rs - std::sqrt(Rs * Rs - x * x)) +
                                    frontal + calcEminence(s, y));
         };
         appendGridPatch(v, t, s.insertCellsAp, s.insertCellsMl, p, SimTK::Vec3(0, 0, 1));

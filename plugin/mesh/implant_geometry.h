@@ -56,7 +56,8 @@ struct CruciateRetainingImplantSpec {
     };
     std::vector<Arc> femoralPosteriorArcs;
     /// The +y condyle's distal radius if > 0 (an asymmetric component); its
-    /// dish on the insert is raised so both condyles touch at zero flexion (m).
+    /// dish on the insert is raised so both condyles touch at zero flexion,
+    /// on a ramp across the ridge (m).
     double femoralSagittalRadiusPlusY = 0;
 
     double insertSagittalRadius = 0.058;    ///< at the dwell point

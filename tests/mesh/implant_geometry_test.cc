@@ -53,6 +53,9 @@ TEST(ImplantGeometry, EveryVariantBuildsWithItsNamedFeature) {
         else if (name == "fine") EXPECT_TRUE(n > 55000 && n < 65000) << n;
         else EXPECT_EQ(n, 13200) << name;
         for (const SimTK::UnitVec3& normal : m.femoral.normals) EXPECT_LT(normal[2], 0.5) << name;  // faces the insert
+        // A height field facing up, every element above the backing.
+        for (const SimTK::UnitVec3& normal : m.insertSurface.normals) EXPECT_GT(normal[2], 0.5) << name;
+        EXPECT_NO_THROW(calcThicknessToBacking(m.insertSurface, m.insertBacking)) << name;
     }
     EXPECT_THROW(makeImplantVariant("banana"), std::invalid_argument);
 }
