@@ -1,8 +1,8 @@
 #include "machine/quasi_static_equilibrium.h"
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -55,6 +55,9 @@ std::vector<double> QuasiStaticEquilibrium::calcResidualScales(const SimTK::Stat
 }
 
 namespace {
+
+// The motion (m or rad) the solver weighs an axis's steps and stiffness in.
+double getStepScale(const EquilibriumAxis& a) { return a.rotational ? 0.02 : 1e-3; }
 
 // sum (r_i / scale_i)^2: converged below 1e-8.
 double calcMerit(const std::vector<double>& r, const std::vector<double>& scale) {
@@ -264,7 +267,7 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobi
             // every other axis's step down to nothing.
             Eigen::MatrixXd A(n, n);
             Eigen::VectorXd rhs(n), length(n);
-            for (int a = 0; a < n; ++a) length[a] = m_unknowns[a].rotational ? 0.02 : 1e-3;
+            for (int a = 0; a < n; ++a) length[a] = getStepScale(m_unknowns[a]);
             for (int a = 0; a < n; ++a) {
                 rhs[a] = r[a] / scale[a];
                 for (int b = 0; b < n; ++b)
@@ -352,7 +355,7 @@ void QuasiStaticEquilibrium::throwNoEquilibrium(const SimTK::State& s) const {
         Eigen::MatrixXd Ks(n, n);
         for (int i = 0; i < n; ++i)
             for (int j = 0; j < n; ++j) {
-                const double li = m_unknowns[i].rotational ? 0.02 : 1e-3, lj = m_unknowns[j].rotational ? 0.02 : 1e-3;
+                const double li = getStepScale(m_unknowns[i]), lj = getStepScale(m_unknowns[j]);
                 Ks(i, j) = 0.5 * (K(i, j) * lj / scale[i] + K(j, i) * li / scale[j]);
             }
         const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> modes(Ks);

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -81,6 +82,8 @@ TEST(StudyRun, AStoppedRunWritesEverythingItFinishedAndResumesWithNewNumericalSe
               std::string::npos);
     EXPECT_GT(stopped["total"]["wear_volume_mm3"].get<double>(), 0);
     EXPECT_EQ(countLines(out + "/evolution.csv"), 1 + 2);
+    std::ifstream stoppedTable(out + "/evolution.csv");
+    const std::string stoppedRows((std::istreambuf_iterator<char>(stoppedTable)), std::istreambuf_iterator<char>());
     for (const char* f : {"/simulation_001_insert.vtp", "/simulation_002_insert.vtp", "/insert.pvd"})
         EXPECT_TRUE(std::filesystem::exists(out + f)) << f;
 
@@ -105,7 +108,9 @@ TEST(StudyRun, AStoppedRunWritesEverythingItFinishedAndResumesWithNewNumericalSe
               json::parse(R"([{"from_simulation": 3, "changed": {"run.frames_per_cycle": {"was": 12, "now": 16}}}])"));
     EXPECT_EQ(done["fingerprint"]["study"]["run"]["frames_per_cycle"], 16);
     // The first two simulations' records are the stopped run's.
-    EXPECT_EQ(done["simulations"], 3);
+    std::ifstream doneTable(out + "/evolution.csv");
+    const std::string doneRows((std::istreambuf_iterator<char>(doneTable)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(doneRows.substr(0, stoppedRows.size()), stoppedRows);
     EXPECT_GT(done["total"]["wear_volume_mm3"].get<double>(), stopped["total"]["wear_volume_mm3"].get<double>());
 }
 
