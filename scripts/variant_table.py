@@ -8,7 +8,7 @@ default numerical settings and at each of the settings below, a full
 total wear, and the error of a run that stopped.
 
     /usr/bin/python3 scripts/variant_table.py --kneewear build/bin/kneewear \
-        --out /tmp/variants [--quick] [--variants flat-on-flat,coarse]
+        --out /tmp/variants [--quick] [--variants flat-on-flat,coarse] [--threads 1]
 
 --quick runs only the default settings (50 frames, 0.5 % variable). Each
 run's folder stays in --out. Commands are argument lists, never shell
@@ -38,8 +38,8 @@ SETTINGS = [
 ]
 
 
-def run(kneewear, study, out, overrides):
-    args = [kneewear, "run", study, "--out", out, "--overwrite", "--no-figures"]
+def run(kneewear, study, out, overrides, threads):
+    args = [kneewear, "run", study, "--out", out, "--overwrite", "--no-figures", "--threads", str(threads)]
     for o in overrides:
         args += ["--set", o]
     start = time.monotonic()
@@ -62,6 +62,7 @@ def main():
     parser.add_argument("--variants", default=",".join(VARIANTS))
     parser.add_argument("--rigs", default=",".join(RIGS))
     parser.add_argument("--waveforms", default=",".join(WAVEFORMS))
+    parser.add_argument("--threads", type=int, default=0, help="per run (0: one per processor)")
     a = parser.parse_args()
     os.makedirs(a.out, exist_ok=True)
     settings = SETTINGS[:1] if a.quick else SETTINGS
@@ -81,7 +82,7 @@ def main():
                 for label, overrides in settings:
                     name = "_".join([variant, rig, waveforms.split("_")[0], label.replace(" ", "").replace("%", "pc")])
                     summary, seconds, error = run(a.kneewear, study, os.path.join(a.out, name),
-                                                  implant + wave + overrides)
+                                                  implant + wave + overrides, a.threads)
                     complete = bool(summary.get("complete")) and not error
                     failures += not complete
                     sims = summary.get("simulations", 0)

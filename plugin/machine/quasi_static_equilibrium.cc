@@ -22,9 +22,9 @@ QuasiStaticEquilibrium::QuasiStaticEquilibrium(const SimTK::MultibodySystem& sys
         if (a.mobod.getNumQ(s) != 1 || a.mobod.getNumU(s) != 1)
             throw std::invalid_argument("QuasiStaticEquilibrium: axis '" + a.name + "' has " +
                                         std::to_string(a.mobod.getNumQ(s)) + " q; expected a 1-dof mobilizer");
-        if (!(a.trustRegion > 0))
-            throw std::invalid_argument("QuasiStaticEquilibrium: axis '" + a.name + "' trust region " +
-                                        std::to_string(a.trustRegion) + "; expected > 0");
+        if (!(a.maxSpeed > 0))
+            throw std::invalid_argument("QuasiStaticEquilibrium: axis '" + a.name + "' maxSpeed " +
+                                        std::to_string(a.maxSpeed) + " (m/s or rad/s); expected > 0");
     }
     if (m_settings.seatAxis < -1 || m_settings.seatAxis >= static_cast<int>(m_unknowns.size()))
         throw std::invalid_argument("QuasiStaticEquilibrium: seatAxis " + std::to_string(m_settings.seatAxis) +
@@ -189,20 +189,21 @@ void QuasiStaticEquilibrium::relax(SimTK::State& s) const {
     }
 }
 
-bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local) const {
-    if (!local || m_settings.jacobian == EquilibriumJacobian::Exact) return solve(s, local, false);
+bool QuasiStaticEquilibrium::solve(SimTK::State& s, double frameStep) const {
+    if (frameStep == SimTK::Infinity || m_settings.jacobian == EquilibriumJacobian::Exact)
+        return solve(s, frameStep, false);
     // Reusing the Jacobian is about twice as fast; where it fails (it can
     // wander off on a worn surface), the fresh-Jacobian solve decides.
     // Only the unknowns' q change in a solve: restoring them restores the start.
     std::vector<double> q0;
     for (const EquilibriumAxis& a : m_unknowns) q0.push_back(a.mobod.getOneQ(s, 0));
-    if (solve(s, true, true)) return true;
+    if (solve(s, frameStep, true)) return true;
     m_jacobian.clear();
     for (size_t i = 0; i < q0.size(); ++i) m_unknowns[i].mobod.setOneQ(s, 0, q0[i]);
-    return solve(s, true, false);
+    return solve(s, frameStep, false);
 }
 
-bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobian) const {
+bool QuasiStaticEquilibrium::solve(SimTK::State& s, double frameStep, bool reuseJacobian) const {
     const int n = static_cast<int>(m_unknowns.size());
     if (n == 0) return true;
     const std::vector<double> scale = calcResidualScales(s);
@@ -211,7 +212,7 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, bool local, bool reuseJacobi
         const EquilibriumAxis& a = m_unknowns[i];
         step[i] = a.rotational ? 1e-5 : 1e-6;
         q[i] = a.mobod.getOneQ(s, 0);
-        const double region = local ? a.trustRegion : SimTK::Infinity;
+        const double region = a.maxSpeed * frameStep;
         lo[i] = q[i] - region;
         hi[i] = q[i] + region;
     }
@@ -413,9 +414,9 @@ SimTK::State QuasiStaticEquilibrium::findStaticPose() const {
     seat(s);
     // Where Newton stalls on a worn surface's kinks, relax to rest along
     // the generalized forces and let Newton finish from there.
-    if (!solve(s, false)) {
+    if (!solve(s, SimTK::Infinity)) {
         relax(s);
-        if (!solve(s, false)) throwNoEquilibrium(s);
+        if (!solve(s, SimTK::Infinity)) throwNoEquilibrium(s);
     }
     m_system.realize(s, SimTK::Stage::Velocity);
     return s;
@@ -423,27 +424,28 @@ SimTK::State QuasiStaticEquilibrium::findStaticPose() const {
 
 void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, int depth, const std::vector<double>* rate) const {
     const SimTK::State before = s;
+    const double frameStep = t - before.getTime();
     s.updTime() = t;
     m_system.realize(s, SimTK::Stage::Time);
     m_system.prescribe(s);
     if (rate) {
         // Start from the secant prediction; where it fails, from the last pose.
         for (size_t k = 0; k < m_unknowns.size(); ++k)
-            m_unknowns[k].mobod.setOneQ(s, 0, m_unknowns[k].mobod.getOneQ(before, 0) + (*rate)[k] * (t - before.getTime()));
-        if (solve(s, true)) return;
+            m_unknowns[k].mobod.setOneQ(s, 0, m_unknowns[k].mobod.getOneQ(before, 0) + (*rate)[k] * frameStep);
+        if (solve(s, frameStep)) return;
         s = before;
         s.updTime() = t;
         m_system.realize(s, SimTK::Stage::Time);
         m_system.prescribe(s);
     }
-    if (solve(s, true)) return;
+    if (solve(s, frameStep)) return;
     // Stalled close in (within about 3 % of the force scale): the kinks of a
     // worn or flat surface; move the axes one by one to their own balance and
     // let Newton finish. Stopped far away: the frame is too far, halve the
     // time step (the deepest level tries the relaxation too).
     if (depth >= 8 || calcMerit(calcResiduals(s), calcResidualScales(s)) < 1e-3) {
         relax(s);
-        if (solve(s, true)) return;
+        if (solve(s, frameStep)) return;
     }
     if (depth >= 8) throwNoEquilibrium(s);
     s = before;

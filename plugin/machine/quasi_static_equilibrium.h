@@ -24,9 +24,10 @@
 // moment arm (a weighted norm); a solve that stalls (no step lowers the
 // residual: the kinks of a worn or flat surface) is accepted within 1e-3.
 // Within a cycle each frame starts from the secant of the last two, inside a
-// trust region per axis. Where Newton stalls, the axes are moved one by one
-// to their own balance (relax) and Newton tries again; then the time step is
-// halved (up to 8 times): the solution follows one equilibrium branch.
+// trust region per axis (its maximum speed times the time since the last
+// frame). Where Newton stalls, the axes are moved one by one to their own
+// balance (relax) and Newton tries again; then the time step is halved (up
+// to 8 times): the solution follows one equilibrium branch.
 //
 // Velocities: frames are returned realized to Velocity. Motion axes carry
 // their waveforms' exact rates; the unknown axes get the periodic central
@@ -48,7 +49,11 @@ struct EquilibriumAxis {
     SimTK::MobilizedBody mobod;                ///< a 1-dof mobilizer (Slider or Pin)
     std::string name;                          ///< for messages, e.g. "ap"
     bool rotational = false;                   ///< Pin (rad, N m) rather than Slider (m, N)
-    double trustRegion = 1e-3;                 ///< how far one frame may move it (m or rad), > 0
+    /// How fast it may move between frames (m/s or rad/s), > 0: a frame dt
+    /// after the last may move it maxSpeed dt from its first guess, so the
+    /// trust region follows the frame spacing (12 frames a cycle reach as
+    /// far in phase as 100 do).
+    double maxSpeed = 0.05;
     /// Applied (non-conservative) load on this axis at the state's time (N or
     /// N m), for the energy V; empty when none is applied.
     std::function<double(const SimTK::State&)> calcAppliedLoad;
@@ -108,10 +113,12 @@ public:
     std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames, double period) const;
 
 private:
-    // `local`: inside the trust region around the start. A local solve first
-    // reuses the Jacobian, then retries from the start with a fresh one.
-    bool solve(SimTK::State& s, bool local) const;
-    bool solve(SimTK::State& s, bool local, bool reuseJacobian) const;
+    // `frameStep` (s): time since the last frame; each axis stays within
+    // maxSpeed frameStep of the start (Infinity: anywhere). A solve within a
+    // cycle first reuses the Jacobian, then retries from the start with a
+    // fresh one.
+    bool solve(SimTK::State& s, double frameStep) const;
+    bool solve(SimTK::State& s, double frameStep, bool reuseJacobian) const;
     /// Moves the equilibrium s to time t; `rate` (dq/dt per unknown, or
     /// null) predicts the first guess.
     void advance(SimTK::State& s, double t, int depth, const std::vector<double>* rate = nullptr) const;

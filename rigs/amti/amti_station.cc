@@ -83,7 +83,7 @@ AmtiStation::AmtiStation(AmtiStationSpec spec) : m_spec(std::move(spec)), m_mode
         if (m_spec.axes[k].control == AxisControl::Motion) continue;
         if (axis == AmtiAxis::Si) settings.seatAxis = static_cast<int>(unknowns.size());
         EquilibriumAxis a{m.axes[k], kneewear::getName(axis), isRotational(axis),
-                          isRotational(axis) ? 0.02 : axis == AmtiAxis::Si ? 3e-3 : 1e-3, {}};
+                          isRotational(axis) ? 1.0 : axis == AmtiAxis::Si ? 0.15 : 0.05, {}};  // m/s, rad/s
         if (m_spec.axes[k].control == AxisControl::Load || (axis == AmtiAxis::Vv && m_spec.axialForceMedialOffset != 0))
             a.calcAppliedLoad = [this, axis](const SimTK::State& s) { return calcAppliedLoad(s, axis); };
         unknowns.push_back(std::move(a));

@@ -55,14 +55,16 @@ Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
     m.contact = makeKneeContact(m.forces, m.flexion, m.axes[Vv], m_spec, m_damage);
     m.system.realizeTopology();
 
-    // All five tibial axes are unknowns. Trust regions per frame: AP moves
-    // freely in force control (2 mm), si follows the layer's deflection (3 mm).
-    const std::array<double, kNumAxes> trust = {2e-3, 1e-3, 3e-3, 0.03, 0.02};
+    // All five tibial axes are unknowns. Their speeds bound each frame's
+    // trust region (m/s, rad/s: 2 mm, 1 mm, 3 mm, 0.03 and 0.02 rad in a
+    // 50th of a 1 s cycle): AP and IE move freely in force control, si
+    // follows the layer's deflection.
+    const std::array<double, kNumAxes> maxSpeed = {0.1, 0.05, 0.15, 1.5, 1.0};
     const std::array<const PeriodicSpline*, kNumAxes> loads = {&m_spec.apForce, nullptr, &m_spec.axialForce,
                                                                &m_spec.ieTorque, nullptr};
     std::vector<EquilibriumAxis> unknowns;
     for (int k = 0; k < kNumAxes; ++k) {
-        EquilibriumAxis a{m.axes[k], kneewear::getName(TibialAxis(k)), isRotational(TibialAxis(k)), trust[k], {}};
+        EquilibriumAxis a{m.axes[k], kneewear::getName(TibialAxis(k)), isRotational(TibialAxis(k)), maxSpeed[k], {}};
         if (const PeriodicSpline* w = loads[k])
             a.calcAppliedLoad = [w](const SimTK::State& s) { return w->calcValue(s.getTime()); };
         if (k == Vv && momentPerNewton != 0)

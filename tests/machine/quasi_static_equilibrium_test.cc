@@ -50,7 +50,7 @@ struct LoadedSphere {
         contact = std::make_unique<ElasticFoundationContact>(forces, slider, makeIcosphereMesh(kRadius, 6),
                                                              matter.updGround(), std::move(layer), std::move(params));
         system.realizeTopology();
-        EquilibriumAxis z{slider, "z", false, 1e-3,
+        EquilibriumAxis z{slider, "z", false, 0.05,
                           [load](const SimTK::State& s) { return load.calcValue(s.getTime()); }};
         EquilibriumSettings settings;
         settings.calcForceScale = [](const SimTK::State& s) { return calcLoad(s.getTime()); };
@@ -103,10 +103,10 @@ TEST(QuasiStaticEquilibrium, BadSettingsNameTheValue) {
         }
     };
     expectMessage([&] { QuasiStaticEquilibrium(rig.system, *rig.contact, {{rig.slider, "z", false, 0, {}}}, {}); },
-                  "axis 'z' trust region 0.000000; expected > 0");
+                  "axis 'z' maxSpeed 0.000000 (m/s or rad/s); expected > 0");
     EquilibriumSettings bad;
     bad.seatAxis = 3;
-    expectMessage([&] { QuasiStaticEquilibrium(rig.system, *rig.contact, {{rig.slider, "z", false, 1e-3, {}}}, bad); },
+    expectMessage([&] { QuasiStaticEquilibrium(rig.system, *rig.contact, {{rig.slider, "z", false, 0.05, {}}}, bad); },
                   "seatAxis 3; expected -1 or an index below 1");
     expectMessage([&] { rig.equilibrium->simulateCycle(rig.equilibrium->findStaticPose(), 0, 1.0); },
                   "QuasiStaticEquilibrium::simulateCycle: 0");

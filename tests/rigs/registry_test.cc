@@ -62,7 +62,7 @@ public:
         settings.seatAxis = 0;
         m_equilibrium = std::make_unique<QuasiStaticEquilibrium>(
             m_system, *m_contact,
-            std::vector<EquilibriumAxis>{{m_z, "z", false, 1e-3, [down](const SimTK::State& s) { return down.calcValue(s.getTime()); }}},
+            std::vector<EquilibriumAxis>{{m_z, "z", false, 0.05, [down](const SimTK::State& s) { return down.calcValue(s.getTime()); }}},
             settings);
     }
     std::string getName() const override { return "ball-on-plate"; }
