@@ -422,9 +422,9 @@ SimTK::State QuasiStaticEquilibrium::findStaticPose() const {
     return s;
 }
 
-void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, int depth, const std::vector<double>* rate) const {
+void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameStep, int depth,
+                                     const std::vector<double>* rate) const {
     const SimTK::State before = s;
-    const double frameStep = t - before.getTime();
     s.updTime() = t;
     m_system.realize(s, SimTK::Stage::Time);
     m_system.prescribe(s);
@@ -449,8 +449,8 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, int depth, const
     }
     if (depth >= 8) throwNoEquilibrium(s);
     s = before;
-    advance(s, 0.5 * (before.getTime() + t), depth + 1);
-    advance(s, t, depth + 1);
+    advance(s, 0.5 * (before.getTime() + t), frameStep, depth + 1);
+    advance(s, t, frameStep, depth + 1);
 }
 
 std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::State& start, int numFrames,
@@ -466,7 +466,7 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     // Each frame starts from the last two frames' secant (from the second on).
     std::vector<double> rate(m_unknowns.size());
     for (int i = 0; i <= numFrames; ++i) {
-        if (i > 0) advance(s, start.getTime() + i * dt, 0, i > 1 ? &rate : nullptr);
+        if (i > 0) advance(s, start.getTime() + i * dt, dt, 0, i > 1 ? &rate : nullptr);
         if (i > 0)
             for (size_t k = 0; k < m_unknowns.size(); ++k)
                 rate[k] = (m_unknowns[k].mobod.getOneQ(s, 0) - m_unknowns[k].mobod.getOneQ(frames[i - 1], 0)) / dt;

@@ -24,8 +24,7 @@
 // moment arm (a weighted norm); a solve that stalls (no step lowers the
 // residual: the kinks of a worn or flat surface) is accepted within 1e-3.
 // Within a cycle each frame starts from the secant of the last two, inside a
-// trust region per axis (its maximum speed times the time since the last
-// frame). Where Newton stalls, the axes are moved one by one to their own
+// trust region per axis (its maximum speed times the time between frames). Where Newton stalls, the axes are moved one by one to their own
 // balance (relax) and Newton tries again; then the time step is halved (up
 // to 8 times): the solution follows one equilibrium branch.
 //
@@ -49,8 +48,8 @@ struct EquilibriumAxis {
     SimTK::MobilizedBody mobod;                ///< a 1-dof mobilizer (Slider or Pin)
     std::string name;                          ///< for messages, e.g. "ap"
     bool rotational = false;                   ///< Pin (rad, N m) rather than Slider (m, N)
-    /// How fast it may move between frames (m/s or rad/s), > 0: a frame dt
-    /// after the last may move it maxSpeed dt from its first guess, so the
+    /// How fast it may move between frames (m/s or rad/s), > 0: with frames
+    /// dt apart a frame may move it maxSpeed dt from its first guess, so the
     /// trust region follows the frame spacing (12 frames a cycle reach as
     /// far in phase as 100 do).
     double maxSpeed = 0.05;
@@ -113,15 +112,18 @@ public:
     std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames, double period) const;
 
 private:
-    // `frameStep` (s): time since the last frame; each axis stays within
+    // `frameStep` (s): the time between frames; each axis stays within
     // maxSpeed frameStep of the start (Infinity: anywhere). A solve within a
     // cycle first reuses the Jacobian, then retries from the start with a
     // fresh one.
     bool solve(SimTK::State& s, double frameStep) const;
     bool solve(SimTK::State& s, double frameStep, bool reuseJacobian) const;
     /// Moves the equilibrium s to time t; `rate` (dq/dt per unknown, or
-    /// null) predicts the first guess.
-    void advance(SimTK::State& s, double t, int depth, const std::vector<double>* rate = nullptr) const;
+    /// null) predicts the first guess. `frameStep`: the cycle's time between
+    /// frames, kept when the step is halved (the trust region stays one
+    /// frame's: a halved step may still follow a jump of the equilibrium,
+    /// e.g. IE snapping across its free zone when the torque reverses).
+    void advance(SimTK::State& s, double t, double frameStep, int depth, const std::vector<double>* rate = nullptr) const;
     void seat(SimTK::State& s) const;
     /// Residual scale per unknown: the force scale (N), times the moment arm
     /// for a rotational axis (N m).
