@@ -39,6 +39,8 @@ add_library(kneewear
   run/figures.cc
   run/study_run.cc
   run/study_check.cc
+  sweep/sweep_design.cc
+  sweep/sweep_runner.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC

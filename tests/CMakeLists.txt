@@ -123,3 +123,5 @@ add_test(NAME kneewear_outside_project
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/consumer)
 set_tests_properties(kneewear_outside_project PROPERTIES LABELS slow TIMEOUT 900)
+kneewear_add_test(sweep_design_test sweep/sweep_design_test.cc)
+kneewear_add_test(sweep_runner_test sweep/sweep_runner_test.cc)

@@ -43,6 +43,27 @@ int runCheck(const std::string& studyPath, const std::vector<std::string>& overr
 int runImportOsim(const std::string& modelPath, const std::string& studyPath, OsimImportOptions options,
                   std::ostream& out);
 
+/// `kneewear sweep` options.
+struct SweepOptions {
+    int jobs = 1;              ///< local: concurrent variants
+    bool slurm = false;        ///< submit a Slurm job array instead
+    bool dryRun = false;       ///< --slurm: write the files, print sbatch's arguments, submit nothing
+    bool retryFailed = false;  ///< run failed variants again (done ones are always skipped)
+    bool skipFigures = false;  ///< no figures of results.csv
+};
+
+/// `kneewear sweep SWEEP --out DIR`: runs (or submits) the variants still to
+/// run; locally, then writes results.csv and figures. Failed variants end in
+/// std::runtime_error (exit 1) after everything is written.
+int runSweep(const std::string& sweepPath, const std::string& outDir, const SweepOptions& options, std::ostream& out);
+/// `kneewear sweep status DIR`.
+int runSweepStatus(const std::string& dir, std::ostream& out);
+/// `kneewear sweep collect DIR`: results.csv and figures of what has finished.
+int runSweepCollect(const std::string& dir, bool skipFigures, std::ostream& out);
+/// `kneewear sweep task DIR --submission K --task I`: one Slurm array task
+/// (task.sh runs it).
+int runSweepTask(const std::string& dir, int submission, int task, std::ostream& out);
+
 /// Loads rig plug-ins (paths or file names, rigs/registry.h findRigPlugin)
 /// relative to `folder`.
 void loadRigPlugins(const std::vector<std::string>& names, const std::string& folder);

@@ -156,6 +156,37 @@ int main(int argc, char** argv) {
     validateCylinder->add_flag("--json", validateJson, "Print the table as JSON");
     validateCylinder->add_option("--out", outDir, "Folder for CSV files and PNG plots (none if not given)");
 
+    CLI::App* sweep = app.add_subcommand(
+        "sweep", "Runs a sweep's variants (kneewear sweep SWEEP.toml --out DIR [--jobs N | --slurm [--dry-run]])");
+    std::string sweepFile, sweepOut, sweepDir;
+    kneewear::cli::SweepOptions sweepOptions;
+    int sweepSubmission = 0, sweepTask = 0;
+    sweep->add_option("sweep", sweepFile, "Sweep file (.toml or .json; rigs/amti/sweeps/)");
+    sweep->add_option("--out", sweepOut, "Sweep folder (created; a rerun skips finished variants)");
+    sweep->add_option("--jobs", sweepOptions.jobs, "Variants at once on this machine")->check(CLI::Range(1, 1024));
+    sweep->add_flag("--slurm", sweepOptions.slurm, "Submit a Slurm job array (sbatch) instead of running here");
+    sweep->add_flag("--dry-run", sweepOptions.dryRun, "With --slurm: write the batch files, submit nothing");
+    sweep->add_flag("--retry-failed", sweepOptions.retryFailed, "Run failed variants again");
+    sweep->add_flag("--no-figures", sweepOptions.skipFigures, "No figures of results.csv");
+    CLI::App* sweepStatus = sweep->add_subcommand("status", "Counts a sweep folder's variants by state");
+    sweepStatus->add_option("dir", sweepDir, "Sweep folder")->required();
+    CLI::App* sweepCollect = sweep->add_subcommand("collect", "Writes results.csv and figures of a sweep folder");
+    sweepCollect->add_option("dir", sweepDir, "Sweep folder")->required();
+    sweepCollect->add_flag("--no-figures", sweepOptions.skipFigures, "No figures");
+    CLI::App* sweepTaskCommand = sweep->add_subcommand("task", "One Slurm array task (run by slurm/task.sh)");
+    sweepTaskCommand->add_option("dir", sweepDir, "Sweep folder")->required();
+    sweepTaskCommand->add_option("--submission", sweepSubmission, "Submission number")->required();
+    sweepTaskCommand->add_option("--task", sweepTask, "Array task index")->required();
+    sweep->callback([&] {
+        if (!sweep->get_subcommands().empty()) return;
+        if (sweepFile.empty() || sweepOut.empty())
+            throw CLI::ValidationError("kneewear sweep", "needs a sweep file and --out DIR (or status/collect DIR)");
+        if (sweepOptions.dryRun && !sweepOptions.slurm)
+            throw CLI::ValidationError("--dry-run", "goes with --slurm");
+        if (sweepOptions.slurm && sweep->count("--jobs"))
+            throw CLI::ValidationError("--jobs and --slurm", "cannot be combined: Slurm places the variants");
+    });
+
     // An unknown command is named as such (CLI11 alone says "A subcommand is required").
     if (argc > 1 && argv[1][0] != '-') {
         std::string known;
@@ -188,6 +219,11 @@ int main(int argc, char** argv) {
         if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);
         if (benchCycle->parsed()) return kneewear::cli::runCycleBench(json, seconds, std::cout);
         if (benchCylinder->parsed()) return kneewear::cli::runCylinderBench(json, repeats, std::cout);
+        if (sweepStatus->parsed()) return kneewear::cli::runSweepStatus(sweepDir, std::cout);
+        if (sweepCollect->parsed()) return kneewear::cli::runSweepCollect(sweepDir, sweepOptions.skipFigures, std::cout);
+        if (sweepTaskCommand->parsed())
+            return kneewear::cli::runSweepTask(sweepDir, sweepSubmission, sweepTask, std::cout);
+        if (sweep->parsed()) return kneewear::cli::runSweep(sweepFile, sweepOut, sweepOptions, std::cout);
         if (validateCylinder->parsed())
             return kneewear::cli::runCylinderValidation(validateJson, outDir, std::cout);
     } catch (const kneewear::InputError& e) {

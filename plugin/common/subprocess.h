@@ -13,11 +13,13 @@ struct ProcessResult {
     bool started = false;     ///< false: posix_spawn failed (startError says why)
     int exitCode = -1;        ///< the program's exit status; -1 if it did not exit normally
     int signal = 0;           ///< the signal that ended it, 0 if none
+    double timedOutAfter = 0; ///< s: killed (SIGKILL, with its process group) at ProcessOptions::timeLimit; 0 if not
     std::string output;       ///< its standard output and standard error, interleaved
     std::string startError;   ///< why it could not be started
 
     bool succeeded() const { return started && exitCode == 0 && signal == 0; }
-    /// "exit status 3", "killed by signal 9 (Killed)" or "could not start: ...".
+    /// "exit status 3", "killed by signal 9 (Killed)", "timed out after 20 s"
+    /// or "could not start: ...".
     std::string describeEnd() const;
 };
 
@@ -25,5 +27,18 @@ struct ProcessResult {
 /// `argv`, waits for it, and returns its status and captured output. No
 /// shell is involved. Throws std::invalid_argument for an empty argv.
 ProcessResult runProcess(const std::vector<std::string>& argv);
+
+struct ProcessOptions {
+    std::string outputFile;   ///< standard output and error go here (created or truncated), not to ProcessResult::output
+    double timeLimit = 0;     ///< s; > 0: kill the program and its children (its own process group) after this long
+};
+
+/// As above, with the output in a file and an optional time limit (a time
+/// limit needs an output file). Throws std::invalid_argument otherwise.
+ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOptions& options);
+
+/// The absolute path of `name` found on $PATH (or "" if none), for
+/// runProcess, which does not search.
+std::string findOnPath(const std::string& name);
 
 }  // namespace kneewear

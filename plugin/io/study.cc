@@ -157,28 +157,30 @@ void applyOverride(json& root, const std::string& file, const std::string& overr
 
 }  // namespace
 
-Study readStudy(const std::string& file, const std::vector<std::string>& overrides) {
+json readTableFile(const std::string& file, const std::string& what, const std::string& example) {
     namespace fs = std::filesystem;
     std::error_code ec;
-    if (!fs::exists(file, ec)) throw InputError(file, "study file does not exist", "Check the path");
+    if (!fs::exists(file, ec)) throw InputError(file, what + " file does not exist", "Check the path");
     if (!fs::is_regular_file(file, ec))
-        throw InputError(file, "is not a regular file (a directory or a device?)", "Name a .toml or .json study file");
-    json root;
-    const bool isJson = fs::path(file).extension() == ".json";
+        throw InputError(file, "is not a regular file (a directory or a device?)", "Name a .toml or .json " + what + " file");
     try {
-        if (isJson) {
+        if (fs::path(file).extension() == ".json") {
             std::ifstream in(file);
-            root = json::parse(in);
-        } else {
-            root = toJson(toml::parse_file(file));
+            return json::parse(in);
         }
+        return toJson(toml::parse_file(file));
     } catch (const toml::parse_error& e) {
         throw InputError(file + ":" + std::to_string(e.source().begin.line),
                          std::string("is not valid TOML: ") + std::string(e.description()),
-                         "Fix the syntax (see rigs/amti/default.toml)");
+                         "Fix the syntax (see " + example + ")");
     } catch (const json::exception& e) {
         throw InputError(file, std::string("is not valid JSON: ") + e.what(), "Fix the syntax");
     }
+}
+
+Study readStudy(const std::string& file, const std::vector<std::string>& overrides) {
+    namespace fs = std::filesystem;
+    json root = readTableFile(file, "study", "rigs/amti/default.toml");
     for (const std::string& o : overrides) applyOverride(root, file, o);
     const fs::path dir = fs::absolute(file).parent_path();
     auto resolve = [&](const std::string& p) { return p.empty() ? p : (dir / p).lexically_normal().string(); };

@@ -14,6 +14,11 @@
 
 namespace kneewear {
 
+/// A .toml or .json file as JSON (`what`: "study", "sweep", ... and
+/// `example`: a file to copy, both for messages). Throws InputError naming
+/// the file (and the line of a TOML syntax error).
+nlohmann::json readTableFile(const std::string& file, const std::string& what, const std::string& example);
+
 class StudySection {
 public:
     /// `table` is a JSON object or null (an absent table: every field takes

@@ -1,0 +1,78 @@
+// `kneewear sweep`: a sweep's variants on a local process pool or a Slurm
+// job array (sweep/sweep_runner.h), then results.csv and its figures.
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include "cli/commands.h"
+#include "run/figures.h"
+#include "sweep/sweep_runner.h"
+
+namespace kneewear::cli {
+namespace {
+
+std::string getOwnExecutable() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
+
+// results.csv, then its figures unless skipped; a figure failure is reported, not fatal.
+void collect(const SweepFolder& folder, bool skipFigures, std::ostream& out) {
+    out << "kneewear sweep: " << collectSweep(folder) << '\n';
+    if (skipFigures) return;
+    try {
+        makeFigures("plot_sweep.py", folder.getDirectory());
+    } catch (const std::runtime_error& e) {
+        std::cerr << "kneewear: error: " << e.what() << '\n';
+    }
+}
+
+}  // namespace
+
+int runSweep(const std::string& sweepPath, const std::string& outDir, const SweepOptions& options, std::ostream& out) {
+    const SweepFolder folder(outDir, readSweep(sweepPath));
+    const std::vector<SweepVariant> todo = folder.findVariantsToRun(options.retryFailed);
+    out << "kneewear sweep: " << folder.getVariants().size() << " variants in " << folder.getDirectory() << ", "
+        << todo.size() << " to run\n";
+    if (options.slurm) {
+        const SlurmSubmission sub = prepareSlurmSubmission(folder, todo, getOwnExecutable(), options.dryRun);
+        if (sub.tasks == 0) {
+            out << "kneewear sweep: nothing to submit\n";
+            return 0;
+        }
+        out << "kneewear sweep: submission " << sub.number << ", " << sub.tasks << " array tasks:";
+        for (const std::string& a : sub.sbatch) out << ' ' << a;
+        out << '\n';
+        if (options.dryRun) {
+            out << "kneewear sweep: --dry-run: not submitted (the script is " << folder.getDirectory()
+                << "/slurm/task.sh)\n";
+            return 0;
+        }
+        out << "kneewear sweep: job " << submitToSlurm(folder, sub) << "; kneewear sweep status " << folder.getDirectory()
+            << " follows it, kneewear sweep collect " << folder.getDirectory() << " gathers it\n";
+        return 0;
+    }
+    const int failed = runSweepLocally(folder, todo, options.jobs, getOwnExecutable());
+    collect(folder, options.skipFigures, out);
+    out << describeSweepStatus(folder);
+    if (failed > 0) throw std::runtime_error(std::to_string(failed) + " variants failed (kneewear sweep status " +
+                                             folder.getDirectory() + ")");
+    return 0;
+}
+
+int runSweepStatus(const std::string& dir, std::ostream& out) {
+    out << describeSweepStatus(SweepFolder(dir));
+    return 0;
+}
+
+int runSweepCollect(const std::string& dir, bool skipFigures, std::ostream& out) {
+    const SweepFolder folder(dir);
+    collect(folder, skipFigures, out);
+    out << describeSweepStatus(folder);
+    return 0;
+}
+
+int runSweepTask(const std::string& dir, int submission, int task, std::ostream&) {
+    const int failed = runSlurmTask(SweepFolder(dir), submission, task, getOwnExecutable());
+    if (failed > 0) throw std::runtime_error(std::to_string(failed) + " variants of this task failed");
+    return 0;
+}
+
+}  // namespace kneewear::cli
