@@ -125,3 +125,9 @@ add_test(NAME kneewear_outside_project
 set_tests_properties(kneewear_outside_project PROPERTIES LABELS slow TIMEOUT 900)
 kneewear_add_test(sweep_design_test sweep/sweep_design_test.cc)
 kneewear_add_test(sweep_runner_test sweep/sweep_runner_test.cc)
+# A sweep on a real single-node Slurm cluster (needs root and Debian's
+# Slurm and munge, which .ci/run installs; skipped otherwise).
+add_test(NAME kneewear_sweep_on_slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/slurm_sweep.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/slurm_sweep)
+set_tests_properties(kneewear_sweep_on_slurm PROPERTIES LABELS "slow;slurm" TIMEOUT 900 SKIP_RETURN_CODE 77)
