@@ -19,6 +19,8 @@
 namespace kneewear {
 namespace {
 
+constexpr double kLargestElementArea = 0.37e-6;  ///< the default insert's largest triangle (m^2)
+
 using testing::getTestDirectory;
 
 // Writes the native mesh (component frame, mm file) as `name` in metres in
@@ -81,9 +83,8 @@ TEST(AmtiPlacement, TheDefaultImplantInForeignFramesGivesTheNativeResult) {
     ASSERT_EQ(foreign.steps.size(), native.steps.size());
     ASSERT_EQ(native.steps.size(), 20u);
     // An area counts the elements deeper than 0.01 mm: round-off may move
-    // one across it, so areas agree to two elements' area on the way (the
-    // insert's largest triangle: 0.37 mm^2) and to 1e-4 at the end.
-    const double element = 0.37e-6;
+    // one across it, so areas agree to two elements' area on the way and to
+    // 1e-4 at the end.
     for (size_t k = 0; k < native.steps.size(); ++k) {
         const auto& a = native.steps[k].measures;
         const auto& c = foreign.steps[k].measures;
@@ -93,7 +94,7 @@ TEST(AmtiPlacement, TheDefaultImplantInForeignFramesGivesTheNativeResult) {
             EXPECT_NEAR(c[r].damageVolume / a[r].damageVolume, 1, 1e-4) << k << " " << r;
             EXPECT_NEAR(c[r].wearDepth / a[r].wearDepth, 1, 2e-4) << k << " " << r;
             EXPECT_NEAR(c[r].damageDepth / a[r].damageDepth, 1, 1e-4) << k << " " << r;
-            EXPECT_NEAR(c[r].damageArea, a[r].damageArea, 2 * element) << k << " " << r;
+            EXPECT_NEAR(c[r].damageArea, a[r].damageArea, 2 * kLargestElementArea) << k << " " << r;
         }
     }
     for (size_t r = 0; r < 3; ++r) {
@@ -108,7 +109,11 @@ TEST(AmtiPlacement, VariableStepsInForeignFramesEndAtTheNativeResult) {
     // change: that round-off moves an element's first contact from one
     // simulation to the next and the step sequences part (measured: 35
     // native, 34 foreign). The 5 Mc result still agrees (measured: volumes
-    // within 4e-6, depths 4e-4, areas 6e-4).
+    // within 4e-6, depths 4e-4). The area counts the elements past the
+    // 0.01 mm detection depth, so parted sequences move rim elements across
+    // it: within 6 of the largest elements (measured: 6e-4 of the area, and
+    // 2.7 elements on the lateral condyle after the trust region became a
+    // speed, which changed the round-off).
     const std::string source = KNEEWEAR_SOURCE_DIR;
     const std::string dir = getTestDirectory();
     const Study foreignStudy = makeForeignStudy(dir);
@@ -121,7 +126,7 @@ TEST(AmtiPlacement, VariableStepsInForeignFramesEndAtTheNativeResult) {
         EXPECT_NEAR(c[r].wearVolume / a[r].wearVolume, 1, 1e-4) << r;
         EXPECT_NEAR(c[r].damageVolume / a[r].damageVolume, 1, 1e-4) << r;
         EXPECT_NEAR(c[r].damageDepth / a[r].damageDepth, 1, 2e-3) << r;
-        EXPECT_NEAR(c[r].damageArea / a[r].damageArea, 1, 2e-3) << r;
+        EXPECT_NEAR(c[r].damageArea, a[r].damageArea, 6 * kLargestElementArea) << r;
     }
 }
 
