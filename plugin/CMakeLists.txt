@@ -16,6 +16,7 @@ add_library(kneewear
   material/foundation_material.cc
   damage/damage_field.cc
   damage/creep.cc
+  damage/cross_shear.cc
   damage/damage_analysis.cc
   evolution/evolution_rule.cc
   driver/damage_driver.cc

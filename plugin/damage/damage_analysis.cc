@@ -19,14 +19,25 @@ CycleLoading calcCycleLoading(const ElasticFoundationContact& contact,
     loading.cycleDuration = cycleDuration;
     loading.archardIntegral.assign(n, 0.0);
     loading.meanPressure.assign(n, 0.0);
+    loading.crossShear.assign(n, {});
+    const std::vector<SimTK::UnitVec3>& normals = contact.getLayerSurface().normals;
     const double dt = cycleDuration / frames.size();
     for (const SimTK::State& s : frames)
         for (const ElementContact& c : contact.getContactReport(s).proximity) {
             if (!c.isInContact()) continue;
-            loading.archardIntegral[c.element] += c.pressure * c.slipVelocityInB.norm() * dt;
+            const double work = c.pressure * c.slipVelocityInB.norm() * dt;
+            loading.archardIntegral[c.element] += work;
             loading.meanPressure[c.element] += c.pressure / frames.size();
+            const auto [e1, e2] = calcTangentBasis(normals[c.element]);
+            loading.crossShear[c.element].add(work, ~e1 * c.slipVelocityInB, ~e2 * c.slipVelocityInB);
         }
     return loading;
+}
+
+std::pair<SimTK::UnitVec3, SimTK::UnitVec3> calcTangentBasis(const SimTK::UnitVec3& n) {
+    const SimTK::Vec3 axis = std::abs(n[0]) < 0.9 ? SimTK::Vec3(1, 0, 0) : SimTK::Vec3(0, 1, 0);
+    const SimTK::UnitVec3 e1(axis - (~axis * n) * n);
+    return {e1, SimTK::UnitVec3(n % e1)};
 }
 
 DamageState calcDamageCandidate(const DamageState& current, const CycleLoading& loading,

@@ -1,8 +1,10 @@
 // Inverse and damage analysis (method.md section 1, steps 3-4; section 4).
 //
 // Inverse analysis: from the states at n frames of one cycle, each element's
-// one-cycle Archard integral W_e = sum_i p_i |v_i| dt_i (Pa m) and mean
-// pressure pmean_e = sum_i p_i / n (Pa, over all frames, loaded or not).
+// one-cycle Archard integral W_e = sum_i p_i |v_i| dt_i (Pa m), mean
+// pressure pmean_e = sum_i p_i / n (Pa, over all frames, loaded or not) and
+// cross-shear tensor M_e = sum_i p_i |v_i| dt_i t_i t_i^T (damage/cross_shear.h)
+// of the slip directions t_i in the element's tangent basis.
 // Damage analysis: the state after N more cycles,
 //     wear'  = wear + N k W_e                                   (E4)
 //     S'     = S + N pmean_e,  Ncum' = Ncum + N
@@ -15,6 +17,7 @@
 
 #include "contact/elastic_foundation_contact.h"
 #include "damage/creep.h"
+#include "damage/cross_shear.h"
 #include "damage/damage_field.h"
 
 namespace kneewear {
@@ -24,7 +27,14 @@ struct CycleLoading {
     double cycleDuration = 0;                    ///< T (s)
     std::vector<double> archardIntegral;         ///< W_e = sum_i p_i |v_i| dt_i (Pa m)
     std::vector<double> meanPressure;            ///< pmean_e = sum_i p_i / n (Pa)
+    /// M_e in the element's basis (e1, e2) of calcTangentBasis (Pa m).
+    std::vector<CrossShearTensor> crossShear;
 };
+
+/// An element's tangent basis in the layer body's frame B: e1 is B's x axis
+/// projected on the element's plane (B's y where the element faces x), e2 =
+/// n x e1. Cross-shear orientations are angles from e1.
+std::pair<SimTK::UnitVec3, SimTK::UnitVec3> calcTangentBasis(const SimTK::UnitVec3& normalInB);
 
 /// Damage laws of a run. SI units.
 struct DamageLaws {

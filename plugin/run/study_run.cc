@@ -158,12 +158,24 @@ void writeInsertVtp(const std::string& path, Rig& rig, const SimulationView& vie
         wear[e] *= 1e3;
         creep[e] *= 1e3;
     }
+    // Cross-shear of this simulation's cycle; the orientation from the
+    // element's e1 (the insert's x projected, calcTangentBasis); 0 where it
+    // is undefined (no sliding, or CS = 0.5), which VTK's ASCII reader
+    // cannot take as NaN.
+    std::vector<double> crossShear(n), orientationDeg(n);
+    for (int e = 0; e < n; ++e) {
+        const CrossShear cs = calcCrossShear(view.loading.crossShear[e]);
+        crossShear[e] = cs.ratio;
+        orientationDeg[e] = cs.orientationDefined ? cs.orientation * 180 / SimTK::Pi : 0.0;
+    }
     writeVtp(path, insert,
              {{"wear_depth_mm", wear},
               {"creep_depth_mm", creep},
               {"damage_depth_mm", damage},
               {"peak_pressure_MPa", peak},
-              {"thickness_mm", thicknessMm}});
+              {"thickness_mm", thicknessMm},
+              {"cross_shear", crossShear},
+              {"principal_orientation_deg", orientationDeg}});
 }
 
 void writeEvolutionCsv(const std::string& path, const std::vector<std::string>& regionNames,
