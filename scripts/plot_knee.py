@@ -6,7 +6,9 @@ writes DIR/wear_volume.png (wear volume against cycles with the +-1 SD band of
 the wear factor), DIR/depth_area.png (damage depth and area per condyle) and
 DIR/damage_map.png (the insert's damage depth seen from above, i.e. from +z of
 the insert frame (x anterior), condyles labelled medial and lateral from the
-study's side (a left knee is medial at -y), each condyle's maximum marked). Runs with Debian's
+study's side (a left knee is medial at -y), each condyle's maximum marked) and
+DIR/cross_shear_map.png (the last simulated cycle's cross-shear per element,
+damage/cross_shear.h, with each condyle's work-weighted mean). Runs with Debian's
 /usr/bin/python3 (python3-matplotlib, numpy).
 """
 import csv
@@ -110,6 +112,25 @@ def main(out):
     ax.margins(0.08)
     fig.tight_layout()
     fig.savefig(f"{out}/damage_map.png", dpi=120)
+
+    if "cross_shear" in arrays:
+        cs = arrays["cross_shear"]
+        fig, ax = plt.subplots(figsize=(8, 5.8))
+        shade = ax.tripcolor(tri, facecolors=cs, cmap="magma", shading="flat", vmin=0, vmax=max(cs.max(), 1e-3))
+        fig.colorbar(shade, ax=ax, label="cross-shear CS (0: one direction, 0.5: all directions)")
+        # Each condyle's mean CS weighted by the damage it carries (where it wears).
+        for negative, side in halves:
+            name = ("medial" if negative == medial_negative else "lateral") if knee else "whole surface"
+            weight = damage[side]
+            mean = np.sum(cs[side] * weight) / weight.sum() if weight.sum() > 0 else 0.0
+            ax.text(np.mean(-centroids[side, 1]), centroids[:, 0].min(), f"{name}: mean {mean:.4f}", ha="center",
+                    va="top", fontsize=10)
+        ax.set(xlabel="medial-lateral -y (mm)" if knee else "-y (mm)",
+               ylabel="anterior-posterior x (mm)" if knee else "x (mm)", aspect="equal",
+               title="Cross-shear of the last simulated cycle, seen from above")
+        ax.margins(0.08)
+        fig.tight_layout()
+        fig.savefig(f"{out}/cross_shear_map.png", dpi=120)
 
 
 if __name__ == "__main__":
