@@ -17,6 +17,9 @@ add_library(kneewear
   damage/damage_field.cc
   damage/creep.cc
   damage/cross_shear.cc
+  damage/law_curve.cc
+  damage/wear_law.cc
+  damage/law_registry.cc
   damage/damage_analysis.cc
   evolution/evolution_rule.cc
   driver/damage_driver.cc

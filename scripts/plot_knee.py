@@ -45,16 +45,20 @@ def read_vtp(path):
 def main(out):
     col, mc, regions = read_evolution(out)
     summary = json.load(open(f"{out}/summary.json"))
-    k, sd = summary["wear_factor_mm3_per_Nm"], summary["wear_factor_sd_mm3_per_Nm"]
+    # A constant-k law has its factor and SD; other wear laws have no band.
+    k, sd = summary.get("wear_factor_mm3_per_Nm"), summary.get("wear_factor_sd_mm3_per_Nm", 0)
+    law = summary.get("wear_law", "archard")
     implant = summary["fingerprint"]["study"].get("implant", {})
     knee = set(regions) == {"medial", "lateral"} and "side" in implant
 
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     volume = col("total_wear_volume_mm3")
-    ax.plot(mc, volume, "o-", color="C0", label=f"predicted, k = {k:.3g} mm$^3$/(N m)")
+    ax.plot(mc, volume, "o-", color="C0",
+            label=f"predicted, k = {k:.3g} mm$^3$/(N m)" if k else f"predicted, wear law {law}")
     # Archard wear volume is proportional to k, so +-1 SD of k scales it.
-    ax.fill_between(mc, volume * (k - sd) / k, volume * (k + sd) / k, color="C0", alpha=0.2,
-                    label=f"k +- 1 SD ({sd:.2g} mm$^3$/(N m))")
+    if k and sd:
+        ax.fill_between(mc, volume * (k - sd) / k, volume * (k + sd) / k, color="C0", alpha=0.2,
+                        label=f"k +- 1 SD ({sd:.2g} mm$^3$/(N m))")
     ax.plot(mc, col("total_damage_volume_mm3"), "s--", color="C3", label="damage (wear + creep)")
     ax.set(xlabel="cycles (Mc)", ylabel="volume (mm$^3$)", title="Insert wear volume")
     ax.legend()
@@ -69,8 +73,9 @@ def main(out):
         # Wear depth scales with k; creep does not: the band moves the wear
         # share of the deepest element's damage by +-1 SD (approximate where
         # the deepest element changes with k).
-        ax_d.fill_between(mc, damage - wear * sd / k, damage + wear * sd / k, color=color, alpha=0.15,
-                          label=f"{region} k +- 1 SD")
+        if k and sd:
+            ax_d.fill_between(mc, damage - wear * sd / k, damage + wear * sd / k, color=color, alpha=0.15,
+                              label=f"{region} k +- 1 SD")
         ax_a.plot(mc, col(f"{region}_damage_area_mm2"), "o-", color=color, label=region)
     per = "per condyle" if knee else "per region"
     ax_d.set(xlabel="cycles (Mc)", ylabel="depth (mm)", title=f"Maximum depth {per}")

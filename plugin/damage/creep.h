@@ -20,7 +20,17 @@
 // J. Biomed. Mater. Res. 39:261-265.
 // Pitfall: the bracket is negative for t below about 25 s (the fit's range
 // ends there); it is clamped at zero, so creep starts after a few cycles.
+//
+// TabulatedCreep: the user's measured creep strain eps(t, p) at times t_j
+// (s, ascending, > 0) and pressures p_k (Pa, ascending, > 0), used in place of
+// the fit: linear in log10 t between rows (the fit's own form) and linear in
+// p between columns; beyond the last time extrapolated along the last two
+// rows' log-slope, before the first time proportional to t / t_0, below the
+// first pressure proportional to p / p_0 (zero strain without load), beyond
+// the last held proportional to p. Never negative.
 #pragma once
+
+#include <vector>
 
 namespace kneewear {
 
@@ -34,5 +44,16 @@ struct LeePienkowskiCreep {
 /// Creep strain (-) after total time t (s) under time-averaged pressure
 /// pbar (Pa). Zero for t <= 0 and where the bracket is negative.
 double calcCreepStrain(const LeePienkowskiCreep& law, double totalTime, double meanPressure);
+
+/// Measured creep strain (-) against time (s) and pressure (Pa).
+struct TabulatedCreep {
+    std::vector<double> time;                  ///< t_j (s), ascending, > 0
+    std::vector<double> pressure;              ///< p_k (Pa), ascending, > 0
+    std::vector<std::vector<double>> strain;   ///< strain[j][k] at (t_j, p_k) (-), >= 0
+    /// Throws std::invalid_argument naming the row, column and value.
+    void validate() const;
+};
+
+double calcCreepStrain(const TabulatedCreep& law, double totalTime, double meanPressure);
 
 }  // namespace kneewear

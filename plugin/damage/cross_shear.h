@@ -16,9 +16,31 @@
 // orientation), an A x B rectangle min(A, B) / (A + B). (Another convention
 // in the literature splits sliding distance only, with |cos| and |sin| of
 // the angle to the principal direction; it gives other numbers.)
+//
+// Convention DistanceSplit: pressure is ignored; the principal orientation
+// phi is the major eigenvector of sum_i s_i t_i t_i^T with s_i = |v_i| dt_i,
+// and each step's distance is split along and across it,
+//     CS = sum_i s_i |sin(theta_i - phi)| / sum_i s_i (|cos(theta_i - phi)| + |sin(theta_i - phi)|).
+// Both give 0, 0.5 and min(A, B) / (A + B) for the paths above; they differ
+// when pressure varies along the path or steps run oblique to phi.
 #pragma once
 
+#include <string>
+#include <vector>
+
 namespace kneewear {
+
+enum class CrossShearConvention { WorkWeightedTensor, DistanceSplit };
+/// "work-weighted-tensor" or "distance-split".
+const char* getName(CrossShearConvention convention);
+/// The inverse of getName. Throws std::invalid_argument naming the legal names.
+CrossShearConvention parseCrossShearConvention(const std::string& name);
+
+/// One frame of an element's sliding: pressure (Pa), distance |v| dt (m) and
+/// the unit slip direction (d1, d2) in the element's tangent basis.
+struct SlidingStep {
+    double pressure = 0, distance = 0, d1 = 0, d2 = 0;
+};
 
 /// M = sum w t t^T in an element's tangent basis (e1, e2), accumulated
 /// frame by frame. Units of w (here Pa m: the Archard integrand).
@@ -36,5 +58,8 @@ struct CrossShear {
 
 /// The cross-shear and principal orientation of M (closed-form 2 x 2 eigenproblem).
 CrossShear calcCrossShear(const CrossShearTensor& M);
+
+/// Cross-shear of one element's steps in the DistanceSplit convention.
+CrossShear calcDistanceSplitCrossShear(const std::vector<SlidingStep>& steps);
 
 }  // namespace kneewear

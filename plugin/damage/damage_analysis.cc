@@ -1,6 +1,7 @@
 #include "damage/damage_analysis.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -20,16 +21,22 @@ CycleLoading calcCycleLoading(const ElasticFoundationContact& contact,
     loading.archardIntegral.assign(n, 0.0);
     loading.meanPressure.assign(n, 0.0);
     loading.crossShear.assign(n, {});
+    loading.slidingDistance.assign(n, 0.0);
+    loading.sliding.assign(n, {});
     const std::vector<SimTK::UnitVec3>& normals = contact.getLayerSurface().normals;
     const double dt = cycleDuration / frames.size();
     for (const SimTK::State& s : frames)
         for (const ElementContact& c : contact.getContactReport(s).proximity) {
             if (!c.isInContact()) continue;
-            const double work = c.pressure * c.slipVelocityInB.norm() * dt;
+            const double speed = c.slipVelocityInB.norm(), work = c.pressure * speed * dt;
             loading.archardIntegral[c.element] += work;
             loading.meanPressure[c.element] += c.pressure / frames.size();
+            loading.slidingDistance[c.element] += speed * dt;
             const auto [e1, e2] = calcTangentBasis(normals[c.element]);
-            loading.crossShear[c.element].add(work, ~e1 * c.slipVelocityInB, ~e2 * c.slipVelocityInB);
+            const double v1 = ~e1 * c.slipVelocityInB, v2 = ~e2 * c.slipVelocityInB, vt = std::hypot(v1, v2);
+            loading.crossShear[c.element].add(work, v1, v2);
+            loading.sliding[c.element].push_back(
+                {c.pressure, speed * dt, vt > 0 ? v1 / vt : 0.0, vt > 0 ? v2 / vt : 0.0});
         }
     return loading;
 }
@@ -54,15 +61,27 @@ DamageState calcDamageCandidate(const DamageState& current, const CycleLoading& 
     DamageState next = current;
     next.cycles = current.cycles + cycles;
     const double totalTime = loading.cycleDuration * next.cycles;
+    std::vector<double> factor, integral;
+    if (laws.wearLaw) laws.wearLaw->calcWearRates(loading, factor, integral);
     for (int e = 0; e < n; ++e) {
-        next.wearDepth[e] += calcArchardWearDepth(laws.wearFactor, cycles * loading.archardIntegral[e]);
+        next.wearDepth[e] += laws.wearLaw ? factor[e] * (cycles * integral[e])
+                                          : calcArchardWearDepth(laws.wearFactor, cycles * loading.archardIntegral[e]);
         next.pressureCycleSum[e] += cycles * loading.meanPressure[e];
         next.creepDepth[e] =
             laws.creepEnabled && next.cycles > 0
-                ? calcCreepStrain(laws.creep, totalTime, next.pressureCycleSum[e] / next.cycles) * thickness[e]
+                ? calcCreepStrain(laws, totalTime, next.pressureCycleSum[e] / next.cycles) * thickness[e]
                 : 0.0;
     }
     return next;
+}
+
+double calcCreepStrain(const DamageLaws& laws, double totalTime, double meanPressure) {
+    return laws.creepTable ? calcCreepStrain(*laws.creepTable, totalTime, meanPressure)
+                           : calcCreepStrain(laws.creep, totalTime, meanPressure);
+}
+
+CrossShearConvention getCrossShearConvention(const DamageLaws& laws) {
+    return laws.wearLaw ? laws.wearLaw->getCrossShearConvention() : CrossShearConvention::WorkWeightedTensor;
 }
 
 std::vector<DamageMeasures> calcDamageMeasures(const DamageState& state, const SurfaceMesh& layer,

@@ -7,18 +7,22 @@
 // of the slip directions t_i in the element's tangent basis.
 // Damage analysis: the state after N more cycles,
 //     wear'  = wear + N k W_e                                   (E4)
+//              or factor_e (N integral_e) of another wear law (wear_law.h)
 //     S'     = S + N pmean_e,  Ncum' = Ncum + N
-//     creep' = eps_creep(T Ncum', S' / Ncum') h_e               (E5)
+//     creep' = eps_creep(T Ncum', S' / Ncum') h_e               (E5, or a table)
 // Measures: per region and total, wear/damage volume sum delta_e A_e, depth
 // max delta_e, area sum A_e over elements deeper than a detection threshold.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "contact/elastic_foundation_contact.h"
 #include "damage/creep.h"
 #include "damage/cross_shear.h"
 #include "damage/damage_field.h"
+#include "damage/wear_law.h"
 
 namespace kneewear {
 
@@ -29,6 +33,11 @@ struct CycleLoading {
     std::vector<double> meanPressure;            ///< pmean_e = sum_i p_i / n (Pa)
     /// M_e in the element's basis (e1, e2) of calcTangentBasis (Pa m).
     std::vector<CrossShearTensor> crossShear;
+    /// S_e = sum over frames in contact of |v_i| dt (m): the area law's integral.
+    std::vector<double> slidingDistance;
+    /// Each element's frames in contact, in frame order (wear_law.h's laws
+    /// that need more than the sums above).
+    std::vector<std::vector<SlidingStep>> sliding;
 };
 
 /// An element's tangent basis in the layer body's frame B: e1 is B's x axis
@@ -38,10 +47,19 @@ std::pair<SimTK::UnitVec3, SimTK::UnitVec3> calcTangentBasis(const SimTK::UnitVe
 
 /// Damage laws of a run. SI units.
 struct DamageLaws {
-    double wearFactor = 0;        ///< Archard k (m^3/(N m)); convert mm^3/(N m) at the edge
-    bool creepEnabled = true;     ///< add E5 creep to the damage
-    LeePienkowskiCreep creep;
+    double wearFactor = 0;        ///< Archard1953Wear's k (m^3/(N m)); convert mm^3/(N m) at the edge
+    /// Another wear law in place of the constant k (null: Archard1953Wear).
+    std::shared_ptr<const WearLaw> wearLaw;
+    bool creepEnabled = true;     ///< add creep to the damage
+    LeePienkowskiCreep creep;     ///< E5's constants, unless creepTable is set
+    std::optional<TabulatedCreep> creepTable;  ///< measured creep in place of E5
 };
+
+/// Creep strain (-) of `laws` after total time t (s) under mean pressure pbar (Pa).
+double calcCreepStrain(const DamageLaws& laws, double totalTime, double meanPressure);
+/// The cross-shear convention `laws` use (the work-weighted tensor for laws
+/// that use none).
+CrossShearConvention getCrossShearConvention(const DamageLaws& laws);
 
 /// Inverse analysis: frames are states realized to Velocity at
 /// t_i = t_0 + i T / n, i = 0..n-1, of one periodic cycle of duration T (s);

@@ -10,6 +10,7 @@
 
 #include "common/fnv1a.h"
 #include "common/input_error.h"
+#include "damage/law_registry.h"
 #include "io/study_section.h"
 
 namespace kneewear {
@@ -194,7 +195,7 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
     s.station = top.sub("station");
     if (!s.station.is_null() && !s.station.is_object())
         throw InputError(file, "field 'station' is not a table", "Write the rig's parameters as [station]");
-    top.declare({"implant", "waveforms", "material", "wear", "evolution", "run"});
+    top.declare({"implant", "waveforms", "material", "wear", "creep", "evolution", "run"});
     if (root.is_object())
         for (const auto& [key, value] : root.items())
             if (value.is_object()) s.sectionsGiven.push_back(key);
@@ -248,11 +249,27 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
 
     const json wearJ = top.sub("wear");
     StudySection wear(wearJ, "wear", file);
-    s.laws.wearFactor = wearFactorSiFromMm3PerNm(wear.number("factor_mm3_per_Nm", 2.59e-7, 0, 1));
-    s.wearFactorSd = wearFactorSiFromMm3PerNm(wear.number("factor_sd_mm3_per_Nm", 0.63e-7, 0, 1));
+    s.wearLawFields = readWearLaw(wear, s.laws);
+    const std::string law = s.wearLawFields["law"];
+    if (law == "archard")
+        s.wearFactorSd = wearFactorSiFromMm3PerNm(wear.number("factor_sd_mm3_per_Nm", 0.63e-7, 0, 1));
+    else
+        for (const char* archardOnly : {"factor_mm3_per_Nm", "factor_sd_mm3_per_Nm"})
+            if (wearJ.contains(archardOnly))
+                throw InputError(file, "field '" + wear.path(archardOnly) + "' belongs to law 'archard', not '" + law + "'",
+                                 "Give law '" + law + "' its own constants (README: wear laws)");
     s.laws.creepEnabled = wear.flag("creep", true);
     s.density = kilogramsPerCubicMetreFromGramsPerCubicCentimetre(wear.number("density_g_per_cm3", 0.943, 0.1, 10));
     wear.rejectUnknown();
+
+    const json creepJ = top.sub("creep");
+    StudySection creep(creepJ, "creep", file);
+    if (!creepJ.is_null() && !s.laws.creepEnabled)
+        throw InputError(file, "table 'creep' is given but field 'wear.creep' is false",
+                         "Remove one: wear.creep = false runs without creep");
+    const json creepFields = readCreepLaw(creep, s.laws);
+    if (!creepJ.is_null()) s.creepLawFields = creepFields;
+    creep.rejectUnknown();
 
     const json evoJ = top.sub("evolution");
     StudySection evo(evoJ, "evolution", file);
@@ -319,9 +336,7 @@ std::string describeStudy(const Study& s) {
                 {"youngs_modulus_MPa", megapascalsFromPascals(s.material.youngsModulus)},
                 {"poissons_ratio", s.material.poissonsRatio}}},
               {"wear",
-               {{"factor_mm3_per_Nm", wearFactorMm3PerNmFromSi(s.laws.wearFactor)},
-                {"factor_sd_mm3_per_Nm", wearFactorMm3PerNmFromSi(s.wearFactorSd)},
-                {"creep", s.laws.creepEnabled},
+               {{"creep", s.laws.creepEnabled},
                 {"density_g_per_cm3", gramsPerCubicCentimetreFromKilogramsPerCubicMetre(s.density)}}},
               {"evolution",
                {{"method", getName(s.evolution.method)},
@@ -333,6 +348,14 @@ std::string describeStudy(const Study& s) {
                 {"forward", s.dynamic ? "dynamic" : "quasi-static"},
                 {"equilibrium_jacobian", s.equilibriumJacobian},
                 {"detection_threshold_mm", s.detectionThreshold * 1e3}}}};
+    // The constant-k law as it always read (so earlier runs' fingerprints
+    // still match); another law with its own fields.
+    if (s.wearLawFields.is_object() && s.wearLawFields.value("law", "archard") != "archard")
+        j["wear"].update(s.wearLawFields);
+    else
+        j["wear"]["factor_mm3_per_Nm"] = wearFactorMm3PerNmFromSi(s.laws.wearFactor),
+        j["wear"]["factor_sd_mm3_per_Nm"] = wearFactorMm3PerNmFromSi(s.wearFactorSd);
+    if (!s.creepLawFields.is_null()) j["creep"] = s.creepLawFields;
     // Only what the run uses: a thickness or a backing, never a dummy of both.
     if (s.thickness) j["implant"]["thickness_mm"] = *s.thickness * 1e3;
     else j["implant"]["backing"] = s.backingMesh, j["implant"]["min_thickness_mm"] = s.minThickness * 1e3;

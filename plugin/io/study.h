@@ -81,7 +81,11 @@ struct Study {
     nlohmann::json station;               ///< [station]: the rig's own parameters, as written (null if absent)
 
     FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();  ///< [material]
-    DamageLaws laws;                      ///< [wear]: wearFactor in SI
+    DamageLaws laws;                      ///< [wear] and [creep] (damage/law_registry.h), SI
+    /// The wear law's fields as read, in the file's units ("law" and its constants).
+    nlohmann::json wearLawFields;
+    /// The creep law's fields as read; null when the study has no [creep] table.
+    nlohmann::json creepLawFields;
     double wearFactorSd = 0;              ///< one standard deviation of k (m^3/(N m))
     double density = 943;                 ///< polyethylene density (kg/m^3), for mass loss (GUR 1050: 0.943 g/cm^3)
     EvolutionRule evolution;              ///< [evolution]

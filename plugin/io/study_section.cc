@@ -32,6 +32,49 @@ double StudySection::number(const std::string& key, double fallback, double min,
     return x;
 }
 
+double StudySection::requiredNumber(const std::string& key, double min, double max, const std::string& why) {
+    if (!find(key)) fail(key, "is required " + why);
+    return number(key, 0, min, max);
+}
+
+std::vector<double> StudySection::numbers(const std::string& key, double min, double max) {
+    const std::vector<std::vector<double>> rows = numberRows(key, min, max, false);
+    return rows.empty() ? std::vector<double>{} : rows.front();
+}
+
+std::vector<std::vector<double>> StudySection::numberRows(const std::string& key, double min, double max) {
+    return numberRows(key, min, max, true);
+}
+
+std::vector<std::vector<double>> StudySection::numberRows(const std::string& key, double min, double max,
+                                                          bool nested) {
+    const json* v = find(key);
+    if (!v) return {};
+    const char* expected = nested ? "must be an array of arrays of numbers" : "must be an array of numbers";
+    if (!v->is_array()) fail(key, expected);
+    std::vector<std::vector<double>> rows;
+    auto readRow = [&](const json& row, size_t r) {
+        if (!row.is_array()) fail(key, expected);
+        std::vector<double> out;
+        for (size_t i = 0; i < row.size(); ++i) {
+            const json& e = row[i];
+            const std::string where = nested ? "[" + std::to_string(r) + "][" + std::to_string(i) + "]"
+                                             : "[" + std::to_string(i) + "]";
+            if (!e.is_number()) fail(key, where + " is " + e.dump() + "; " + expected);
+            const double x = e.get<double>();
+            if (!(x >= min && x <= max))
+                fail(key, where + " = " + e.dump() + " is outside [" + format(min) + ", " + format(max) + "]");
+            out.push_back(x);
+        }
+        rows.push_back(out);
+    };
+    if (nested)
+        for (size_t r = 0; r < v->size(); ++r) readRow((*v)[r], r);
+    else
+        readRow(*v, 0);
+    return rows;
+}
+
 int StudySection::integer(const std::string& key, int fallback, int min, int max) {
     const json* v = find(key);
     if (!v) return fallback;

@@ -28,6 +28,12 @@ public:
 
     /// A number in [min, max], or `fallback` when absent.
     double number(const std::string& key, double fallback, double min, double max);
+    /// A number in [min, max] that must be given; `why` ends the message ("by law 'table'").
+    double requiredNumber(const std::string& key, double min, double max, const std::string& why);
+    /// An array of numbers, each in [min, max]; empty when absent.
+    std::vector<double> numbers(const std::string& key, double min, double max);
+    /// An array of arrays of numbers (rows), each in [min, max]; empty when absent.
+    std::vector<std::vector<double>> numberRows(const std::string& key, double min, double max);
     /// A whole number in [min, max] (12, or 12.0; not 12.7), or `fallback` when absent.
     int integer(const std::string& key, int fallback, int min, int max);
     /// A string, one of `allowed` when that is not empty.
@@ -50,6 +56,7 @@ public:
 
 private:
     const nlohmann::json* find(const std::string& key);
+    std::vector<std::vector<double>> numberRows(const std::string& key, double min, double max, bool nested);
     [[noreturn]] void fail(const std::string& key, const std::string& what) const;
 
     nlohmann::json m_j;

@@ -144,7 +144,7 @@ void writeSimulationFrames(const std::string& base, const Rig& rig, const Simula
     writeStoAndCsv(base, "kneewear simulation frames", cols);
 }
 
-void writeInsertVtp(const std::string& path, Rig& rig, const SimulationView& view) {
+void writeInsertVtp(const std::string& path, Rig& rig, const SimulationView& view, CrossShearConvention convention) {
     const SurfaceMesh& insert = rig.getContact().getLayerSurface();
     const int n = insert.getNumElements();
     std::vector<double> peak(n, 0.0), thicknessMm = rig.getContact().getParameters().thickness;
@@ -158,13 +158,14 @@ void writeInsertVtp(const std::string& path, Rig& rig, const SimulationView& vie
         wear[e] *= 1e3;
         creep[e] *= 1e3;
     }
-    // Cross-shear of this simulation's cycle; the orientation from the
+    // Cross-shear of this simulation's cycle in the wear law's convention; the orientation from the
     // element's e1 (the insert's x projected, calcTangentBasis); 0 where it
     // is undefined (no sliding, or CS = 0.5), which VTK's ASCII reader
     // cannot take as NaN.
     std::vector<double> crossShear(n), orientationDeg(n);
+    const std::vector<CrossShear> all = calcCrossShears(view.loading, convention);
     for (int e = 0; e < n; ++e) {
-        const CrossShear cs = calcCrossShear(view.loading.crossShear[e]);
+        const CrossShear& cs = all[e];
         crossShear[e] = cs.ratio;
         orientationDeg[e] = cs.orientationDefined ? cs.orientation * 180 / SimTK::Pi : 0.0;
     }
@@ -283,7 +284,7 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
     const auto onStep = [&](const StepRecord& step, const SimulationView& view) {
         const std::string base = outDir + "/" + formatSimulationName(step.simulation);
         writeSimulationFrames(base, rig, view);
-        writeInsertVtp(base + "_insert.vtp", rig, view);
+        writeInsertVtp(base + "_insert.vtp", rig, view, getCrossShearConvention(study.laws));
         progress.onStep(step);
     };
     DamageDriver driver(rig, settings);
@@ -317,10 +318,13 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
                               {"resumed", options.resume},
                               {"wall_seconds", wall},
                               {"peak_memory_MB", memory},
-                              {"wear_factor_mm3_per_Nm", wearFactorMm3PerNmFromSi(study.laws.wearFactor)},
-                              {"wear_factor_sd_mm3_per_Nm", wearFactorMm3PerNmFromSi(study.wearFactorSd)},
+                              {"wear_law", study.laws.wearLaw ? study.laws.wearLaw->getName() : "archard"},
                               {"density_g_per_cm3", gramsPerCubicCentimetreFromKilogramsPerCubicMetre(study.density)},
                               {"fingerprint", nlohmann::json::parse(settings.fingerprint)}};
+    if (!study.laws.wearLaw) {
+        summary["wear_factor_mm3_per_Nm"] = wearFactorMm3PerNmFromSi(study.laws.wearFactor);
+        summary["wear_factor_sd_mm3_per_Nm"] = wearFactorMm3PerNmFromSi(study.wearFactorSd);
+    }
     if (!stopped.empty()) summary["stopped_because"] = stopped;
     summary["resume_changes"] = nlohmann::json::parse(result.resumeChanges);
     if (!result.steps.empty()) {

@@ -111,6 +111,69 @@ TEST(AmtiStudy, ALeftAndARightKneeWearAlikeCondyleByCondyle) {
     EXPECT_GT(std::abs(leftMedial / leftLateral - 1), 0.01);
 }
 
+// Issue 16: with a wear factor rising with cross-shear, the IE rotation is
+// what makes the AMTI insert wear faster than its sliding alone would: as the
+// IE amplitude goes to zero each condyle's work-weighted cross-shear falls,
+// and so does the wear of a k(CS) law, both monotonically, and faster than a
+// constant k's (the sagittal motion alone still slides).
+TEST(AmtiStudy, LessInternalExternalRotationMeansLessCrossShearAndLessCrossShearWear) {
+    const double k0 = wearFactorSiFromMm3PerNm(2.59e-7), k1 = 10 * k0;  // k = k0 + k1 CS
+    LawCurve rising;
+    rising.a = k0, rising.b = k1;
+    DamageLaws crossShearLaw;
+    crossShearLaw.wearLaw =
+        std::make_shared<CrossShearArchardWear>(rising, std::nullopt, CrossShearConvention::WorkWeightedTensor);
+    struct Outcome {
+        std::vector<double> crossShear;  // per condyle, work-weighted mean
+        double constantWear = 0, crossShearWear = 0;
+    };
+    auto run = [&](double amplitude) {
+        Study s = makeDefaultStudy(nullptr);
+        s.columns.at("ie").scale = amplitude;
+        AmtiStation station(makeAmtiStationSpec(s));
+        DriverSettings settings;
+        settings.laws.wearFactor = k0;
+        settings.laws.creepEnabled = false;
+        settings.evolution.method = EvolutionRule::Method::None;
+        settings.totalCycles = 1e6;
+        settings.framesPerCycle = 50;
+        Outcome out;
+        const ContactRegions& regions = station.getContact().getParameters().regions;
+        const int n = station.getContact().getNumElements();
+        auto onStep = [&](const StepRecord&, const SimulationView& view) {
+            const std::vector<CrossShear> cs = calcCrossShears(view.loading, CrossShearConvention::WorkWeightedTensor);
+            std::vector<double> work(regions.names.size(), 0.0), weighted(regions.names.size(), 0.0);
+            for (int e = 0; e < n; ++e) {
+                work[regions.labels[e]] += view.loading.archardIntegral[e];
+                weighted[regions.labels[e]] += view.loading.archardIntegral[e] * cs[e].ratio;
+            }
+            for (size_t r = 0; r < work.size(); ++r) out.crossShear.push_back(weighted[r] / work[r]);
+            const std::vector<double> h(n, 6e-3);
+            for (const auto& [laws, wear] : {std::pair{&settings.laws, &out.constantWear},
+                                            std::pair{&crossShearLaw, &out.crossShearWear}}) {
+                const DamageState d = calcDamageCandidate(DamageState(n), view.loading, 1e6, *laws, h);
+                for (int e = 0; e < n; ++e) *wear += d.wearDepth[e] * station.getContact().getLayerSurface().areas[e];
+            }
+        };
+        DamageDriver(station, settings).run(false, onStep);
+        return out;
+    };
+    std::vector<Outcome> outcomes;
+    for (double amplitude : {1.0, 0.5, 0.25, 0.0}) outcomes.push_back(run(amplitude));
+    for (size_t i = 1; i < outcomes.size(); ++i) {
+        const Outcome &wider = outcomes[i - 1], &narrower = outcomes[i];
+        for (size_t r = 0; r < narrower.crossShear.size(); ++r)
+            EXPECT_LT(narrower.crossShear[r], wider.crossShear[r]) << "condyle " << r << ", step " << i;
+        EXPECT_LT(narrower.crossShearWear, wider.crossShearWear) << "step " << i;
+        // The k(CS) law's share above k0 falls too: its wear falls faster than sliding's.
+        EXPECT_LT(narrower.crossShearWear / narrower.constantWear, wider.crossShearWear / wider.constantWear);
+    }
+    // Measured: CS 0.0016 / 0.0048 (condyles) at the default IE, 4e-6 without
+    // IE; the k(CS) law's surcharge over k0 falls from 3.2 % to 0.
+    EXPECT_GT(outcomes.front().crossShearWear / outcomes.front().constantWear, 1.01);
+    EXPECT_LT(outcomes.back().crossShearWear / outcomes.back().constantWear, 1.001);
+}
+
 // The right knee on the ISO station stopped in simulation 6 (3.7 kc): the
 // worn static pose stalled Newton at a kink (residual si = -4.0 N of 168 N),
 // until the static pose relaxed to rest first (QuasiStaticEquilibrium::relax).
