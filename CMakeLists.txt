@@ -94,6 +94,7 @@ install(FILES scripts/plot_knee.py scripts/plot_cylinder.py scripts/plot_check.p
 install(FILES rigs/amti/default.toml rigs/amti/default_waveforms.csv rigs/amti/invivo_like_waveforms.csv DESTINATION ${KNEEWEAR_DATA_DESTINATION}/rigs/amti)
 install(FILES rigs/iso14243/default.toml rigs/iso14243/default_waveforms.csv rigs/iso14243/invivo_like_waveforms.csv
         DESTINATION ${KNEEWEAR_DATA_DESTINATION}/rigs/iso14243)
+install(FILES rigs/pin_on_plate/default.toml DESTINATION ${KNEEWEAR_DATA_DESTINATION}/rigs/pin_on_plate)
 install(DIRECTORY rigs/amti/sweeps/ DESTINATION ${KNEEWEAR_DATA_DESTINATION}/rigs/amti/sweeps FILES_MATCHING PATTERN "*.toml")
 install(DIRECTORY meshes/default/ DESTINATION ${KNEEWEAR_DATA_DESTINATION}/meshes/default FILES_MATCHING PATTERN "*.stl")
 install(EXPORT kneewearTargets NAMESPACE kneewear::

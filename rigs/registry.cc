@@ -13,6 +13,7 @@
 #include "common/installation.h"
 #include "common/input_error.h"
 #include "iso14243/iso14243_study.h"
+#include "pin_on_plate/pin_on_plate.h"
 
 namespace kneewear {
 namespace {
@@ -30,6 +31,14 @@ std::vector<RigType>& updRigTypes() {
          [](const Study& s, std::vector<std::string>* w) -> std::unique_ptr<Rig> {
              return std::make_unique<Iso14243Station>(makeIso14243StationSpec(s, w));
          }},
+        {"pin-on-plate",
+         "Pin-on-plate wear tester: a flat polyethylene pin on a CoCr plate moving along a linear, rectangular, "
+         "circular or elliptical path; for wear-law constants (kneewear calibrate wear)",
+         getDataDirectory() + "/rigs/pin_on_plate/default.toml",
+         [](const Study& s, std::vector<std::string>*) -> std::unique_ptr<Rig> {
+             return std::make_unique<PinOnPlateRig>(makePinOnPlateSpec(s));
+         },
+         {"station", "material", "wear", "creep", "evolution", "run"}},
     };
     return types;
 }

@@ -84,6 +84,24 @@ CrossShearConvention getCrossShearConvention(const DamageLaws& laws) {
     return laws.wearLaw ? laws.wearLaw->getCrossShearConvention() : CrossShearConvention::WorkWeightedTensor;
 }
 
+std::vector<CycleSlidingSummary> calcCycleSlidingSummaries(const CycleLoading& loading, const ContactRegions& regions,
+                                                           CrossShearConvention convention) {
+    const std::vector<CrossShear> cs = calcCrossShears(loading, convention);
+    std::vector<CycleSlidingSummary> out(regions.names.size() + 1);
+    std::vector<double> work(out.size(), 0.0);
+    for (size_t e = 0; e < cs.size(); ++e) {
+        const double w = loading.archardIntegral[e];
+        for (size_t r : {static_cast<size_t>(regions.labels[e]), out.size() - 1}) {
+            work[r] += w;
+            out[r].crossShear += w * cs[e].ratio;
+            out[r].slidingDistance += w * loading.slidingDistance[e];
+        }
+    }
+    for (size_t r = 0; r < out.size(); ++r)
+        if (work[r] > 0) out[r].crossShear /= work[r], out[r].slidingDistance /= work[r];
+    return out;
+}
+
 std::vector<DamageMeasures> calcDamageMeasures(const DamageState& state, const SurfaceMesh& layer,
                                                const ContactRegions& regions,
                                                double detectionThreshold) {

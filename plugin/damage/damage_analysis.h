@@ -73,6 +73,17 @@ DamageState calcDamageCandidate(const DamageState& current, const CycleLoading& 
                                 double cycles, const DamageLaws& laws,
                                 const std::vector<double>& thickness);
 
+/// One cycle's sliding of a region, weighted by each element's Archard
+/// integral W_e (its share of the frictional work).
+struct CycleSlidingSummary {
+    double crossShear = 0;       ///< sum W_e CS_e / sum W_e (-), CS in `convention`
+    double slidingDistance = 0;  ///< sum W_e S_e / sum W_e (m): distance slid in contact per cycle
+};
+
+/// Per region (in `regions.names` order) followed by the total.
+std::vector<CycleSlidingSummary> calcCycleSlidingSummaries(const CycleLoading& loading, const ContactRegions& regions,
+                                                           CrossShearConvention convention);
+
 /// Reported measures of one region (SI: m^3, m, m^2).
 struct DamageMeasures {
     double wearVolume = 0;    ///< sum delta_wear,e A_e (m^3)

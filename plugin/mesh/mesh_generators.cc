@@ -39,6 +39,16 @@ SurfaceMesh makeRectangleMesh(double lx, double ly, int nx, int ny) {
     return buildSurfaceMesh(v, t, "rectangle");
 }
 
+SurfaceMesh makeDiscMesh(double radius, int cells, const SimTK::Vec3& normal) {
+    std::vector<SimTK::Vec3> v;
+    std::vector<std::array<int, 3>> t;
+    appendGridPatch(v, t, cells, cells, [&](double u, double w) {
+        const double X = 2 * u - 1, Y = 2 * w - 1;
+        return SimTK::Vec3(radius * X * std::sqrt(1 - Y * Y / 2), radius * Y * std::sqrt(1 - X * X / 2), 0);
+    }, normal);
+    return buildSurfaceMesh(v, t, "disc");
+}
+
 SurfaceMesh makeSlabMesh(double lx, double ly, double thickness, int nx, int ny) {
     std::vector<SimTK::Vec3> v;
     std::vector<std::array<int, 3>> t;

@@ -20,6 +20,11 @@ void appendGridPatch(std::vector<SimTK::Vec3>& vertices, std::vector<std::array<
 /// +z, nx x ny cells of two triangles each.
 SurfaceMesh makeRectangleMesh(double lx, double ly, int nx, int ny);
 
+/// Flat disc of `radius` about the origin in the plane z = 0, facing
+/// `normal` (+z or -z): a cells x cells square grid mapped onto the disc
+/// (x = X sqrt(1 - Y^2/2), y = Y sqrt(1 - X^2/2)), so no triangle degenerates.
+SurfaceMesh makeDiscMesh(double radius, int cells, const SimTK::Vec3& normal = SimTK::Vec3(0, 0, 1));
+
 /// Closed box [-lx/2, lx/2] x [-ly/2, ly/2] x [-thickness, 0] whose top face
 /// is the nx x ny grid of makeRectangleMesh and whose other faces are coarse;
 /// outward normals. For contact models that need a closed manifold.

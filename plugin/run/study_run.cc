@@ -281,7 +281,10 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
         firstStart = false;
         progress.onStart(simulation, startCycles);
     };
+    std::vector<CycleSlidingSummary> lastSliding;  // of the last simulation this process ran
     const auto onStep = [&](const StepRecord& step, const SimulationView& view) {
+        lastSliding = calcCycleSlidingSummaries(view.loading, rig.getContact().getParameters().regions,
+                                                getCrossShearConvention(study.laws));
         const std::string base = outDir + "/" + formatSimulationName(step.simulation);
         writeSimulationFrames(base, rig, view);
         writeInsertVtp(base + "_insert.vtp", rig, view, getCrossShearConvention(study.laws));
@@ -329,7 +332,15 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
     summary["resume_changes"] = nlohmann::json::parse(result.resumeChanges);
     if (!result.steps.empty()) {
         const std::vector<DamageMeasures>& final = result.steps.back().measures;
-        for (size_t k = 0; k < regionNames.size(); ++k) summary[regionNames[k]] = toJson(final[k], cycles, study.density);
+        for (size_t k = 0; k < regionNames.size(); ++k) {
+            summary[regionNames[k]] = toJson(final[k], cycles, study.density);
+            if (lastSliding.size() == regionNames.size()) {
+                summary[regionNames[k]]["cross_shear"] = lastSliding[k].crossShear;
+                summary[regionNames[k]]["sliding_distance_per_cycle_mm"] = millimetresFromMetres(lastSliding[k].slidingDistance);
+            }
+        }
+        if (lastSliding.size() == regionNames.size())
+            summary["cross_shear_convention"] = getName(getCrossShearConvention(study.laws));
     }
     writeTextFile(outDir + "/summary.json", summary.dump(2) + "\n");
 
