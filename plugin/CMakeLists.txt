@@ -45,6 +45,7 @@ add_library(kneewear
   run/study_check.cc
   sweep/sweep_design.cc
   sweep/sweep_runner.cc
+  calibration/wear_calibration.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC

@@ -49,6 +49,7 @@ kneewear_add_test(cylinder_on_plate_closed_form_test rigs/cylinder/cylinder_on_p
 kneewear_add_test(cylinder_validation_test rigs/cylinder/cylinder_validation_test.cc)
 kneewear_add_test(cylinder_wear_laws_test rigs/cylinder/cylinder_wear_laws_test.cc)
 kneewear_add_test(pin_on_plate_test rigs/pin_on_plate/pin_on_plate_test.cc)
+kneewear_add_test(wear_calibration_test calibration/wear_calibration_test.cc)
 kneewear_add_test(periodic_spline_test io/periodic_spline_test.cc)
 kneewear_add_test(waveforms_test io/waveforms_test.cc)
 kneewear_add_test(study_test io/study_test.cc)
@@ -108,6 +109,10 @@ add_test(NAME kneewear_check
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/check)
 set_tests_properties(kneewear_check PROPERTIES LABELS unit TIMEOUT 300)
+add_test(NAME kneewear_calibrate_wear
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/calibrate)
+set_tests_properties(kneewear_calibrate_wear PROPERTIES LABELS unit TIMEOUT 300)
 kneewear_add_test(tibial_axes_test machine/tibial_axes_test.cc)
 kneewear_add_test(waveform_axis_test machine/waveform_axis_test.cc)
 

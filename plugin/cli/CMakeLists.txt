@@ -11,6 +11,7 @@ add_executable(kneewear_cli
   list_rigs.cc
   cycle_bench.cc
   sweep.cc
+  calibrate.cc
 )
 set_target_properties(kneewear_cli PROPERTIES OUTPUT_NAME kneewear)
 target_link_libraries(kneewear_cli PRIVATE kneewear kneewear_rig_indenter kneewear_rig_cylinder kneewear_rigs CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -31,6 +31,11 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out);
 int runStudy(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
              const StudyRunOptions& options, int threads, const std::vector<std::string>& plugins, std::ostream& out);
 
+/// `kneewear calibrate wear`: fits a cross-shear wear law's constants to the
+/// pin-on-plate tests of a calibration file, prints the fit and writes the
+/// law's [wear] section to `outFile`.
+int runWearCalibration(const std::string& calibrationPath, const std::string& outFile, std::ostream& out);
+
 /// `kneewear check`: makes the study's rig, solves its static pose and
 /// reports it (run/study_check.h) into `outDir`, as text or JSON on `out`.
 /// No static pose ends in std::runtime_error (exit 1) after the report.

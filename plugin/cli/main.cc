@@ -156,6 +156,15 @@ int main(int argc, char** argv) {
     validateCylinder->add_flag("--json", validateJson, "Print the table as JSON");
     validateCylinder->add_option("--out", outDir, "Folder for CSV files and PNG plots (none if not given)");
 
+    CLI::App* calibrate = app.add_subcommand("calibrate", "Fits a law's constants to measurements");
+    calibrate->require_subcommand(1);
+    CLI::App* calibrateWear = calibrate->add_subcommand(
+        "wear", "Fits a cross-shear wear law to pin-on-plate volume losses; writes its [wear] section");
+    std::string calibrationFile, calibrationOut = "calibrated_wear.toml";
+    calibrateWear->add_option("calibration", calibrationFile, "Calibration file (rigs/pin_on_plate/calibration_example.toml)")
+        ->required();
+    calibrateWear->add_option("--out", calibrationOut, "The [wear] section to write (TOML)");
+
     CLI::App* sweep = app.add_subcommand(
         "sweep", "Runs a sweep's variants (kneewear sweep SWEEP.toml --out DIR [--jobs N | --slurm [--dry-run]])");
     std::string sweepFile, sweepOut, sweepDir;
@@ -226,6 +235,7 @@ int main(int argc, char** argv) {
         if (sweep->parsed()) return kneewear::cli::runSweep(sweepFile, sweepOut, sweepOptions, std::cout);
         if (validateCylinder->parsed())
             return kneewear::cli::runCylinderValidation(validateJson, outDir, std::cout);
+        if (calibrateWear->parsed()) return kneewear::cli::runWearCalibration(calibrationFile, calibrationOut, std::cout);
     } catch (const kneewear::InputError& e) {
         std::cerr << "kneewear: error: " << e.what() << '\n';
         return kExitBadInput;

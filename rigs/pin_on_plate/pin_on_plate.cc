@@ -73,23 +73,32 @@ PinOnPlateSpec makePinOnPlateSpec(const Study& study) {
     spec.load = station.requiredNumber("load_N", 1e-6, 1e6, "by rig 'pin-on-plate'");
     spec.loadAmplitude = station.number("load_amplitude_N", 0, 0, 0.999 * spec.load);
     spec.pinRotationAmplitude = station.number("pin_rotation_deg", 0, 0, 180) * SimTK::Pi / 180;
-    const std::string shape = station.text("path", "", {"linear", "rectangle", "circle", "ellipse"});
-    if (shape.empty()) station.requiredNumber("path", 0, 0, "(\"linear\", \"rectangle\", \"circle\" or \"ellipse\")");
+    // The path is one table, so an override replaces all of it: --set
+    // 'station.path={shape="linear", stroke_mm=25.0, speed_mm_per_s=35.0}'.
+    const nlohmann::json pathJ = station.sub("path");
+    if (pathJ.is_null())
+        throw InputError(study.source, "table 'station.path' is required by rig 'pin-on-plate'",
+                         "e.g. path = { shape = \"rectangle\", side_a_mm = 25.0, side_b_mm = 10.0, speed_mm_per_s = 35.0 }");
+    StudySection pathSection(pathJ, station.path("path"), study.source);
+    const std::string shape = pathSection.text("shape", "", {"linear", "rectangle", "circle", "ellipse"});
+    if (shape.empty())
+        pathSection.requiredNumber("shape", 0, 0, "(\"linear\", \"rectangle\", \"circle\" or \"ellipse\")");
     PlatePath& path = spec.path;
     const std::string why = "by path '" + shape + "'";
     if (shape == "linear") {
         path.shape = PlatePath::Shape::Linear;
-        path.a = station.requiredNumber("stroke_mm", 1e-3, 1e4, why) * mm;
+        path.a = pathSection.requiredNumber("stroke_mm", 1e-3, 1e4, why) * mm;
     } else if (shape == "circle") {
         path.shape = PlatePath::Shape::Circle;
-        path.a = station.requiredNumber("diameter_mm", 1e-3, 1e4, why) * mm;
+        path.a = pathSection.requiredNumber("diameter_mm", 1e-3, 1e4, why) * mm;
     } else {
         path.shape = shape == "rectangle" ? PlatePath::Shape::Rectangle : PlatePath::Shape::Ellipse;
-        path.a = station.requiredNumber("side_a_mm", 1e-3, 1e4, why) * mm;
-        path.b = station.requiredNumber("side_b_mm", 1e-3, 1e4, why) * mm;
+        path.a = pathSection.requiredNumber("side_a_mm", 1e-3, 1e4, why) * mm;
+        path.b = pathSection.requiredNumber("side_b_mm", 1e-3, 1e4, why) * mm;
     }
-    if (path.shape == PlatePath::Shape::Ellipse) path.cycle = station.requiredNumber("cycle_s", 1e-3, 1e4, why);
-    else path.speed = station.requiredNumber("speed_mm_per_s", 1e-3, 1e5, why) * mm;
+    if (path.shape == PlatePath::Shape::Ellipse) path.cycle = pathSection.requiredNumber("cycle_s", 1e-3, 1e4, why);
+    else path.speed = pathSection.requiredNumber("speed_mm_per_s", 1e-3, 1e5, why) * mm;
+    pathSection.rejectUnknown();
     station.rejectUnknown();
     spec.material = study.material;
     return spec;

@@ -104,11 +104,15 @@ TEST(PinOnPlate, TheStudyNamesItsFieldsInTheirUnits) {
     EXPECT_NEAR(spec.path.speed, 0.035, 1e-15);
     EXPECT_NEAR(spec.path.calcCycleDuration(), 2.0, 1e-12);  // 70 mm at 35 mm/s
     EXPECT_EQ(makeRig(study)->getName(), "pin-on-plate");
-    expectInputError([&] { makeRig(readStudy(source + "/rigs/pin_on_plate/default.toml", {"station.path=\"square\""})); },
-                     {"station.path", "\"rectangle\""});
+    expectInputError([&] { makeRig(readStudy(source + "/rigs/pin_on_plate/default.toml", {"station.path.shape=\"square\""})); },
+                     {"station.path.shape", "\"rectangle\""});
     Study noSpeed = study;
-    noSpeed.station.erase("speed_mm_per_s");
-    expectInputError([&] { makePinOnPlateSpec(noSpeed); }, {"station.speed_mm_per_s", "required by path 'rectangle'"});
+    noSpeed.station["path"].erase("speed_mm_per_s");
+    expectInputError([&] { makePinOnPlateSpec(noSpeed); },
+                     {"station.path.speed_mm_per_s", "required by path 'rectangle'"});
+    expectInputError(
+        [&] { makeRig(readStudy(source + "/rigs/pin_on_plate/default.toml", {"station.path.stroke_mm=20.0"})); },
+        {"unknown field 'station.path.stroke_mm'"});
     expectInputError([&] { makeRig(readStudy(source + "/rigs/pin_on_plate/default.toml", {"implant.side=\"right\""})); },
                      {"implant", "pin-on-plate"});
 }
