@@ -70,6 +70,10 @@ PinOnPlateSpec makePinOnPlateSpec(const Study& study) {
     spec.pinDiameter = station.requiredNumber("pin_diameter_mm", 0.1, 1e3, "by rig 'pin-on-plate'") * mm;
     spec.pinLength = station.requiredNumber("pin_length_mm", 0.1, 1e3, "by rig 'pin-on-plate'") * mm;
     spec.pinCells = station.integer("pin_cells", spec.pinCells, 2, 400);
+    spec.pinEndRadius = station.number("pin_end_radius_mm", 0, 0, 1e4) * mm;
+    if (spec.pinEndRadius > 0 && spec.pinEndRadius < spec.pinDiameter / 2)
+        throw InputError(study.source, "field 'station.pin_end_radius_mm' is below the pin's radius",
+                         "Give 0 for a flat end or a radius >= pin_diameter_mm / 2");
     spec.load = station.requiredNumber("load_N", 1e-6, 1e6, "by rig 'pin-on-plate'");
     spec.loadAmplitude = station.number("load_amplitude_N", 0, 0, 0.999 * spec.load);
     spec.pinRotationAmplitude = station.number("pin_rotation_deg", 0, 0, 180) * SimTK::Pi / 180;
@@ -139,6 +143,12 @@ PinOnPlateRig::PinOnPlateRig(const PinOnPlateSpec& spec) : m_spec(spec), m_model
     const double margin = 2 * spec.pinDiameter;
     SurfaceMesh plate = makeRectangleMesh(hi[0] - lo[0] + margin, hi[1] - lo[1] + margin, 2, 2);
     SurfaceMesh face = makeDiscMesh(spec.pinDiameter / 2, spec.pinCells, SimTK::Vec3(0, 0, -1));
+    if (spec.pinEndRadius > 0) {  // lift the disc onto the cap z = R - sqrt(R^2 - r^2)
+        const double R = spec.pinEndRadius;
+        std::vector<SimTK::Vec3> vertices = face.vertices;
+        for (SimTK::Vec3& v : vertices) v[2] = R - std::sqrt(std::max(0.0, R * R - v[0] * v[0] - v[1] * v[1]));
+        face = buildSurfaceMesh(vertices, face.triangles, "spherical pin end");
+    }
     m_damage = std::make_shared<DamageField>(face.getNumElements());
     ElasticFoundationParameters params;
     params.material = spec.material;

@@ -1,4 +1,4 @@
-// Pin-on-plate wear tester: a flat-ended polyethylene pin pressed onto a
+// Pin-on-plate wear tester: a flat-ended or spherical polyethylene pin pressed onto a
 // CoCr plate that moves along a path under the pin, the test that wear
 // factors and their cross-shear dependence are measured on (Wang 1997;
 // Kang et al. 2008). The pin's face is the elastic-foundation layer (its
@@ -17,8 +17,9 @@
 // Outputs: the insert measures (wear volume = the pin's volume loss), its
 // cross-shear and sliding distance per cycle (summary.json), with CS of a
 // rectangle at constant load min(A, B) / (A + B) (cross_shear.h).
-// Limitations: flat-ended pins only (a spherical pin is not built yet); no
-// path from a file yet; the plate does not wear.
+// A spherical end (pin_end_radius_mm > 0) is a cap of that radius over the
+// pin's diameter; its lowest point touches the plate at zero load.
+// Limitations: no path from a file yet; the plate does not wear.
 #pragma once
 
 #include <memory>
@@ -48,7 +49,8 @@ struct PlatePath {
 };
 
 struct PinOnPlateSpec {
-    double pinDiameter = 0.009;      ///< flat face diameter (m)
+    double pinDiameter = 0.009;      ///< face diameter (m)
+    double pinEndRadius = 0;         ///< spherical end's radius (m), >= diameter / 2; 0: flat
     double pinLength = 0.012;        ///< polyethylene pin length: the layer thickness (m)
     int pinCells = 24;               ///< cells across the face's square-to-disc grid
     double load = 80;                ///< F (N)

@@ -10,6 +10,8 @@
 
 #include "common/test_helpers.h"
 #include "driver/damage_driver.h"
+#include "indenter/sphere_indenter.h"
+#include "material/foundation_material.h"
 #include "registry.h"
 
 namespace kneewear {
@@ -94,6 +96,23 @@ TEST(PinOnPlate, LinearStrokeHasNoCrossShearACircleOneHalfAndPinRotationAddsIt) 
     PinOnPlateSpec turning = linear;
     turning.pinRotationAmplitude = 20 * SimTK::Pi / 180;
     EXPECT_GT(runPin(turning, 40).sliding.crossShear, 0.01);
+}
+
+// A spherical end on the flat plate is the sphere-on-layer case turned over:
+// peak pressure K delta / h at the indentation delta whose closed-form force
+// (calcSphereOnLayerForce) is the load, to the cap's discretization.
+TEST(PinOnPlate, ASphericalEndCarriesTheLoadAsTheSphereOnLayerClosedForm) {
+    PinOnPlateSpec spec = rectangle(25e-3, 10e-3);
+    spec.pinEndRadius = 20e-3, spec.pinCells = 60, spec.load = 40;
+    const PinRun run = runPin(spec, 70, 1e3);
+    const double K = calcConfinedModulus(spec.material.youngsModulus, spec.material.poissonsRatio);
+    double lo = 0, hi = 1e-3;  // bisect the closed form for delta
+    for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (calcSphereOnLayerForce(K, spec.pinLength, spec.pinEndRadius, mid) < spec.load ? lo : hi) = mid;
+    }
+    EXPECT_NEAR(run.maxPressure, K * lo / spec.pinLength, 0.03 * K * lo / spec.pinLength);
+    EXPECT_NEAR(run.sliding.crossShear, 10.0 / 35.0, 2e-3);  // still the path's, to the cap's pressure field
 }
 
 TEST(PinOnPlate, TheStudyNamesItsFieldsInTheirUnits) {
