@@ -1,11 +1,13 @@
 #include "pin_on_plate/pin_on_plate.h"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "common/input_error.h"
 #include "common/root_finding.h"
 #include "io/study_section.h"
+#include "io/waveforms.h"
 #include "mesh/layer_thickness.h"
 #include "mesh/mesh_generators.h"
 #include "units/units.h"
@@ -17,12 +19,23 @@ double PlatePath::calcCycleDuration() const {
     case Shape::Linear: return 2 * a / speed;
     case Shape::Rectangle: return 2 * (a + b) / speed;
     case Shape::Circle: return SimTK::Pi * a / speed;
-    case Shape::Ellipse: return cycle;
+    case Shape::Ellipse:
+    case Shape::Table: return cycle;
     }
     return 0;
 }
 
 double PlatePath::calcSlidingDistancePerCycle() const {
+    if (shape == Shape::Table) {  // midpoint rule on |v|, fine enough for splines
+        const int n = 20000;
+        double s = 0;
+        for (int i = 0; i < n; ++i) {
+            SimTK::Vec2 p, v;
+            calcMotion((i + 0.5) * cycle / n, p, v);
+            s += v.norm() * cycle / n;
+        }
+        return s;
+    }
     if (shape != Shape::Ellipse) return speed * calcCycleDuration();
     // Ramanujan's second approximation of the perimeter (relative error < 1e-9 for A/B < 4).
     const double p = a / 2, q = b / 2, h = (p - q) * (p - q) / ((p + q) * (p + q));
@@ -52,6 +65,10 @@ void PlatePath::calcMotion(double t, SimTK::Vec2& p, SimTK::Vec2& v) const {
         v = speed * dir[side];
         return;
     }
+    case Shape::Table:
+        p = SimTK::Vec2(x->calcValue(t), y->calcValue(t));
+        v = SimTK::Vec2(x->calcFirstDerivative(t), y->calcFirstDerivative(t));
+        return;
     case Shape::Circle:
     case Shape::Ellipse: {
         const double w = 2 * SimTK::Pi / T, th = 2 * SimTK::Pi * phase;
@@ -84,12 +101,42 @@ PinOnPlateSpec makePinOnPlateSpec(const Study& study) {
         throw InputError(study.source, "table 'station.path' is required by rig 'pin-on-plate'",
                          "e.g. path = { shape = \"rectangle\", side_a_mm = 25.0, side_b_mm = 10.0, speed_mm_per_s = 35.0 }");
     StudySection pathSection(pathJ, station.path("path"), study.source);
-    const std::string shape = pathSection.text("shape", "", {"linear", "rectangle", "circle", "ellipse"});
+    const std::string shape = pathSection.text("shape", "", {"linear", "rectangle", "circle", "ellipse", "table"});
     if (shape.empty())
-        pathSection.requiredNumber("shape", 0, 0, "(\"linear\", \"rectangle\", \"circle\" or \"ellipse\")");
+        pathSection.requiredNumber("shape", 0, 0, "(\"linear\", \"rectangle\", \"circle\", \"ellipse\" or \"table\")");
     PlatePath& path = spec.path;
     const std::string why = "by path '" + shape + "'";
-    if (shape == "linear") {
+    if (shape == "table") {
+        path.shape = PlatePath::Shape::Table;
+        path.cycle = pathSection.requiredNumber("cycle_s", 1e-3, 1e4, why);
+        const std::string file = pathSection.text("file", "");
+        if (file.empty()) pathSection.requiredNumber("file", 0, 0, why);
+        const std::string resolved =
+            (std::filesystem::absolute(study.source).parent_path() / file).lexically_normal().string();
+        checkStudyInputFile(study, pathSection.path("file"), resolved);
+        const WaveformTable table = readWaveformTable(resolved);
+        auto column = [&](const std::string& name, bool required) -> const std::vector<double>* {
+            for (size_t c = 0; c < table.columns.size(); ++c)
+                if (table.columns[c] == name) return &table.data[c];
+            if (required)
+                throw InputError(resolved, "has no column '" + name + "'",
+                                 "A path table has columns time_s, x_mm, y_mm and optionally rotation_deg");
+            return nullptr;
+        };
+        const std::vector<double>& time = *column("time_s", true);
+        auto spline = [&](const std::vector<double>& values, double toSi) {
+            std::vector<double> si(values);
+            for (double& v : si) v *= toSi;
+            try {
+                return std::make_shared<const PeriodicSpline>(time, si, path.cycle);
+            } catch (const std::invalid_argument& e) {
+                throw InputError(resolved, e.what(), "Give >= 3 rows at increasing times within one cycle_s");
+            }
+        };
+        path.x = spline(*column("x_mm", true), mm);
+        path.y = spline(*column("y_mm", true), mm);
+        if (const std::vector<double>* r = column("rotation_deg", false)) path.rotation = spline(*r, SimTK::Pi / 180);
+    } else if (shape == "linear") {
         path.shape = PlatePath::Shape::Linear;
         path.a = pathSection.requiredNumber("stroke_mm", 1e-3, 1e4, why) * mm;
     } else if (shape == "circle") {
@@ -101,8 +148,11 @@ PinOnPlateSpec makePinOnPlateSpec(const Study& study) {
         path.b = pathSection.requiredNumber("side_b_mm", 1e-3, 1e4, why) * mm;
     }
     if (path.shape == PlatePath::Shape::Ellipse) path.cycle = pathSection.requiredNumber("cycle_s", 1e-3, 1e4, why);
-    else path.speed = pathSection.requiredNumber("speed_mm_per_s", 1e-3, 1e5, why) * mm;
+    else if (path.shape != PlatePath::Shape::Table) path.speed = pathSection.requiredNumber("speed_mm_per_s", 1e-3, 1e5, why) * mm;
     pathSection.rejectUnknown();
+    if (path.rotation && spec.pinRotationAmplitude > 0)
+        throw InputError(study.source, "field 'station.pin_rotation_deg' is given and the path table has rotation_deg",
+                         "Give the pin's rotation in one place");
     station.rejectUnknown();
     spec.material = study.material;
     return spec;
@@ -176,8 +226,9 @@ void PinOnPlateRig::setMotion(SimTK::State& s) const {
     m_spec.path.calcMotion(t, p, v);
     m.plate.setQToFitTranslation(s, SimTK::Vec3(p[0], p[1], 0));
     m.plate.setUToFitLinearVelocity(s, SimTK::Vec3(v[0], v[1], 0));
-    m.pin.setOneQ(s, 0, m_spec.pinRotationAmplitude * std::sin(w * t));
-    m.pin.setOneU(s, 0, m_spec.pinRotationAmplitude * w * std::cos(w * t));
+    const PeriodicSpline* rotation = m_spec.path.rotation.get();
+    m.pin.setOneQ(s, 0, rotation ? rotation->calcValue(t) : m_spec.pinRotationAmplitude * std::sin(w * t));
+    m.pin.setOneU(s, 0, rotation ? rotation->calcFirstDerivative(t) : m_spec.pinRotationAmplitude * w * std::cos(w * t));
     m.carriage.setOneU(s, 0, 0);
 }
 

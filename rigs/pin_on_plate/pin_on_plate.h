@@ -12,6 +12,8 @@
 //     rectangle  A (x) by B (y) walked at speed v            T = 2 (A + B) / v
 //     circle     diameter D at speed v                        T = pi D / v
 //     ellipse    axes A (x), B (y) at a constant angular rate, T = cycle_s
+//     table      a CSV of time_s, x_mm, y_mm [, rotation_deg] over one cycle
+//                T = cycle_s, periodic cubic splines through the rows
 //   Frames sample t_i = i T / n; each sees the path velocity at t_i.
 //
 // Outputs: the insert measures (wear volume = the pin's volume loss), its
@@ -19,7 +21,7 @@
 // rectangle at constant load min(A, B) / (A + B) (cross_shear.h).
 // A spherical end (pin_end_radius_mm > 0) is a cap of that radius over the
 // pin's diameter; its lowest point touches the plate at zero load.
-// Limitations: no path from a file yet; the plate does not wear.
+// Limitations: the plate does not wear.
 #pragma once
 
 #include <memory>
@@ -27,18 +29,21 @@
 #include <vector>
 
 #include "driver/rig.h"
+#include "io/periodic_spline.h"
 #include "io/study.h"
 #include "material/foundation_material.h"
 
 namespace kneewear {
 
 struct PlatePath {
-    enum class Shape { Linear, Rectangle, Circle, Ellipse };
+    enum class Shape { Linear, Rectangle, Circle, Ellipse, Table };
     Shape shape = Shape::Rectangle;
     double a = 0.025;       ///< stroke L, side A, diameter D or x axis A (m)
     double b = 0.010;       ///< side B or y axis B (m); unused by linear and circle
     double speed = 0.035;   ///< v (m/s), not used by the ellipse
-    double cycle = 1;       ///< T of the ellipse (s)
+    double cycle = 1;       ///< T of the ellipse and the table (s)
+    /// Table: x(t), y(t) (m) and, if the file has it, the pin's rotation (rad).
+    std::shared_ptr<const PeriodicSpline> x, y, rotation;
 
     /// T (s).
     double calcCycleDuration() const;

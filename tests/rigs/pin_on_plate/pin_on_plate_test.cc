@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "common/test_helpers.h"
 #include "driver/damage_driver.h"
@@ -113,6 +114,38 @@ TEST(PinOnPlate, ASphericalEndCarriesTheLoadAsTheSphereOnLayerClosedForm) {
     }
     EXPECT_NEAR(run.maxPressure, K * lo / spec.pinLength, 0.03 * K * lo / spec.pinLength);
     EXPECT_NEAR(run.sliding.crossShear, 10.0 / 35.0, 2e-3);  // still the path's, to the cap's pressure field
+}
+
+// A path from a file: a 20 mm circle given as 48 rows is the circle (CS 1/2,
+// sliding pi D); rows of a linear stroke with a rotation column turn the pin.
+TEST(PinOnPlate, APathTableIsSplinedThroughItsRows) {
+    std::ostringstream circle, stroke;
+    circle << "time_s,x_mm,y_mm\n";
+    stroke << "time_s,x_mm,y_mm,rotation_deg\n";
+    for (int i = 0; i < 48; ++i) {
+        const double t = 2.0 * i / 48, th = 2 * SimTK::Pi * i / 48;
+        circle << t << ',' << 10 * std::cos(th) << ',' << 10 * std::sin(th) << '\n';
+        stroke << t << ',' << 10 * std::cos(th) << ",0," << 15 * std::sin(th) << '\n';
+    }
+    const std::string source = KNEEWEAR_SOURCE_DIR;
+    auto specOf = [&](const std::string& name, const std::string& rows) {
+        const std::string file = testing::writeTestFile(name, rows);
+        return makePinOnPlateSpec(readStudy(source + "/rigs/pin_on_plate/default.toml",
+                                            {"station.path={shape=\"table\", file=\"" + file + "\", cycle_s=2.0}"}));
+    };
+    PinOnPlateSpec fromCircle = specOf("circle.csv", circle.str());
+    fromCircle.pinCells = 8;
+    const PinRun run = runPin(fromCircle, 96);
+    EXPECT_NEAR(run.sliding.crossShear, 0.5, 1e-3);
+    EXPECT_NEAR(fromCircle.path.calcSlidingDistancePerCycle(), SimTK::Pi * 20e-3, 1e-4 * SimTK::Pi * 20e-3);
+    EXPECT_NEAR(run.sliding.slidingDistance, SimTK::Pi * 20e-3, 1e-3 * SimTK::Pi * 20e-3);
+
+    PinOnPlateSpec turning = specOf("stroke.csv", stroke.str());
+    turning.pinCells = 8;
+    ASSERT_TRUE(turning.path.rotation);
+    EXPECT_GT(runPin(turning, 96).sliding.crossShear, 0.01);
+    expectInputError([&] { specOf("no_y.csv", "time_s,x_mm\n0,1\n0.5,2\n1,3\n"); }, {"no_y.csv", "has no column 'y_mm'"});
+    expectInputError([&] { specOf("short.csv", "time_s,x_mm,y_mm\n0,1,0\n1,2,0\n"); }, {"short.csv", ">= 3 rows"});
 }
 
 TEST(PinOnPlate, TheStudyNamesItsFieldsInTheirUnits) {
