@@ -111,6 +111,33 @@ TEST(AmtiStudy, ALeftAndARightKneeWearAlikeCondyleByCondyle) {
     EXPECT_GT(std::abs(leftMedial / leftLateral - 1), 0.01);
 }
 
+// Issue 16: the constant-k law through the law interface (k(CS) = k) is
+// today's AMTI run bit for bit, over variable steps that feed its own wear
+// back into the contact.
+TEST(AmtiStudy, AConstantCrossShearFactorIsTheConstantFactorRunBitForBit) {
+    auto run = [](const DamageLaws& laws) {
+        Study s = makeDefaultStudy(nullptr);
+        AmtiStation station(makeAmtiStationSpec(s));
+        DriverSettings settings;
+        settings.laws = laws;
+        settings.evolution = {EvolutionRule::Method::Variable, 0, 0.05};
+        settings.totalCycles = 2e6;
+        settings.framesPerCycle = 25;
+        return DamageDriver(station, settings).run();
+    };
+    DamageLaws constant;
+    constant.wearFactor = wearFactorSiFromMm3PerNm(2.59e-7);
+    LawCurve k;
+    k.a = constant.wearFactor;
+    DamageLaws crossShear = constant;
+    crossShear.wearLaw = std::make_shared<CrossShearArchardWear>(k, std::nullopt, CrossShearConvention::DistanceSplit);
+    const DriverResult a = run(constant), b = run(crossShear);
+    ASSERT_EQ(a.steps.size(), b.steps.size());
+    EXPECT_GE(a.steps.size(), 2u);
+    EXPECT_EQ(a.finalState.wearDepth, b.finalState.wearDepth);
+    EXPECT_EQ(a.finalState.creepDepth, b.finalState.creepDepth);
+}
+
 // Issue 16: with a wear factor rising with cross-shear, the IE rotation is
 // what makes the AMTI insert wear faster than its sliding alone would: as the
 // IE amplitude goes to zero each condyle's work-weighted cross-shear falls,
