@@ -56,7 +56,10 @@ double calcCreepStrain(const TabulatedCreep& law, double t, double p) {
     const auto [j, u] = locate(logTime, std::log10(std::max(t, law.time.front())));
     // In pressure: linear inside, proportional to p outside.
     const double pClamped = std::clamp(p, law.pressure.front(), law.pressure.back());
-    const auto [k, w] = locate(law.pressure, pClamped);
+    // (Named, not a structured binding: lambdas capture those only from C++20.)
+    const std::pair<size_t, double> column = locate(law.pressure, pClamped);
+    const size_t k = column.first;
+    const double w = column.second;
     auto row = [&](size_t r) {
         const std::vector<double>& s = law.strain[r];
         return s.size() == 1 ? s[0] : s[k] + w * (s[k + 1] - s[k]);
