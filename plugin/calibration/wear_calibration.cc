@@ -21,6 +21,7 @@ CalibrationTest calcCalibrationTest(Rig& rig, int frames, CrossShearConvention c
     t.area = rig.getContact().getLayerSurface().areas;
     for (const CrossShear& cs : calcCrossShears(loading, convention)) t.crossShear.push_back(cs.ratio);
     t.integral = areaLaw ? loading.slidingDistance : loading.archardIntegral;
+    t.slidingDistance = loading.slidingDistance;
     return t;
 }
 

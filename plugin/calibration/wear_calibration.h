@@ -28,6 +28,7 @@ struct CalibrationTest {
     std::vector<double> area;        ///< A_e (m^2)
     std::vector<double> crossShear;  ///< CS_e (-)
     std::vector<double> integral;    ///< I_e (Pa m for Archard, m for the area law)
+    std::vector<double> slidingDistance;  ///< S_e per cycle (m), whichever the law
 };
 
 struct CalibrationFit {

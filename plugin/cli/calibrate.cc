@@ -100,34 +100,29 @@ int runWearCalibration(const std::string& path, const std::string& outFile, std:
     top.rejectUnknown();
 
     std::vector<CalibrationTest> tests;
-    std::vector<double> slidingPerCycle;
+    const CrossShearConvention crossShear = parseCrossShearConvention(convention);
     for (size_t i = 0; i < testsJ.size(); ++i) {
         StudySection t(testsJ[i], "test[" + std::to_string(i) + "]", path);
         const std::string name = t.text("name", "test " + std::to_string(i + 1));
-        Study study = readStudy(base, t.texts("set"));
-        const std::unique_ptr<Rig> rig = makeRig(study);
-        const double perCycle = [&] {
-            const CalibrationTest probe =
-                calcCalibrationTest(*rig, study.framesPerCycle, parseCrossShearConvention(convention), true, 1, 0);
-            double s = 0, a = 0;  // area-weighted sliding distance of the face
-            for (size_t e = 0; e < probe.area.size(); ++e) s += probe.area[e] * probe.integral[e], a += probe.area[e];
-            return s / a;
-        }();
+        const Study study = readStudy(base, t.texts("set"));
         const double km = t.number("sliding_distance_km", 0, 0, 1e9), mc = t.number("cycles_Mc", 0, 0, 1e9);
         if ((km > 0) == (mc > 0))
             throw InputError(path, "test '" + name + "' needs exactly one of sliding_distance_km and cycles_Mc",
                              "Give the test's length");
-        const double cycles = mc > 0 ? mc * 1e6 : km * 1e3 / perCycle;
         const double mm3 = t.number("volume_loss_mm3", 0, 0, 1e9), mg = t.number("mass_loss_mg", 0, 0, 1e9);
         if ((mm3 > 0) == (mg > 0))
             throw InputError(path, "test '" + name + "' needs exactly one of volume_loss_mm3 and mass_loss_mg",
                              "Give the measured loss (mass is divided by density_g_per_cm3)");
         const double volume = mm3 > 0 ? mm3 * 1e-9 : mg * 1e-6 / density;  // m^3 (mg -> kg / (kg/m^3))
         t.rejectUnknown();
-        tests.push_back(calcCalibrationTest(*rig, study.framesPerCycle, parseCrossShearConvention(convention), areaLaw,
-                                            cycles, volume));
-        tests.back().name = name;
-        slidingPerCycle.push_back(perCycle);
+        const std::unique_ptr<Rig> rig = makeRig(study);
+        CalibrationTest test = calcCalibrationTest(*rig, study.framesPerCycle, crossShear, areaLaw, 0, volume);
+        // A length in km becomes cycles at the face's area-weighted sliding distance per cycle.
+        double slid = 0, area = 0;
+        for (size_t e = 0; e < test.area.size(); ++e) slid += test.area[e] * test.slidingDistance[e], area += test.area[e];
+        test.cycles = mc > 0 ? mc * 1e6 : km * 1e3 / (slid / area);
+        test.name = name;
+        tests.push_back(std::move(test));
     }
     CalibrationFit fit;
     try {
