@@ -8,7 +8,8 @@ default numerical settings and at each of the settings below, a full
 total wear, and the error of a run that stopped.
 
     /usr/bin/python3 scripts/variant_table.py --kneewear build/bin/kneewear \
-        --out /tmp/variants [--quick] [--variants flat-on-flat,coarse] [--threads 1]
+        --out /tmp/variants [--quick] [--variants flat-on-flat,coarse] [--threads 1] \
+        [--settings 12fr 0.25Mcfixed]
 
 --quick runs only the default settings (50 frames, 0.5 % variable). Each
 run's folder stays in --out. Commands are argument lists, never shell
@@ -38,6 +39,11 @@ SETTINGS = [
 ]
 
 
+def tag(label):
+    """A setting's label as it appears in folder names ("50 fr, 0.5 %" -> "50fr,0.5pc")."""
+    return label.replace(" ", "").replace("%", "pc")
+
+
 def run(kneewear, study, out, overrides, threads):
     args = [kneewear, "run", study, "--out", out, "--overwrite", "--no-figures", "--threads", str(threads)]
     for o in overrides:
@@ -63,9 +69,16 @@ def main():
     parser.add_argument("--rigs", default=",".join(RIGS))
     parser.add_argument("--waveforms", default=",".join(WAVEFORMS))
     parser.add_argument("--threads", type=int, default=0, help="per run (0: one per processor)")
+    parser.add_argument("--settings", nargs="+", help="only these settings, by folder tag: " + " ".join(tag(l) for l, _ in SETTINGS))
     a = parser.parse_args()
     os.makedirs(a.out, exist_ok=True)
     settings = SETTINGS[:1] if a.quick else SETTINGS
+    if a.settings:
+        wanted = a.settings
+        unknown = [w for w in wanted if w not in [tag(l) for l, _ in SETTINGS]]
+        if unknown:
+            parser.error(f"--settings: unknown {unknown}; expected some of {[tag(l) for l, _ in SETTINGS]}")
+        settings = [(l, o) for l, o in SETTINGS if tag(l) in wanted]
     print("| variant | station | waveforms | settings | complete | simulations | wall (s) | s/simulation | wear (mm^3) | stopped because |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     failures = 0
@@ -80,7 +93,7 @@ def main():
             for waveforms in a.waveforms.split(","):
                 wave = [f"waveforms.file={os.path.join(SOURCE, 'rigs', rig, waveforms)}"]
                 for label, overrides in settings:
-                    name = "_".join([variant, rig, waveforms.split("_")[0], label.replace(" ", "").replace("%", "pc")])
+                    name = "_".join([variant, rig, waveforms.split("_")[0], tag(label)])
                     summary, seconds, error = run(a.kneewear, study, os.path.join(a.out, name),
                                                   implant + wave + overrides, a.threads)
                     complete = bool(summary.get("complete")) and not error

@@ -13,15 +13,18 @@ namespace {
 
 std::string getOwnExecutable() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
 
-// results.csv, then its figures unless skipped; a figure failure is reported, not fatal.
-void collect(const SweepFolder& folder, bool skipFigures, std::ostream& out) {
+// results.csv, then its figures unless skipped. Returns why the figures
+// were not made ("" if they were): the caller prints the status first and
+// then exits 1, as `kneewear run` does, with results.csv already written.
+std::string collect(const SweepFolder& folder, bool skipFigures, std::ostream& out) {
     out << "kneewear sweep: " << collectSweep(folder) << '\n';
-    if (skipFigures) return;
+    if (skipFigures) return {};
     try {
         makeFigures("plot_sweep.py", folder.getDirectory());
     } catch (const std::runtime_error& e) {
-        std::cerr << "kneewear: error: " << e.what() << '\n';
+        return e.what();
     }
+    return {};
 }
 
 }  // namespace
@@ -50,10 +53,13 @@ int runSweep(const std::string& sweepPath, const std::string& outDir, const Swee
         return 0;
     }
     const int failed = runSweepLocally(folder, todo, options.jobs, getOwnExecutable());
-    collect(folder, options.skipFigures, out);
+    const std::string figureError = collect(folder, options.skipFigures, out);
     out << describeSweepStatus(folder);
-    if (failed > 0) throw std::runtime_error(std::to_string(failed) + " variants failed (kneewear sweep status " +
-                                             folder.getDirectory() + ")");
+    std::string error = figureError;
+    if (failed > 0)
+        error = std::to_string(failed) + " variants failed (kneewear sweep status " + folder.getDirectory() + ")" +
+                (error.empty() ? "" : "; and " + error);
+    if (!error.empty()) throw std::runtime_error(error);
     return 0;
 }
 
@@ -64,8 +70,9 @@ int runSweepStatus(const std::string& dir, std::ostream& out) {
 
 int runSweepCollect(const std::string& dir, bool skipFigures, std::ostream& out) {
     const SweepFolder folder(dir);
-    collect(folder, skipFigures, out);
+    const std::string figureError = collect(folder, skipFigures, out);
     out << describeSweepStatus(folder);
+    if (!figureError.empty()) throw std::runtime_error(figureError);
     return 0;
 }
 

@@ -47,24 +47,37 @@ std::pair<SimTK::UnitVec3, SimTK::UnitVec3> calcTangentBasis(const SimTK::UnitVe
     return {e1, SimTK::UnitVec3(n % e1)};
 }
 
+CycleWearRates calcCycleWearRates(const CycleLoading& loading, const DamageLaws& laws) {
+    CycleWearRates rates;
+    if (laws.wearLaw) laws.wearLaw->calcWearRates(loading, rates.factor, rates.integral);
+    return rates;
+}
+
 DamageState calcDamageCandidate(const DamageState& current, const CycleLoading& loading,
                                 double cycles, const DamageLaws& laws,
                                 const std::vector<double>& thickness) {
+    return calcDamageCandidate(current, loading, calcCycleWearRates(loading, laws), cycles, laws, thickness);
+}
+
+DamageState calcDamageCandidate(const DamageState& current, const CycleLoading& loading,
+                                const CycleWearRates& rates, double cycles, const DamageLaws& laws,
+                                const std::vector<double>& thickness) {
     const int n = current.getNumElements();
+    const size_t rateCount = laws.wearLaw ? n : 0;
     if (!(cycles >= 0) || static_cast<int>(loading.archardIntegral.size()) != n ||
-        static_cast<int>(thickness.size()) != n)
+        static_cast<int>(thickness.size()) != n || rates.factor.size() != rateCount ||
+        rates.integral.size() != rateCount)
         throw std::invalid_argument("calcDamageCandidate(): cycles = " + std::to_string(cycles) +
                                     " (expected >= 0), " +
                                     std::to_string(loading.archardIntegral.size()) +
-                                    " loadings and " + std::to_string(thickness.size()) +
-                                    " thicknesses for " + std::to_string(n) + " elements");
+                                    " loadings, " + std::to_string(rates.factor.size()) + " wear rates and " +
+                                    std::to_string(thickness.size()) + " thicknesses for " + std::to_string(n) +
+                                    " elements (wear rates expected: " + std::to_string(rateCount) + ")");
     DamageState next = current;
     next.cycles = current.cycles + cycles;
     const double totalTime = loading.cycleDuration * next.cycles;
-    std::vector<double> factor, integral;
-    if (laws.wearLaw) laws.wearLaw->calcWearRates(loading, factor, integral);
     for (int e = 0; e < n; ++e) {
-        next.wearDepth[e] += laws.wearLaw ? factor[e] * (cycles * integral[e])
+        next.wearDepth[e] += laws.wearLaw ? rates.factor[e] * (cycles * rates.integral[e])
                                           : calcArchardWearDepth(laws.wearFactor, cycles * loading.archardIntegral[e]);
         next.pressureCycleSum[e] += cycles * loading.meanPressure[e];
         next.creepDepth[e] =
@@ -85,8 +98,7 @@ CrossShearConvention getCrossShearConvention(const DamageLaws& laws) {
 }
 
 std::vector<CycleSlidingSummary> calcCycleSlidingSummaries(const CycleLoading& loading, const ContactRegions& regions,
-                                                           CrossShearConvention convention) {
-    const std::vector<CrossShear> cs = calcCrossShears(loading, convention);
+                                                           const std::vector<CrossShear>& cs) {
     std::vector<CycleSlidingSummary> out(regions.names.size() + 1);
     std::vector<double> work(out.size(), 0.0);
     for (size_t e = 0; e < cs.size(); ++e) {

@@ -67,8 +67,24 @@ CrossShearConvention getCrossShearConvention(const DamageLaws& laws);
 CycleLoading calcCycleLoading(const ElasticFoundationContact& contact,
                               const std::vector<SimTK::State>& frames, double cycleDuration);
 
+/// One cycle's wear terms per element, wear depth per cycle = factor_e x
+/// integral_e (WearLaw::calcWearRates): they depend on the loading only, so
+/// a search over cycle counts computes them once. Both empty for the
+/// constant-k Archard law (laws.wearLaw null), which uses k and the
+/// loading's Archard integral.
+struct CycleWearRates {
+    std::vector<double> factor;    ///< k_e (m^2/N) or C_e (-)
+    std::vector<double> integral;  ///< (Pa m) or (m), as the law defines it
+};
+CycleWearRates calcCycleWearRates(const CycleLoading& loading, const DamageLaws& laws);
+
 /// Damage analysis: the candidate state `cycles` (>= 0) cycles after
-/// `current` at the loading of one cycle. `thickness` is h_e (m).
+/// `current` at the loading of one cycle, whose wear terms are `rates`
+/// (calcCycleWearRates(loading, laws)). `thickness` is h_e (m).
+DamageState calcDamageCandidate(const DamageState& current, const CycleLoading& loading,
+                                const CycleWearRates& rates, double cycles, const DamageLaws& laws,
+                                const std::vector<double>& thickness);
+/// The same, computing the wear terms on the way (one-off candidates).
 DamageState calcDamageCandidate(const DamageState& current, const CycleLoading& loading,
                                 double cycles, const DamageLaws& laws,
                                 const std::vector<double>& thickness);
@@ -76,13 +92,14 @@ DamageState calcDamageCandidate(const DamageState& current, const CycleLoading& 
 /// One cycle's sliding of a region, weighted by each element's Archard
 /// integral W_e (its share of the frictional work).
 struct CycleSlidingSummary {
-    double crossShear = 0;       ///< sum W_e CS_e / sum W_e (-), CS in `convention`
+    double crossShear = 0;       ///< sum W_e CS_e / sum W_e (-)
     double slidingDistance = 0;  ///< sum W_e S_e / sum W_e (m): distance slid in contact per cycle
 };
 
-/// Per region (in `regions.names` order) followed by the total.
+/// Per region (in `regions.names` order) followed by the total; `crossShears`
+/// are the loading's, one per element (calcCrossShears, in any convention).
 std::vector<CycleSlidingSummary> calcCycleSlidingSummaries(const CycleLoading& loading, const ContactRegions& regions,
-                                                           CrossShearConvention convention);
+                                                           const std::vector<CrossShear>& crossShears);
 
 /// Reported measures of one region (SI: m^3, m, m^2).
 struct DamageMeasures {

@@ -39,12 +39,7 @@ LawCurve readCurve(StudySection& parent, const std::string& key, const CurveAxes
                          "Give its form and constants (README: wear laws)");
     StudySection sec(table, parent.path(key), parent.getFile());
     LawCurve curve;
-    const std::string form = sec.text("form", "", axes.forms);
-    if (form.empty()) {
-        std::string list;
-        for (const std::string& f : axes.forms) list += (list.empty() ? "\"" : ", \"") + f + "\"";
-        sec.requiredNumber("form", 0, 0, "(one of " + list + ")");
-    }
+    const std::string form = sec.requiredText("form", axes.forms, "by every curve");
     json out = {{"form", form}};
     const std::string yK = axes.y + axes.yUnit, why = "by form '" + form + "'";
     auto number = [&](const std::string& k, double toSi, double min = -kHuge) {
@@ -55,7 +50,8 @@ LawCurve readCurve(StudySection& parent, const std::string& key, const CurveAxes
     if (form == "table") {
         const std::string xK = axes.x + axes.xUnit;
         const std::vector<double> x = sec.numbers(xK, -kHuge, kHuge), y = sec.numbers(yK, 0, kHuge);
-        if (x.empty() || y.empty()) sec.requiredNumber(x.empty() ? xK : yK, 0, 0, why);
+        sec.require(xK, why);
+        sec.require(yK, why);
         out[xK] = x, out[yK] = y;
         curve.form = LawCurve::Form::Table;
         for (double v : x) curve.x.push_back(v * axes.xToSi);

@@ -135,6 +135,7 @@ DriverResult DamageDriver::run(bool resume,
     }
     result.finalState = field.getState();
 
+    std::vector<ContactReport> reports;
     while (field.getState().cycles < total) {
         const DamageState& current = field.getState();
         const int simulation = current.simulations + 1;
@@ -144,6 +145,7 @@ DriverResult DamageDriver::run(bool resume,
         if (onStart) onStart(simulation, current.cycles);
         std::vector<SimTK::State> frames;
         CycleLoading loading;
+        CycleWearRates rates;
         double cycles = 0;
         const double remaining = total - current.cycles;
         try {
@@ -151,6 +153,7 @@ DriverResult DamageDriver::run(bool resume,
             frames = m_rig.simulateCycle(start, m_settings.framesPerCycle);              // 2 forward
             checkPenetration(contact, frames, field);
             loading = calcCycleLoading(contact, frames, m_rig.getCycleDuration());       // 3 inverse
+            rates = calcCycleWearRates(loading, m_settings.laws);  // a law may refuse this loading
             cycles = findEvolutionInterval(m_settings.evolution, current, loading, m_settings.laws, thickness,
                                            remaining);
         } catch (const InputError&) {
@@ -158,15 +161,19 @@ DriverResult DamageDriver::run(bool resume,
         } catch (const std::exception& e) {
             throw SimulationError(simulation, current.cycles, e.what(), checkpointPath);
         }
-        std::vector<ContactReport> reports;  // as the simulation saw them, for the callback
-        if (onStep)
-            for (const SimTK::State& s : frames) reports.push_back(contact.getContactReport(s));
+        // As the simulation saw them, for the callback. Assigned into the last
+        // simulation's reports, whose storage fits: a fresh copy of every
+        // frame's contact each simulation cost more page faults than anything else.
+        if (onStep) {
+            reports.resize(frames.size());
+            for (size_t i = 0; i < frames.size(); ++i) reports[i] = contact.getContactReport(frames[i]);
+        }
         // Land exactly on the total rather than a round-off short of it.
         if (cycles >= remaining * (1 - 1e-12)) cycles = remaining;
         // Wearing through ends the test: stop at the first cycle count where
         // some element's damage reaches its thickness.
         const auto wearThroughExcess = [&](double n) {
-            return calcWearThroughExcess(calcDamageCandidate(current, loading, n, m_settings.laws, thickness),
+            return calcWearThroughExcess(calcDamageCandidate(current, loading, rates, n, m_settings.laws, thickness),
                                          thickness);
         };
         bool wornThrough = false;
@@ -182,10 +189,10 @@ DriverResult DamageDriver::run(bool resume,
         for (double probe : m_settings.probeCycles)                                      // 4 damage
             if (probe > current.cycles && probe <= current.cycles + cycles)
                 result.probes.push_back(
-                    {probe, calcDamageMeasures(calcDamageCandidate(current, loading, probe - current.cycles,
+                    {probe, calcDamageMeasures(calcDamageCandidate(current, loading, rates, probe - current.cycles,
                                                                    m_settings.laws, thickness),
                                                layer, regions, m_settings.detectionThreshold)});
-        DamageState next = calcDamageCandidate(current, loading, cycles, m_settings.laws, thickness);
+        DamageState next = calcDamageCandidate(current, loading, rates, cycles, m_settings.laws, thickness);
         if (cycles == remaining) next.cycles = total;
         ++next.simulations;
         StepRecord step{next.simulations, current.cycles, cycles,

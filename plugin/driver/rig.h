@@ -6,6 +6,7 @@
 // outputs at those frames (step 3) to compute and commit damage (steps 4-5).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -51,5 +52,22 @@ public:
         return {};
     }
 };
+
+/// A quasi-static rig's cycle, frame by frame: each frame a copy of `start`
+/// at t_i = t_start + i T / n, i = 0..n-1, that `solveFrame` poses (sets the
+/// prescribed motion at that time and solves the equilibrium). T (s) is the
+/// cycle duration.
+inline std::vector<SimTK::State> solveCycleFrames(const SimTK::State& start, int numFrames, double T,
+                                                  const std::function<void(SimTK::State&)>& solveFrame) {
+    std::vector<SimTK::State> frames;
+    frames.reserve(numFrames);
+    for (int i = 0; i < numFrames; ++i) {
+        SimTK::State s = start;
+        s.updTime() = start.getTime() + i * T / numFrames;
+        solveFrame(s);
+        frames.push_back(std::move(s));
+    }
+    return frames;
+}
 
 }  // namespace kneewear

@@ -57,8 +57,9 @@ double findEvolutionInterval(const EvolutionRule& rule, const DamageState& curre
     // Largest surface change relative to the current thickness, minus the
     // threshold. Not monotone in N when creep recovers, so the step is its
     // first crossing, not any root.
+    const CycleWearRates rates = calcCycleWearRates(loading, laws);
     const auto excess = [&](double cycles) {
-        const DamageState next = calcDamageCandidate(current, loading, cycles, laws, thickness);
+        const DamageState next = calcDamageCandidate(current, loading, rates, cycles, laws, thickness);
         double worst = 0;
         for (int e = 0; e < n; ++e) {
             const double change = std::abs(next.getDamageDepth(e) - current.getDamageDepth(e));

@@ -45,6 +45,9 @@ void writeVtp(const std::string& path, const SurfaceMesh& mesh, const std::vecto
                        "\" NumberOfPolys=\"" + std::to_string(mesh.getNumElements()) +
                        "\">\n<Points>\n<DataArray type=\"Float64\" Name=\"position_mm\" NumberOfComponents=\"3\" "
                        "format=\"ascii\">\n";
+    // At most 17 characters a number (%.9g with sign and exponent): one
+    // allocation, not a doubling series of them.
+    text.reserve(text.size() + 1024 + 17 * (3 * mesh.vertices.size() + (4 + cellData.size()) * mesh.triangles.size()));
     for (const SimTK::Vec3& v : mesh.vertices) {
         appendNumber(text, v[0] * 1e3, ' ');
         appendNumber(text, v[1] * 1e3, ' ');

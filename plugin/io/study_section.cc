@@ -33,8 +33,23 @@ double StudySection::number(const std::string& key, double fallback, double min,
 }
 
 double StudySection::requiredNumber(const std::string& key, double min, double max, const std::string& why) {
-    if (!find(key)) fail(key, "is required " + why);
+    require(key, why);
     return number(key, 0, min, max);
+}
+
+void StudySection::require(const std::string& key, const std::string& why) {
+    if (!find(key)) fail(key, "is required " + why);
+}
+
+std::string StudySection::requiredText(const std::string& key, const std::set<std::string>& allowed,
+                                       const std::string& why) {
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+    const std::string expected = allowed.empty() ? why : why + " (one of " + list + ")";
+    require(key, expected);
+    const std::string s = text(key, "", allowed);
+    if (s.empty()) fail(key, "is empty; a value is required " + expected);
+    return s;
 }
 
 std::vector<double> StudySection::numbers(const std::string& key, double min, double max) {

@@ -38,6 +38,11 @@ public:
     int integer(const std::string& key, int fallback, int min, int max);
     /// A string, one of `allowed` when that is not empty.
     std::string text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed = {});
+    /// A non-empty string that must be given, one of `allowed` when that is
+    /// not empty; `why` ends the message ("by path 'table'").
+    std::string requiredText(const std::string& key, const std::set<std::string>& allowed, const std::string& why);
+    /// Throws InputError naming the field unless it is given (any type).
+    void require(const std::string& key, const std::string& why);
     bool flag(const std::string& key, bool fallback);
     /// An array of strings, or empty when absent.
     std::vector<std::string> texts(const std::string& key);

@@ -144,7 +144,8 @@ void writeSimulationFrames(const std::string& base, const Rig& rig, const Simula
     writeStoAndCsv(base, "kneewear simulation frames", cols);
 }
 
-void writeInsertVtp(const std::string& path, Rig& rig, const SimulationView& view, CrossShearConvention convention) {
+void writeInsertVtp(const std::string& path, Rig& rig, const SimulationView& view,
+                    const std::vector<CrossShear>& crossShears) {
     const SurfaceMesh& insert = rig.getContact().getLayerSurface();
     const int n = insert.getNumElements();
     std::vector<double> peak(n, 0.0), thicknessMm = rig.getContact().getParameters().thickness;
@@ -163,20 +164,20 @@ void writeInsertVtp(const std::string& path, Rig& rig, const SimulationView& vie
     // is undefined (no sliding, or CS = 0.5), which VTK's ASCII reader
     // cannot take as NaN.
     std::vector<double> crossShear(n), orientationDeg(n);
-    const std::vector<CrossShear> all = calcCrossShears(view.loading, convention);
     for (int e = 0; e < n; ++e) {
-        const CrossShear& cs = all[e];
+        const CrossShear& cs = crossShears[e];
         crossShear[e] = cs.ratio;
         orientationDeg[e] = cs.orientationDefined ? cs.orientation * 180 / SimTK::Pi : 0.0;
     }
-    writeVtp(path, insert,
-             {{"wear_depth_mm", wear},
-              {"creep_depth_mm", creep},
-              {"damage_depth_mm", damage},
-              {"peak_pressure_MPa", peak},
-              {"thickness_mm", thicknessMm},
-              {"cross_shear", crossShear},
-              {"principal_orientation_deg", orientationDeg}});
+    std::vector<NamedColumn> cells;
+    cells.emplace_back("wear_depth_mm", std::move(wear));
+    cells.emplace_back("creep_depth_mm", std::move(creep));
+    cells.emplace_back("damage_depth_mm", std::move(damage));
+    cells.emplace_back("peak_pressure_MPa", std::move(peak));
+    cells.emplace_back("thickness_mm", std::move(thicknessMm));
+    cells.emplace_back("cross_shear", std::move(crossShear));
+    cells.emplace_back("principal_orientation_deg", std::move(orientationDeg));
+    writeVtp(path, insert, cells);
 }
 
 void writeEvolutionCsv(const std::string& path, const std::vector<std::string>& regionNames,
@@ -283,11 +284,11 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
     };
     std::vector<CycleSlidingSummary> lastSliding;  // of the last simulation this process ran
     const auto onStep = [&](const StepRecord& step, const SimulationView& view) {
-        lastSliding = calcCycleSlidingSummaries(view.loading, rig.getContact().getParameters().regions,
-                                                getCrossShearConvention(study.laws));
+        const std::vector<CrossShear> crossShears = calcCrossShears(view.loading, getCrossShearConvention(study.laws));
+        lastSliding = calcCycleSlidingSummaries(view.loading, rig.getContact().getParameters().regions, crossShears);
         const std::string base = outDir + "/" + formatSimulationName(step.simulation);
         writeSimulationFrames(base, rig, view);
-        writeInsertVtp(base + "_insert.vtp", rig, view, getCrossShearConvention(study.laws));
+        writeInsertVtp(base + "_insert.vtp", rig, view, crossShears);
         progress.onStep(step);
     };
     DamageDriver driver(rig, settings);

@@ -72,18 +72,11 @@ SimTK::State CylinderOnPlateRig::findStaticPose() {
 }
 
 std::vector<SimTK::State> CylinderOnPlateRig::simulateCycle(const SimTK::State& start, int numFrames) {
-    std::vector<SimTK::State> frames;
-    frames.reserve(numFrames);
-    const double T = getCycleDuration();
-    for (int i = 0; i < numFrames; ++i) {
-        SimTK::State s = start;
-        s.updTime() = start.getTime() + i * T / numFrames;
+    return solveCycleFrames(start, numFrames, getCycleDuration(), [this](SimTK::State& s) {
         m_model->cylinder.setOneQ(s, 0, std::fmod(m_spec.spinRate * s.getTime(), 2 * SimTK::Pi));
         m_model->system.prescribe(s);
         solveEquilibrium(s);
-        frames.push_back(std::move(s));
-    }
-    return frames;
+    });
 }
 
 }  // namespace kneewear

@@ -101,16 +101,14 @@ PinOnPlateSpec makePinOnPlateSpec(const Study& study) {
         throw InputError(study.source, "table 'station.path' is required by rig 'pin-on-plate'",
                          "e.g. path = { shape = \"rectangle\", side_a_mm = 25.0, side_b_mm = 10.0, speed_mm_per_s = 35.0 }");
     StudySection pathSection(pathJ, station.path("path"), study.source);
-    const std::string shape = pathSection.text("shape", "", {"linear", "rectangle", "circle", "ellipse", "table"});
-    if (shape.empty())
-        pathSection.requiredNumber("shape", 0, 0, "(\"linear\", \"rectangle\", \"circle\", \"ellipse\" or \"table\")");
+    const std::string shape =
+        pathSection.requiredText("shape", {"linear", "rectangle", "circle", "ellipse", "table"}, "by rig 'pin-on-plate'");
     PlatePath& path = spec.path;
     const std::string why = "by path '" + shape + "'";
     if (shape == "table") {
         path.shape = PlatePath::Shape::Table;
         path.cycle = pathSection.requiredNumber("cycle_s", 1e-3, 1e4, why);
-        const std::string file = pathSection.text("file", "");
-        if (file.empty()) pathSection.requiredNumber("file", 0, 0, why);
+        const std::string file = pathSection.requiredText("file", {}, why);
         const std::string resolved =
             (std::filesystem::absolute(study.source).parent_path() / file).lexically_normal().string();
         checkStudyInputFile(study, pathSection.path("file"), resolved);
@@ -257,17 +255,10 @@ SimTK::State PinOnPlateRig::findStaticPose() {
 }
 
 std::vector<SimTK::State> PinOnPlateRig::simulateCycle(const SimTK::State& start, int numFrames) {
-    std::vector<SimTK::State> frames;
-    frames.reserve(numFrames);
-    const double T = getCycleDuration();
-    for (int i = 0; i < numFrames; ++i) {
-        SimTK::State s = start;
-        s.updTime() = start.getTime() + i * T / numFrames;
+    return solveCycleFrames(start, numFrames, getCycleDuration(), [this](SimTK::State& s) {
         setMotion(s);
         solveEquilibrium(s);
-        frames.push_back(std::move(s));
-    }
-    return frames;
+    });
 }
 
 std::vector<FrameOutput> PinOnPlateRig::calcFrameOutputs(const SimTK::State& s) const {

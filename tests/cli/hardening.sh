@@ -2,7 +2,8 @@
 # Issue 11, as a user and an attacker would try it: no folder name reaches a
 # shell, exit codes are 0/1/2 only, an earlier run's folder is not mixed into,
 # a worn-through insert is a stopped run (not a result), too few frames are
-# refused, figures that fail are reported with the plotter's own output, and
+# refused, figures that fail (a run's or a sweep's) are reported with the
+# plotter's own output and exit 1, and
 # a resume notices an edited input file.
 # Usage: hardening.sh KNEEWEAR SOURCE_DIR WORK_DIR
 set -uo pipefail
@@ -82,6 +83,14 @@ expect_rc 1 log_fig env KNEEWEAR_DATA_DIR="$work/fakedata" "$kneewear" run base.
 grep -q "figures were not made: .*exit status 3" log_fig || fail "figure failure: $(cat log_fig)"
 grep -q "plotter exploded" log_fig || fail "figure failure without the plotter's output: $(cat log_fig)"
 [ -s figfail/summary.json ] || fail "figure failure lost the results"
+# ... and the same for a sweep's figures, after its results.csv.
+printf 'study = "base.toml"\ndesign = "list"\n[[variables]]\nfield = "wear.factor_mm3_per_Nm"\nvalues = [1.0e-7, 2.0e-7]\n' > figsweep.toml
+printf 'import sys\nsys.stderr.write("sweep plotter exploded\\n")\nsys.exit(4)\n' > fakedata/scripts/plot_sweep.py
+expect_rc 1 log_sweepfig env KNEEWEAR_DATA_DIR="$work/fakedata" "$kneewear" sweep figsweep.toml --out figsweep --jobs 2
+grep -q "figures were not made: .*exit status 4" log_sweepfig || fail "sweep figure failure: $(cat log_sweepfig)"
+grep -q "sweep plotter exploded" log_sweepfig || fail "sweep figure failure without the plotter's output"
+[ "$(wc -l < figsweep/results.csv)" -eq 3 ] || fail "sweep figure failure lost results.csv: $(cat log_sweepfig)"
+expect_rc 1 log_collectfig env KNEEWEAR_DATA_DIR="$work/fakedata" "$kneewear" sweep collect figsweep
 
 # 7. A resume notices an edited waveform file and names it.
 study resumable -e 's/^method = "none"/method = "fixed"/' -e 's/^interval_Mc = 0.25/interval_Mc = 0.05/'

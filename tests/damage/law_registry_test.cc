@@ -93,6 +93,13 @@ TEST(LawRegistry, BadLawsNameTheFileAndTheField) {
     expectInputError([] { readWith("noform.toml", "[wear]\nlaw = \"area-cross-shear\"\n"
                                                   "[wear.coefficient_of_cross_shear]\ncoefficient = 1e-10\n"); },
                      {"noform.toml", "wear.coefficient_of_cross_shear.form", "\"saturating\""});
+    expectInputError([] { readWith("emptyform.toml", "[wear]\nlaw = \"area-cross-shear\"\n"
+                                                     "[wear.coefficient_of_cross_shear]\nform = \"\"\n"); },
+                     {"emptyform.toml", "wear.coefficient_of_cross_shear.form", "not one of"});
+    expectInputError([] { readWith("nocolumn.toml", "[wear]\nlaw = \"area-cross-shear\"\n"
+                                                    "[wear.coefficient_of_cross_shear]\nform = \"table\"\n"
+                                                    "cross_shear = [0.0, 0.5]\n"); },
+                     {"nocolumn.toml", "wear.coefficient_of_cross_shear.coefficient", "required by form 'table'"});
     expectInputError([] { readWith("negative.toml", "[wear]\nlaw = \"archard-cross-shear\"\n"
                                                     "[wear.factor_of_cross_shear]\nform = \"linear\"\n"
                                                     "factor_at_zero_mm3_per_Nm = 1e-7\n"

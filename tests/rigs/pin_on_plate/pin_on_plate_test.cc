@@ -38,7 +38,7 @@ PinRun runPin(const PinOnPlateSpec& spec, int frames, double cycles = 1e5) {
     run.minPressure = SimTK::Infinity;
     auto onStep = [&](const StepRecord&, const SimulationView& view) {
         run.sliding = calcCycleSlidingSummaries(view.loading, rig.getContact().getParameters().regions,
-                                                CrossShearConvention::WorkWeightedTensor)
+                                                calcCrossShears(view.loading, CrossShearConvention::WorkWeightedTensor))
                           .back();
         for (const ContactReport& r : view.reports)
             for (const ElementContact& c : r.proximity)
@@ -162,6 +162,12 @@ TEST(PinOnPlate, TheStudyNamesItsFieldsInTheirUnits) {
     noSpeed.station["path"].erase("speed_mm_per_s");
     expectInputError([&] { makePinOnPlateSpec(noSpeed); },
                      {"station.path.speed_mm_per_s", "required by path 'rectangle'"});
+    Study noShape = study;
+    noShape.station["path"].erase("shape");
+    expectInputError([&] { makePinOnPlateSpec(noShape); }, {"station.path.shape", "required", "\"ellipse\""});
+    Study noFile = study;
+    noFile.station["path"] = {{"shape", "table"}, {"cycle_s", 1.0}, {"file", ""}};
+    expectInputError([&] { makePinOnPlateSpec(noFile); }, {"station.path.file", "empty", "by path 'table'"});
     expectInputError(
         [&] { makeRig(readStudy(source + "/rigs/pin_on_plate/default.toml", {"station.path.stroke_mm=20.0"})); },
         {"unknown field 'station.path.stroke_mm'"});
