@@ -121,6 +121,12 @@ kneewear_add_test(waveform_axis_test machine/waveform_axis_test.cc)
 add_test(NAME kneewear_bench_contact_matches_simbody
   COMMAND $<TARGET_FILE:kneewear_cli> bench contact --json --seconds 0.001)
 set_tests_properties(kneewear_bench_contact_matches_simbody PROPERTIES LABELS unit TIMEOUT 600)
+# A named variant goes through a study's placement (its femoral flexion axis)
+# and completes its cycle: the bench stops on a solver failure.
+add_test(NAME kneewear_bench_cycle_variant
+  COMMAND $<TARGET_FILE:kneewear_cli> bench cycle --json --seconds 0.001 --variant coarse)
+set_tests_properties(kneewear_bench_cycle_variant PROPERTIES LABELS unit TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "\"elements\":2940,.*\"variant\":\"coarse\"")
 add_test(NAME kneewear_run_hardening
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hardening.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/hardening)

@@ -19,7 +19,8 @@ int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 
 /// Per-cycle and per-evaluation cost of the AMTI station for inserts of
 /// about 4k, 16k and 64k elements, with peak memory.
-int runCycleBench(bool json, double secondsPerCase, std::ostream& out);
+/// The default geometry at three insert sizes, or the named implant variants (`variants` not empty).
+int runCycleBench(bool json, double secondsPerCase, const std::vector<std::string>& variants, std::ostream& out);
 
 /// `kneewear run`: reads the study, loads its and `plugins`' rig plug-ins,
 /// makes the rig and runs the pipeline (run/study_run.h) into `outDir`.

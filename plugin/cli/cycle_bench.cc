@@ -3,14 +3,19 @@
 // with the exact-stiffness solver and the round-1 differences solver side by
 // side, and the cost of one contact evaluation, on
 // the default implant geometry with inserts of about 4k, 16k and 64k
-// elements (the femoral mesh as shipped), with peak memory, on one thread
-// and on all processors side by side.
+// elements (the femoral mesh as shipped), or on named implant variants at
+// their own sizes, with peak memory, on one thread and on all processors
+// side by side.
+#include <stdlib.h>
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <iomanip>
+#include <memory>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "amti/amti_study.h"
@@ -83,7 +88,7 @@ HandOffTiming timeHandOff(int threads) {
 
 }  // namespace
 
-int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
+int runCycleBench(bool json, double secondsPerCase, const std::vector<std::string>& variants, std::ostream& out) {
     const Study study = readStudy(getDataDirectory() + "/rigs/amti/default.toml");
     const AmtiStationSpec base = makeAmtiStationSpec(study);
     const int frames = 50;
@@ -100,25 +105,48 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
             << std::setprecision(3) << handOff.poolMicroseconds << " us, SimTK::ParallelExecutor " << handOff.simbodyMicroseconds
             << " us\n";
     if (!json)
-        out << "kneewear bench cycle: AMTI station, default implant geometry and waveforms, " << frames
+        out << "kneewear bench cycle: AMTI station, " << (variants.empty() ? "default implant geometry" : "implant variants")
+            << " and default waveforms, " << frames
             << " quasi-static frames; one evaluation = set q + realize(Dynamics); 1 vs " << threads
             << " threads per evaluation\n"
-            << std::setw(10) << "elements" << std::setw(12) << "in_contact" << std::setw(12) << "cycle_s_1"
+            << std::setw(16) << "variant" << std::setw(10) << "elements" << std::setw(12) << "in_contact" << std::setw(12) << "cycle_s_1"
             << std::setw(12) << "cycle_s_" + std::to_string(threads) << std::setw(12) << "static_s"
             << std::setw(12) << "eval_us_1" << std::setw(12) << "eval_us_" + std::to_string(threads)
             << std::setw(10) << "speedup" << std::setw(16) << "us_per_contact" << std::setw(14)
             << "peak_rss_MB" << std::setw(11) << "evals_fr" << std::setw(12) << "cycle_s_fd" << std::setw(14)
             << "evals_fr_fd" << '\n';
-    for (const int cellsMl : {56, 110, 220}) {
-        CruciateRetainingImplantSpec implant;
-        implant.insertCellsMl = cellsMl;
-        implant.insertCellsAp = cellsMl * 2 / 3;
-        const ImplantMeshes meshes = makeCruciateRetainingImplant(implant);
-        AmtiStationSpec spec = base;
-        spec.insertInI = meshes.insertSurface;
-        spec.thickness = calcThicknessToBacking(meshes.insertSurface, meshes.insertBacking);
-        spec.regions = ContactRegions::splitByPlane(meshes.insertSurface, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0),
-                                                    "medial", "lateral");
+    // (name, station): the default geometry's insert refined in place, or a
+    // variant's meshes placed as a study places them (flexion axis found
+    // from its femoral component), through files in a temporary folder.
+    std::vector<std::pair<std::string, AmtiStationSpec>> cases;
+    if (variants.empty())
+        for (const int cellsMl : {56, 110, 220}) {
+            CruciateRetainingImplantSpec implant;
+            implant.insertCellsMl = cellsMl;
+            implant.insertCellsAp = cellsMl * 2 / 3;
+            const ImplantMeshes meshes = makeCruciateRetainingImplant(implant);
+            AmtiStationSpec spec = base;
+            spec.insertInI = meshes.insertSurface;
+            spec.thickness = calcThicknessToBacking(meshes.insertSurface, meshes.insertBacking);
+            spec.regions = ContactRegions::splitByPlane(meshes.insertSurface, SimTK::Vec3(0),
+                                                        SimTK::UnitVec3(0, 1, 0), "medial", "lateral");
+            cases.emplace_back("default", std::move(spec));
+        }
+    std::string folder = (std::filesystem::temp_directory_path() / "kneewear-bench-cycle-XXXXXX").string();
+    if (!variants.empty() && !mkdtemp(folder.data()))
+        throw std::runtime_error("bench cycle: cannot make a temporary folder " + folder);
+    const std::unique_ptr<std::string, void (*)(std::string*)> removeFolder(
+        variants.empty() ? nullptr : &folder, [](std::string* f) { std::filesystem::remove_all(*f); });
+    for (const std::string& name : variants) {
+        const std::string dir = folder + "/" + name;
+        std::ostringstream quiet;
+        runMeshImplant(dir, name, quiet);
+        cases.emplace_back(name, makeAmtiStationSpec(readStudy(getDataDirectory() + "/rigs/amti/default.toml",
+                                                               {"implant.femoral=\"" + dir + "/femoral_component.stl\"",
+                                                                "implant.insert=\"" + dir + "/insert_articular.stl\"",
+                                                                "implant.backing=\"" + dir + "/insert_backing.stl\""})));
+    }
+    for (const auto& [variant, spec] : cases) {
         const CycleTiming one = timeCycle(spec, 1, frames, secondsPerCase);
         const CycleTiming many = timeCycle(spec, threads, frames, secondsPerCase);
         // The round-1 solver (differences), one thread, side by side.
@@ -126,10 +154,11 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
         const double peakMb = usage.ru_maxrss / 1024.0;
-        const int elements = meshes.insertSurface.getNumElements();
+        const int elements = spec.insertInI.getNumElements();
         const double speedup = one.evaluationSeconds / many.evaluationSeconds;
         if (json) {
-            out << nlohmann::json{{"elements", elements},
+            out << nlohmann::json{{"variant", variant},
+                                  {"elements", elements},
                                   {"in_contact_mean", one.inContact},
                                   {"threads", threads},
                                   {"cycle_seconds_1_thread", one.cycleSeconds},
@@ -146,7 +175,7 @@ int runCycleBench(bool json, double secondsPerCase, std::ostream& out) {
                        .dump()
                 << '\n';
         } else {
-            out << std::fixed << std::setw(10) << elements << std::setw(12) << std::setprecision(0) << one.inContact
+            out << std::fixed << std::setw(16) << variant << std::setw(10) << elements << std::setw(12) << std::setprecision(0) << one.inContact
                 << std::setw(12) << std::setprecision(3) << one.cycleSeconds << std::setw(12) << many.cycleSeconds
                 << std::setw(12) << one.staticSeconds << std::setw(12) << std::setprecision(0)
                 << one.evaluationSeconds * 1e6 << std::setw(12) << many.evaluationSeconds * 1e6 << std::setw(10)

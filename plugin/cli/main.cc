@@ -145,6 +145,12 @@ int main(int argc, char** argv) {
         "cycle", "One simulated cycle and one contact evaluation of the AMTI station, inserts of 4k/16k/64k elements");
     benchCycle->add_flag("--json", json, "Print one JSON object per size");
     benchCycle->add_option("--seconds", seconds, "Timing budget per evaluation case (s)")->check(positiveUpTo(3600));
+    std::vector<std::string> benchVariants;
+    benchCycle
+        ->add_option("--variant", benchVariants,
+                     "Named implant variants at their own mesh sizes instead of the default geometry's three sizes "
+                     "(repeatable; kneewear mesh implant --help)")
+        ->check(CLI::IsMember(kneewear::getImplantVariantNames()));
 
     CLI::App* validate = app.add_subcommand("validate", "Runs a validation against a closed form");
     validate->require_subcommand(1);
@@ -226,7 +232,7 @@ int main(int argc, char** argv) {
         if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, meshVariant, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
         if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);
-        if (benchCycle->parsed()) return kneewear::cli::runCycleBench(json, seconds, std::cout);
+        if (benchCycle->parsed()) return kneewear::cli::runCycleBench(json, seconds, benchVariants, std::cout);
         if (benchCylinder->parsed()) return kneewear::cli::runCylinderBench(json, repeats, std::cout);
         if (sweepStatus->parsed()) return kneewear::cli::runSweepStatus(sweepDir, std::cout);
         if (sweepCollect->parsed()) return kneewear::cli::runSweepCollect(sweepDir, sweepOptions.skipFigures, std::cout);
