@@ -14,6 +14,13 @@ std::string format(double x) {
     return s.str();
 }
 
+// "a", "b", "c": the choices a message offers.
+std::string quoteChoices(const std::set<std::string>& choices) {
+    std::string list;
+    for (const std::string& c : choices) list += (list.empty() ? "\"" : ", \"") + c + "\"";
+    return list;
+}
+
 }  // namespace
 
 using nlohmann::json;
@@ -43,9 +50,7 @@ void StudySection::require(const std::string& key, const std::string& why) {
 
 std::string StudySection::requiredText(const std::string& key, const std::set<std::string>& allowed,
                                        const std::string& why) {
-    std::string list;
-    for (const std::string& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
-    const std::string expected = allowed.empty() ? why : why + " (one of " + list + ")";
+    const std::string expected = allowed.empty() ? why : why + " (one of " + quoteChoices(allowed) + ")";
     require(key, expected);
     const std::string s = text(key, "", allowed);
     if (s.empty()) fail(key, "is empty; a value is required " + expected);
@@ -106,11 +111,7 @@ std::string StudySection::text(const std::string& key, const std::string& fallba
     if (!v) return fallback;
     if (!v->is_string()) fail(key, "must be a string, not " + std::string(v->type_name()));
     const std::string s = v->get<std::string>();
-    if (!allowed.empty() && !allowed.count(s)) {
-        std::string list;
-        for (const std::string& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
-        fail(key, "= \"" + s + "\" is not one of " + list);
-    }
+    if (!allowed.empty() && !allowed.count(s)) fail(key, "= \"" + s + "\" is not one of " + quoteChoices(allowed));
     return s;
 }
 
