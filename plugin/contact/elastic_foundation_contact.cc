@@ -45,15 +45,39 @@ constexpr int kNumLayerSubtrees = 64;
 // slower, at 108 faster).
 constexpr int kMinElementsInReachForThreads = 64;
 
+// How far (m) A may move relative to B, at any point of a layer subtree's
+// ray segments, before the subtree is searched afresh. Within it, each ray
+// tests only its candidate triangles: a Newton step within a frame moves
+// microns, a frame of the cycle millimetres.
+constexpr double kCandidateMargin = 5e-5;
+
+// What a layer subtree's last search afresh leaves for the next evaluations:
+// each ray's candidates, every rigid triangle that could meet its segment
+// while A moves by at most kCandidateMargin relative to B from X_AB.
+struct SubtreeCandidates {
+    bool valid = false;
+    SimTK::Transform X_AB;
+    std::vector<int> slots;      // rays with candidates, as slots of the layer tree's order
+    std::vector<int> begin;      // slots[j]'s triangles are triangles[begin[j] .. begin[j + 1])
+    std::vector<int> triangles;
+};
+
+// Per state (copies of a state do not share it, and it may be updated at any
+// stage): it changes the speed of a search, never its result.
+struct SearchCache {
+    std::vector<SubtreeCandidates> subtrees;
+};
+
 // Scratch of one proximity search, sized once. Only entries of elements
 // touched by the broad phase are written and reset, so an evaluation costs
 // what the contact costs, not what the mesh does. It lives in the force
-// element, not the state: states are copied often and need only the hints.
+// element, not the state: states are copied often and need only the cache.
 struct SearchScratch {
     struct Ray {
         SimTK::Vec3 origin, dir, invDir;  // in A
         RayHit best;
         bool touched = false;
+        std::vector<int> candidates;  // rigid triangles within the margin of the segment
     };
     // What one worker thread writes: its own traversal stack, its own cache of
     // rigid tree boxes re-bounded in B (filled on first use per evaluation)
@@ -130,13 +154,11 @@ public:
         m_reportIndex =
             s.allocateLazyCacheEntry(m_forces, SimTK::Stage::Velocity,
                                      new SimTK::Value<ContactReport>());
-        // Warm-start hints (per slot of the layer tree's order: the last rigid
-        // triangle hit, or -1) live in the state, never in the force element,
-        // so copies of a state do not share them. They may be updated at any
-        // stage: they change speed, not results.
-        m_hintsIndex = s.allocateCacheEntry(
+        // The search cache lives in the state, never in the force element,
+        // so copies of a state do not share it.
+        m_searchCacheIndex = s.allocateCacheEntry(
             m_forces, SimTK::Stage::Topology, SimTK::Stage::Infinity,
-            new SimTK::Value<std::vector<int>>(std::vector<int>(m_layer.getNumElements(), -1)));
+            new SimTK::Value<SearchCache>(SearchCache{std::vector<SubtreeCandidates>(m_layerSubtrees.size())}));
     }
 
     const ContactReport& getReport(const SimTK::State& s) const {
@@ -145,16 +167,18 @@ public:
                            .upd();
         if (!s.isCacheValueRealized(m_forces, m_reportIndex) ||
             report.damageRevision != getDamageRevision()) {
-            auto& hints = SimTK::Value<std::vector<int>>::updDowncast(
-                              s.updCacheEntry(m_forces, m_hintsIndex))
+            auto& cache = SimTK::Value<SearchCache>::updDowncast(
+                              s.updCacheEntry(m_forces, m_searchCacheIndex))
                               .upd();
-            calcReport(s, &hints, report);
+            calcReport(s, &cache, report);
             s.markCacheValueRealized(m_forces, m_reportIndex);
         }
         return report;
     }
 
     long getNumEvaluations() const { return m_numEvaluations; }
+    long getNumSubtreeSearches() const { return m_numSubtreeSearches; }
+    long getNumSubtreeReuses() const { return m_numSubtreeReuses; }
 
     ContactReport calcReportUncached(const SimTK::State& s) const {
         ContactReport report;
@@ -255,14 +279,17 @@ private:
         return std::make_unique<SearchScratch>(
             m_layer.getNumElements(), static_cast<int>(m_bvh.getTree().getNodes().size()), numWorkers);
     }
-    void traverseSubtree(int layerRoot, const RelativePose& k, SearchScratch& ws,
-                         SearchScratch::Worker& w, std::vector<int>& hints) const;
-    void findContactsBroadPhase(const RelativePose& k, std::vector<int>& hints,
+    void searchSubtree(int subtree, const RelativePose& k, SearchScratch& ws, SearchScratch::Worker& w,
+                       SearchCache& cache) const;
+    void gatherCandidates(int subtree, const RelativePose& k, SearchScratch& ws, SearchScratch::Worker& w,
+                          SearchCache& cache) const;
+    void testCandidates(const SubtreeCandidates& c, const RelativePose& k, SearchScratch::Worker& w) const;
+    void findContactsBroadPhase(const RelativePose& k, SearchCache& cache,
                                 std::vector<ElementContact>& found) const;
     void findContactsBruteForce(const RelativePose& k, std::vector<ElementContact>& found) const;
     ElementContact calcElementContact(int e, const RayHit& hit, const RelativePose& k) const;
-    /// hints null: the reference search (brute force, no warm starts).
-    void calcReport(const SimTK::State& s, std::vector<int>* hints, ContactReport& r) const;
+    /// cache null: the reference search (brute force, no warm starts).
+    void calcReport(const SimTK::State& s, SearchCache* cache, ContactReport& r) const;
 
     SimTK::SubsystemIndex m_forces;
     SimTK::MobilizedBody m_rigidBody, m_layerBody;
@@ -278,24 +305,74 @@ private:
     mutable std::unique_ptr<SearchScratch> m_scratch;
     mutable std::unique_ptr<ForkJoinPool> m_pool;
     mutable std::mutex m_scratchMutex;
-    mutable SimTK::CacheEntryIndex m_reportIndex, m_hintsIndex;
-    mutable std::atomic<long> m_numEvaluations{0};
+    mutable SimTK::CacheEntryIndex m_reportIndex, m_searchCacheIndex;
+    mutable std::atomic<long> m_numEvaluations{0}, m_numSubtreeSearches{0}, m_numSubtreeReuses{0};
 };
 
-// Dual traversal of the layer's segment tree (in B) from `layerRoot` and the
-// rigid triangle tree (in A, boxes re-bounded in B): only element rays whose
-// segment box overlaps a rigid leaf are cast, and only against that leaf's
-// triangles. Every triangle a segment hits lies in an overlapping leaf, so
-// the minimum (t, triangle) is the one the brute-force search finds.
-void ElasticFoundationContact::Impl::traverseSubtree(int layerRoot, const RelativePose& k,
-                                                     SearchScratch& ws, SearchScratch::Worker& w,
-                                                     std::vector<int>& hints) const {
+void ElasticFoundationContact::Impl::searchSubtree(int subtree, const RelativePose& k, SearchScratch& ws,
+                                                   SearchScratch::Worker& w, SearchCache& cache) const {
+    const SubtreeCandidates& c = cache.subtrees[subtree];
+    const Aabb& segments_B = m_layerTree.getNodes()[m_layerSubtrees[subtree]].box;
+    if (c.valid && calcMaxDisplacement(c.X_AB, k.X_AB, segments_B) <= kCandidateMargin) {
+        ++m_numSubtreeReuses;
+        testCandidates(c, k, w);
+    } else {
+        ++m_numSubtreeSearches;
+        gatherCandidates(subtree, k, ws, w, cache);
+    }
+}
+
+// Each ray against its candidates only. Every triangle the segment can hit
+// is one (see gatherCandidates), and the (t, triangle) minimum does not
+// depend on the order of the tests, so the result is the full search's.
+void ElasticFoundationContact::Impl::testCandidates(const SubtreeCandidates& c, const RelativePose& k,
+                                                    SearchScratch::Worker& w) const {
+    const auto& layerOrder = m_layerTree.getOrder();
+    for (size_t j = 0; j < c.slots.size(); ++j) {
+        const int slot = c.slots[j], e = layerOrder[slot];
+        const SimTK::Vec3 origin = k.X_AB * m_layer.centroids[e];
+        const SimTK::Vec3 dir = k.X_AB.R() * SimTK::Vec3(m_layer.normals[e]);
+        const double tMin = getRayStart(e);
+        RayHit best;
+        best.t = m_params.reach;
+        for (int i = c.begin[j]; i < c.begin[j + 1]; ++i) {
+            const int tri = c.triangles[i];
+            double t;
+            if (m_bvh.intersectTriangle(tri, origin, dir, tMin, best.t, RayFacing::Opposing, &t) &&
+                TriangleBvh::isBetter(t, tri, best)) {
+                best.triangle = tri;
+                best.t = t;
+            }
+        }
+        if (best.triangle >= 0) w.found.push_back(calcElementContact(e, best, k));
+    }
+}
+
+// Dual traversal of the layer's segment tree (in B) from the subtree's root
+// and the rigid triangle tree (in A, boxes re-bounded in B), every box
+// widened by the margin m: only element rays whose segment box overlaps a
+// rigid leaf are cast, and only against that leaf's triangles, and a
+// triangle whose box widened by m meets the segment is a candidate. Why that
+// holds while A moves by d <= m relative to B, at every segment point (so in
+// A the segment moves by d, in B the rigid surface does): a triangle the
+// segment then hits, at a point x, lay within d of the segment at the
+// gathering pose, so its box widened by m met the segment there, and so did
+// its leaf's (in A) and, re-bounded in B, the widened segment boxes above
+// the ray. At the gathering pose (d = 0) the minimum (t, triangle) over the
+// candidates is the one the brute-force search finds.
+void ElasticFoundationContact::Impl::gatherCandidates(int subtree, const RelativePose& k, SearchScratch& ws,
+                                                      SearchScratch::Worker& w, SearchCache& cache) const {
     const SimTK::Transform X_BA = ~k.X_AB;
     const SimTK::Mat33 absR_BA = X_BA.R().asMat33().abs();
     const auto& layerNodes = m_layerTree.getNodes();
     const auto& layerOrder = m_layerTree.getOrder();
     const auto& rigidNodes = m_bvh.getTree().getNodes();
     const auto& rigidOrder = m_bvh.getTree().getOrder();
+    const double m = kCandidateMargin;
+    auto widen = [m](Aabb box) {
+        box.half += SimTK::Vec3(m);
+        return box;
+    };
 
     auto overlaps = [&](const Aabb& layerBox, int rigidNode) {
         Aabb& r = w.rigidBoxInB[rigidNode];
@@ -305,11 +382,11 @@ void ElasticFoundationContact::Impl::traverseSubtree(int layerRoot, const Relati
             r.half = absR_BA * rigidNodes[rigidNode].box.half;
         }
         for (int i = 0; i < 3; ++i)
-            if (std::abs(r.centre[i] - layerBox.centre[i]) > r.half[i] + layerBox.half[i])
+            if (std::abs(r.centre[i] - layerBox.centre[i]) > r.half[i] + layerBox.half[i] + m)
                 return false;
         return true;
     };
-    // Rays and hints are indexed by position in the layer tree's order (slot),
+    // Rays are indexed by position in the layer tree's order (slot),
     // not by element: a subtree's slots are contiguous, so two threads never
     // write the same cache line but at the ends of their subtrees.
     auto touch = [&](int slot, int e) -> SearchScratch::Ray& {
@@ -323,18 +400,12 @@ void ElasticFoundationContact::Impl::traverseSubtree(int layerRoot, const Relati
             ray.invDir[i] = ray.dir[i] != 0 ? 1 / ray.dir[i] : SimTK::Infinity;
         ray.best = RayHit{};
         ray.best.t = m_params.reach;
-        double t;  // warm start: the last hit usually still holds and bounds the search
-        const int hint = hints[slot];
-        if (hint >= 0 && m_bvh.intersectTriangle(hint, ray.origin, ray.dir, getRayStart(e),
-                                                 ray.best.t, RayFacing::Opposing, &t)) {
-            ray.best.triangle = hint;
-            ray.best.t = t;
-        }
+        ray.candidates.clear();
         return ray;
     };
 
     w.stack.clear();
-    w.stack.emplace_back(layerRoot, 0);
+    w.stack.emplace_back(m_layerSubtrees[subtree], 0);
     while (!w.stack.empty()) {
         const auto [li, ri] = w.stack.back();
         w.stack.pop_back();
@@ -343,15 +414,20 @@ void ElasticFoundationContact::Impl::traverseSubtree(int layerRoot, const Relati
         if (!overlaps(L.box, ri)) continue;
         const bool layerLeaf = L.count > 0, rigidLeaf = R.count > 0;
         if (layerLeaf && rigidLeaf) {
+            const Aabb leafBox = widen(R.box);
             for (int i = L.first; i < L.first + L.count; ++i) {
                 const int e = layerOrder[i];
                 SearchScratch::Ray& ray = touch(i, e);
                 const double tMin = getRayStart(e);
-                if (TriangleBvh::enterBox(R.box, ray.origin, ray.dir, ray.invDir, tMin, ray.best.t) ==
+                if (TriangleBvh::enterBox(leafBox, ray.origin, ray.dir, ray.invDir, tMin, m_params.reach) ==
                     SimTK::Infinity)
                     continue;
                 for (int j = R.first; j < R.first + R.count; ++j) {
                     const int tri = rigidOrder[j];
+                    if (TriangleBvh::enterBox(widen(m_bvh.getTriangleBox(tri)), ray.origin, ray.dir, ray.invDir,
+                                              tMin, m_params.reach) == SimTK::Infinity)
+                        continue;
+                    ray.candidates.push_back(tri);
                     double t;
                     if (m_bvh.intersectTriangle(tri, ray.origin, ray.dir, tMin, ray.best.t,
                                                 RayFacing::Opposing, &t) &&
@@ -374,19 +450,26 @@ void ElasticFoundationContact::Impl::traverseSubtree(int layerRoot, const Relati
             w.stack.emplace_back(li, ri + 1);
         }
     }
+    SubtreeCandidates& c = cache.subtrees[subtree];
+    c.valid = true;
+    c.X_AB = k.X_AB;
+    c.slots.clear();
+    c.triangles.clear();
+    c.begin.assign(1, 0);
     for (int slot : w.touched) {
         SearchScratch::Ray& ray = ws.rays[slot];
         ray.touched = false;
-        if (ray.best.triangle >= 0) {
-            hints[slot] = ray.best.triangle;
-            w.found.push_back(calcElementContact(layerOrder[slot], ray.best, k));
+        if (!ray.candidates.empty()) {
+            c.slots.push_back(slot);
+            c.triangles.insert(c.triangles.end(), ray.candidates.begin(), ray.candidates.end());
+            c.begin.push_back(static_cast<int>(c.triangles.size()));
         }
+        if (ray.best.triangle >= 0) w.found.push_back(calcElementContact(layerOrder[slot], ray.best, k));
     }
     w.touched.clear();
 }
 
-void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& k,
-                                                            std::vector<int>& hints,
+void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& k, SearchCache& cache,
                                                             std::vector<ElementContact>& found) const {
     if (m_layerSubtrees.empty() || m_bvh.getTree().getNodes().empty()) return;
     std::unique_lock<std::mutex> lock(m_scratchMutex, std::try_to_lock);
@@ -408,7 +491,7 @@ void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& 
             w.stamp = 1;
         }
         for (int i; (i = ws.nextSubtree.fetch_add(1)) < static_cast<int>(m_layerSubtrees.size());)
-            traverseSubtree(m_layerSubtrees[i], k, ws, w, hints);
+            searchSubtree(i, k, ws, w, cache);
     };
     if (!own && m_pool && ws.lastNumInReach >= kMinElementsInReachForThreads) m_pool->run(search);
     else search(0);
@@ -463,7 +546,8 @@ ElementContact ElasticFoundationContact::Impl::calcElementContact(int e, const R
 
     const FoundationMaterial& mat = m_params.material;
     const double strain = calcLayerStrain(d, delta, h);
-    double p = calcPressureFromLayerStrain(mat, strain);
+    const double pElastic = calcPressureFromLayerStrain(mat, strain);
+    double p = pElastic;
     const SimTK::Vec3& p_GQ = c.contactPointInG;
     const SimTK::Vec3 v_GQA = k.V_GA[1] + SimTK::cross(k.V_GA[0], p_GQ - k.X_GA.p());
     const SimTK::Vec3 v_GQB = k.V_GB[1] + SimTK::cross(k.V_GB[0], p_GQ - k.X_GB.p());
@@ -492,12 +576,12 @@ ElementContact ElasticFoundationContact::Impl::calcElementContact(int e, const R
     c.pressure = p;
     c.slipVelocityInB = ~k.X_GB.R() * v_t;
     c.forceOnLayerInG = F;
-    c.strainEnergy = calcStrainEnergyDensity(mat, strain) * area * (h - delta);
+    c.strainEnergy = calcStrainEnergyDensityAtPressure(mat, pElastic) * area * (h - delta);
     return c;
 }
 
 void ElasticFoundationContact::Impl::calcReport(const SimTK::State& s,
-                                                std::vector<int>* hints,
+                                                SearchCache* cache,
                                                 ContactReport& r) const {
     ++m_numEvaluations;
     RelativePose k;
@@ -509,7 +593,7 @@ void ElasticFoundationContact::Impl::calcReport(const SimTK::State& s,
 
     r.damageRevision = getDamageRevision();
     r.proximity.clear();
-    if (hints) findContactsBroadPhase(k, *hints, r.proximity);
+    if (cache) findContactsBroadPhase(k, *cache, r.proximity);
     else findContactsBruteForce(k, r.proximity);
 
     // Sums in element order, on one thread: the totals do not depend on threads.
@@ -605,6 +689,8 @@ SimTK::Mat66 ElasticFoundationContact::calcStiffnessInG(const SimTK::State& s) c
 }
 
 long ElasticFoundationContact::getNumEvaluations() const { return getImpl().getNumEvaluations(); }
+long ElasticFoundationContact::getNumSubtreeSearches() const { return getImpl().getNumSubtreeSearches(); }
+long ElasticFoundationContact::getNumSubtreeReuses() const { return getImpl().getNumSubtreeReuses(); }
 ContactReport ElasticFoundationContact::calcContactReportUncached(const SimTK::State& s) const {
     return getImpl().calcReportUncached(s);
 }

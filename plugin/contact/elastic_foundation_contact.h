@@ -152,6 +152,12 @@ public:
     /// How many contact reports (ray casts over the layer) this element has
     /// computed so far, cached and uncached: the unit of a solver's cost.
     long getNumEvaluations() const;
+    /// Of the cached evaluations' layer subtrees (64 per evaluation), how many
+    /// were searched afresh (a tree traversal that also gathers each ray's
+    /// candidate triangles) and how many reused their candidates (A moved by
+    /// less than 0.05 mm relative to B there since they were gathered).
+    long getNumSubtreeSearches() const;
+    long getNumSubtreeReuses() const;
 
     class Impl;
 

@@ -17,6 +17,18 @@ void require(bool ok, const char* field, double value, const char* range) {
     throw std::invalid_argument(msg.str());
 }
 
+// x^n, by multiplication where n is a whole number up to 8 (the reference
+// n = 3): several times cheaper than std::pow, which dominated the
+// per-element cost, and within an ulp or two of it.
+double raise(double x, double n) {
+    if (n >= 0 && n <= 8 && n == std::floor(n)) {
+        double y = 1;
+        for (int i = 0; i < static_cast<int>(n); ++i) y *= x;
+        return y;
+    }
+    return std::pow(x, n);
+}
+
 }  // namespace
 
 FoundationMaterial FoundationMaterial::linearUhmwpe() { return FoundationMaterial{}; }
@@ -53,14 +65,14 @@ double calcLayerStrain(double d, double delta, double h) {
 double calcUniaxialStrain(const FoundationMaterial& m, double p) {
     if (m.law == FoundationMaterial::Law::Linear) return p / m.youngsModulus;
     const double x = p / m.referencePressure;
-    return 0.5 * m.referenceStrain * (x + std::pow(x, m.exponent));
+    return 0.5 * m.referenceStrain * (x + raise(x, m.exponent));
 }
 
 double calcTangentModulus(const FoundationMaterial& m, double p) {
     if (m.law == FoundationMaterial::Law::Linear) return m.youngsModulus;
     const double x = p / m.referencePressure;
     return 1.0 / (0.5 * (m.referenceStrain / m.referencePressure) *
-                  (1 + m.exponent * std::pow(x, m.exponent - 1)));
+                  (1 + m.exponent * raise(x, m.exponent - 1)));
 }
 
 double calcPressureFromLayerStrain(const FoundationMaterial& m, double s) {
@@ -74,7 +86,7 @@ double calcPressureFromLayerStrain(const FoundationMaterial& m, double s) {
     const double b = 2 * s / (c * m.referenceStrain);
     double x = std::min(b, std::pow(b, 1 / n));
     for (int it = 0; it < 60; ++it) {
-        const double xn1 = std::pow(x, n - 1);
+        const double xn1 = raise(x, n - 1);
         const double step = (x + x * xn1 - b) / (1 + n * xn1);
         x -= step;
         if (std::abs(step) <= 1e-15 * x) break;
@@ -84,13 +96,16 @@ double calcPressureFromLayerStrain(const FoundationMaterial& m, double s) {
 
 
 double calcStrainEnergyDensity(const FoundationMaterial& m, double s) {
-    if (s <= 0) return 0;
+    return calcStrainEnergyDensityAtPressure(m, calcPressureFromLayerStrain(m, s));
+}
+
+double calcStrainEnergyDensityAtPressure(const FoundationMaterial& m, double p) {
+    if (p <= 0) return 0;
     const double c = calcConfinementFactor(m.poissonsRatio);
-    if (m.law == FoundationMaterial::Law::Linear) return 0.5 * (m.youngsModulus / c) * s * s;
-    const double X = calcPressureFromLayerStrain(m, s) / m.referencePressure;
+    if (m.law == FoundationMaterial::Law::Linear) return 0.5 * c * p * p / m.youngsModulus;
+    const double X = p / m.referencePressure;
     const double n = m.exponent;
-    return c * 0.5 * m.referenceStrain * m.referencePressure *
-           (0.5 * X * X + n * std::pow(X, n + 1) / (n + 1));
+    return c * 0.5 * m.referenceStrain * m.referencePressure * (0.5 * X * X + n * raise(X, n + 1) / (n + 1));
 }
 
 }  // namespace kneewear

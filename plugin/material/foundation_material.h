@@ -73,4 +73,8 @@ double calcPressureFromLayerStrain(const FoundationMaterial& material, double la
 /// Nonlinear: c (eps0 p0 / 2) (X^2/2 + n X^(n+1)/(n+1)), X = p(s)/p0.
 double calcStrainEnergyDensity(const FoundationMaterial& material, double layerStrain);
 
+/// The same density (J/m^3) at the strain where the pressure is p (Pa), for
+/// callers that have solved for p already. Linear: c p^2 / (2 E).
+double calcStrainEnergyDensityAtPressure(const FoundationMaterial& material, double pressure);
+
 }  // namespace kneewear

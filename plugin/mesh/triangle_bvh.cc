@@ -1,6 +1,7 @@
 #include "mesh/triangle_bvh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace kneewear {
@@ -68,8 +69,21 @@ int AabbTree::build(int begin, int end, const std::vector<Aabb>& items, double p
     return index;
 }
 
+double calcMaxDisplacement(const SimTK::Transform& X_0, const SimTK::Transform& X_1, const Aabb& box) {
+    const SimTK::Mat33 dR = X_1.R().asMat33() - X_0.R().asMat33();
+    const SimTK::Vec3 dp = dR * box.centre + (X_1.p() - X_0.p());
+    double largest = 0;
+    for (int corner = 0; corner < 8; ++corner) {
+        SimTK::Vec3 q = box.half;
+        for (int i = 0; i < 3; ++i)
+            if (corner & (1 << i)) q[i] = -q[i];
+        largest = std::max(largest, (dp + dR * q).normSqr());
+    }
+    return std::sqrt(largest);
+}
+
 TriangleBvh::TriangleBvh(const SurfaceMesh& mesh)
-    : m_tree(calcTriangleBoxes(mesh), 1e-9 * std::max(mesh.calcExtent(), 1e-3)) {
+    : m_boxes(calcTriangleBoxes(mesh)), m_tree(m_boxes, 1e-9 * std::max(mesh.calcExtent(), 1e-3)) {
     m_tri.reserve(mesh.getNumElements());
     for (int i = 0; i < mesh.getNumElements(); ++i) {
         const auto& t = mesh.triangles[i];

@@ -40,6 +40,11 @@ private:
     std::vector<int> m_order;
 };
 
+/// The largest distance (m) any point of `box` moves when the transform
+/// applied to it changes from X_0 to X_1: max |X_1 p - X_0 p| over p in box,
+/// attained at a corner (the displacement is affine in p, its norm convex).
+double calcMaxDisplacement(const SimTK::Transform& X_0, const SimTK::Transform& X_1, const Aabb& box);
+
 /// Which triangles a ray may hit.
 enum class RayFacing {
     Any,       ///< every triangle
@@ -85,12 +90,15 @@ public:
 
     const AabbTree& getTree() const { return m_tree; }
     int getNumTriangles() const { return static_cast<int>(m_tri.size()); }
+    /// The bounding box of triangle `tri` (m, in the mesh's frame).
+    const Aabb& getTriangleBox(int tri) const { return m_boxes[tri]; }
 
 private:
     struct Tri {
         SimTK::Vec3 a, e1, e2, normal;
     };
     std::vector<Tri> m_tri;
+    std::vector<Aabb> m_boxes;
     AabbTree m_tree;
 };
 

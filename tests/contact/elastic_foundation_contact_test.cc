@@ -8,6 +8,7 @@
 #include <new>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include "indenter/sphere_indenter.h"
 #include "mesh/implant_geometry.h"
@@ -80,6 +81,24 @@ ElasticFoundationParameters makeParams(const SurfaceMesh& layer, double h,
 }
 
 const double kK = calcConfinedModulus(463e6, 0.46);
+
+// The fast path's report must equal the reference search's to the bit.
+void expectSameReport(const ContactReport& cached, const ContactReport& fresh, const std::string& where) {
+    ASSERT_EQ(cached.proximity.size(), fresh.proximity.size()) << where;
+    for (size_t k = 0; k < fresh.proximity.size(); ++k) {
+        const ElementContact &a = cached.proximity[k], &b = fresh.proximity[k];
+        ASSERT_EQ(a.element, b.element) << where;
+        ASSERT_EQ(a.triangle, b.triangle) << where;
+        ASSERT_EQ(a.deflection, b.deflection) << where;
+        ASSERT_EQ(a.pressure, b.pressure) << where;
+        ASSERT_EQ(a.forceOnLayerInG, b.forceOnLayerInG) << where;
+        ASSERT_EQ(a.slipVelocityInB, b.slipVelocityInB) << where;
+        ASSERT_EQ(a.strainEnergy, b.strainEnergy) << where;
+    }
+    ASSERT_EQ(cached.total.forceOnLayerInG, fresh.total.forceOnLayerInG) << where;
+    ASSERT_EQ(cached.total.momentOnLayerInG, fresh.total.momentOnLayerInG) << where;
+    ASSERT_EQ(cached.total.strainEnergy, fresh.total.strainEnergy) << where;
+}
 
 }  // namespace
 
@@ -369,26 +388,51 @@ TEST(ElasticFoundationContact, CachedSearchOnAnyThreadsEqualsUncachedSearch) {
                                                               SimTK::Vec3(u(rng), u(rng), u(rng))));
             rig.system.realize(s, SimTK::Stage::Dynamics);
             const ContactReport& cached = rig.contact->getContactReport(s);
-            const ContactReport fresh = rig.contact->calcContactReportUncached(s);
-            ASSERT_EQ(cached.proximity.size(), fresh.proximity.size()) << threads << " threads";
-            for (size_t k = 0; k < fresh.proximity.size(); ++k) {
-                const ElementContact &a = cached.proximity[k], &b = fresh.proximity[k];
-                ASSERT_EQ(a.element, b.element);
-                ASSERT_EQ(a.triangle, b.triangle);
-                ASSERT_EQ(a.deflection, b.deflection);
-                ASSERT_EQ(a.pressure, b.pressure);
-                ASSERT_EQ(a.forceOnLayerInG, b.forceOnLayerInG);
-                ASSERT_EQ(a.slipVelocityInB, b.slipVelocityInB);
-                ASSERT_EQ(a.strainEnergy, b.strainEnergy);
-            }
-            ASSERT_EQ(cached.total.forceOnLayerInG, fresh.total.forceOnLayerInG);
-            ASSERT_EQ(cached.total.momentOnLayerInG, fresh.total.momentOnLayerInG);
-            ASSERT_EQ(cached.total.strainEnergy, fresh.total.strainEnergy);
+            expectSameReport(cached, rig.contact->calcContactReportUncached(s), std::to_string(threads) + " threads");
             compared += cached.total.numInContact;
         }
         // About 200 elements in contact per state: enough that the search
         // runs on the threads (64 elements in reach or more).
         EXPECT_GT(compared, 40 * 150);
+    }
+}
+
+TEST(ElasticFoundationContact, ReusedCandidatesEqualTheUncachedSearchOnTheImplant) {
+    // The femur rolls over the insert as a solver moves it: flexion steps of
+    // 0.3 deg (about 0.15 mm at the condyles, more than the candidates'
+    // 0.05 mm margin), each followed by Newton-sized nudges of 1 to 40 um and
+    // 0.01 to 0.5 mrad, some within the margin, some beyond it.
+    const ImplantMeshes implant = makeCruciateRetainingImplant(CruciateRetainingImplantSpec{});
+    const double H = CruciateRetainingImplantSpec{}.calcFlexionAxisHeight();
+    for (int threads : {1, 2}) {
+        ElasticFoundationParameters p;
+        p.material = FoundationMaterial::nonlinearUhmwpe();
+        p.thickness = calcThicknessToBacking(implant.insertSurface, implant.insertBacking);
+        p.numThreads = threads;
+        FreeBodiesRig rig(implant.femoral, implant.insertSurface, p);
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> u(-1, 1);
+        SimTK::State s = rig.system.getDefaultState();
+        int inContact = 0;
+        for (int frame = 0; frame < 12; ++frame) {
+            const double flexion = 0.2 + 0.3 * SimTK::Pi / 180 * frame;
+            for (int nudge = 0; nudge < 6; ++nudge) {
+                const double size = nudge == 0 ? 0 : std::pow(40.0, nudge / 5.0) * 1e-6;  // 1 .. 40 um
+                const SimTK::Rotation R(SimTK::BodyRotationSequence, -flexion, SimTK::YAxis,
+                                        12.5 * size * u(rng), SimTK::XAxis, 12.5 * size * u(rng), SimTK::ZAxis);
+                const SimTK::Vec3 p_BA(size * u(rng), size * u(rng), H - 1.5e-4 + size * u(rng));
+                rig.rigid.setQToFitTransform(s, SimTK::Transform(R, p_BA));
+                rig.system.realize(s, SimTK::Stage::Velocity);
+                const ContactReport& cached = rig.contact->getContactReport(s);
+                expectSameReport(cached, rig.contact->calcContactReportUncached(s),
+                                 "frame " + std::to_string(frame) + ", nudge " + std::to_string(nudge));
+                inContact += cached.total.numInContact;
+            }
+        }
+        EXPECT_GT(inContact, 12 * 6 * 100);
+        // Both paths ran, and most subtrees were reused.
+        EXPECT_GT(rig.contact->getNumSubtreeSearches(), 12);
+        EXPECT_GT(rig.contact->getNumSubtreeReuses(), rig.contact->getNumSubtreeSearches());
     }
 }
 

@@ -60,9 +60,48 @@ TEST(FoundationMaterial, NonlinearTendsToLinearForSmallStrain) {
     EXPECT_NEAR(calcTangentModulus(nl, 0), lin.youngsModulus, 1e-6);
 }
 
+namespace {
+// Whole exponents take the multiplication path, fractional ones std::pow.
+FoundationMaterial makeNonlinear(double exponent) {
+    FoundationMaterial m = FoundationMaterial::nonlinearUhmwpe();
+    m.exponent = exponent;
+    return m;
+}
+}  // namespace
+
+TEST(FoundationMaterial, PressureInvertsTheStrainLawForWholeAndFractionalExponents) {
+    for (double n : {1.5, 2.0, 2.5, 3.0, 4.0, 8.0, 9.0}) {
+        const FoundationMaterial m = makeNonlinear(n);
+        const double c = calcConfinementFactor(m.poissonsRatio);
+        for (double s : {1e-6, 1e-3, 0.02, 0.1, 0.5}) {
+            const double p = calcPressureFromLayerStrain(m, s);
+            EXPECT_NEAR(c * calcUniaxialStrain(m, p) / s, 1, 1e-13) << "n = " << n << ", s = " << s;
+            // eps(p) against the law written out with std::pow.
+            const double x = p / m.referencePressure;
+            EXPECT_NEAR(calcUniaxialStrain(m, p) / (0.5 * m.referenceStrain * (x + std::pow(x, n))), 1, 1e-14);
+            EXPECT_NEAR(calcTangentModulus(m, p) * 0.5 * (m.referenceStrain / m.referencePressure) *
+                            (1 + n * std::pow(x, n - 1)),
+                        1, 1e-14);
+        }
+    }
+}
+
+TEST(FoundationMaterial, StrainEnergyAtPressureIsAtItsStrain) {
+    for (const FoundationMaterial& m : {FoundationMaterial::linearUhmwpe(), makeNonlinear(3), makeNonlinear(2.5)})
+        for (double s : {1e-4, 0.03, 0.2}) {
+            const double p = calcPressureFromLayerStrain(m, s);
+            EXPECT_NEAR(calcStrainEnergyDensityAtPressure(m, p) / calcStrainEnergyDensity(m, s), 1, 1e-14);
+        }
+    // Linear: K s^2 / 2 with K = E / c.
+    const FoundationMaterial lin = FoundationMaterial::linearUhmwpe();
+    const double K = calcConfinedModulus(lin.youngsModulus, lin.poissonsRatio);
+    EXPECT_NEAR(calcStrainEnergyDensityAtPressure(lin, K * 0.05) / (0.5 * K * 0.05 * 0.05), 1, 1e-14);
+    EXPECT_EQ(calcStrainEnergyDensityAtPressure(lin, 0), 0);
+}
+
 TEST(FoundationMaterial, StrainEnergyIsIntegralOfPressure) {
     for (const FoundationMaterial& m :
-         {FoundationMaterial::linearUhmwpe(), FoundationMaterial::nonlinearUhmwpe()}) {
+         {FoundationMaterial::linearUhmwpe(), FoundationMaterial::nonlinearUhmwpe(), makeNonlinear(2.5)}) {
         const double s = 0.04;
         // Simpson's rule on p(s) over [0, s].
         const int n = 2000;

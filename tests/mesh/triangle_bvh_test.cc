@@ -71,4 +71,32 @@ TEST(TriangleBvh, MatchesBruteForceAndHintsChangeNothing) {
     EXPECT_GT(hits, 500);  // the comparison saw real hits
 }
 
+TEST(TriangleBvh, MaxDisplacementBoundsEveryPointAndIsAttained) {
+    // max over the box of |X_1 p - X_0 p|: no sampled point moves farther, a
+    // corner moves exactly that far, and a pure translation moves all by |dp|.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const Aabb box{SimTK::Vec3(0.01, -0.02, 0.005), SimTK::Vec3(0.03, 0.02, 0.004)};
+    for (int trial = 0; trial < 20; ++trial) {
+        const SimTK::Transform X_0(SimTK::Rotation(u(rng), SimTK::UnitVec3(u(rng), u(rng), u(rng))),
+                                   SimTK::Vec3(u(rng), u(rng), u(rng)) * 0.01);
+        const SimTK::Transform X_1(SimTK::Rotation(1e-3 * u(rng), SimTK::UnitVec3(u(rng), u(rng), u(rng))) * X_0.R(),
+                                   X_0.p() + SimTK::Vec3(u(rng), u(rng), u(rng)) * 1e-4);
+        const double bound = calcMaxDisplacement(X_0, X_1, box);
+        double largest = 0;
+        for (int i = 0; i < 2000; ++i) {
+            SimTK::Vec3 p = box.centre;
+            for (int k = 0; k < 3; ++k) p[k] += box.half[k] * (i < 8 ? ((i >> k) & 1 ? 1 : -1) : u(rng));
+            const double moved = (X_1 * p - X_0 * p).norm();
+            EXPECT_LE(moved, bound * (1 + 1e-12));
+            largest = std::max(largest, moved);
+        }
+        EXPECT_NEAR(largest / bound, 1, 1e-12);  // the first eight points are the corners
+    }
+    const SimTK::Transform X(SimTK::Rotation(0.3, SimTK::ZAxis), SimTK::Vec3(0.1, 0, 0));
+    const SimTK::Transform Y(X.R(), X.p() + SimTK::Vec3(3e-5, -4e-5, 0));
+    EXPECT_NEAR(calcMaxDisplacement(X, Y, box), 5e-5, 1e-15);  // X.p + dp rounds at 0.1 m
+    EXPECT_EQ(calcMaxDisplacement(X, X, box), 0);
+}
+
 }  // namespace kneewear
