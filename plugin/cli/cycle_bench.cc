@@ -34,6 +34,7 @@ namespace {
 struct CycleTiming {
     double cycleSeconds = 0, staticSeconds = 0, evaluationSeconds = 0, inContact = 0;
     double evaluationsPerFrame = 0;  ///< contact evaluations of the cycle's frames, per frame
+    double searchedAfresh = 0;       ///< share of the frames' layer subtrees searched afresh (not from candidates)
 };
 
 CycleTiming timeCycle(AmtiStationSpec spec, int threads, int frames, double secondsPerCase,
@@ -45,11 +46,15 @@ CycleTiming timeCycle(AmtiStationSpec spec, int threads, int frames, double seco
     auto start = std::chrono::steady_clock::now();
     const SimTK::State pose = station.findStaticPose();
     t.staticSeconds = getSeconds(start);
-    const long before = station.getContact().getNumEvaluations();
+    const ElasticFoundationContact& contact = station.getContact();
+    const long before = contact.getNumEvaluations();
+    const long searchesBefore = contact.getNumSubtreeSearches(), reusesBefore = contact.getNumSubtreeReuses();
     start = std::chrono::steady_clock::now();
     const std::vector<SimTK::State> cycle = station.simulateCycle(pose, frames);
     t.cycleSeconds = getSeconds(start) + t.staticSeconds;
-    t.evaluationsPerFrame = double(station.getContact().getNumEvaluations() - before) / frames;
+    t.evaluationsPerFrame = double(contact.getNumEvaluations() - before) / frames;
+    const double searches = contact.getNumSubtreeSearches() - searchesBefore;
+    t.searchedAfresh = searches / std::max(1.0, searches + contact.getNumSubtreeReuses() - reusesBefore);
     for (const SimTK::State& s : cycle) t.inContact += station.getContact().getContactReport(s).total.numInContact;
     t.inContact /= frames;
 
@@ -114,7 +119,7 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
             << std::setw(12) << "eval_us_1" << std::setw(12) << "eval_us_" + std::to_string(threads)
             << std::setw(10) << "speedup" << std::setw(16) << "us_per_contact" << std::setw(14)
             << "peak_rss_MB" << std::setw(11) << "evals_fr" << std::setw(12) << "cycle_s_fd" << std::setw(14)
-            << "evals_fr_fd" << '\n';
+            << "evals_fr_fd" << std::setw(10) << "afresh" << '\n';
     // (name, station): the default geometry's insert refined in place, or a
     // variant's meshes placed as a study places them (flexion axis found
     // from its femoral component), through files in a temporary folder.
@@ -170,6 +175,7 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
                                   {"us_per_element_in_contact", one.evaluationSeconds * 1e6 / one.inContact},
                                   {"peak_rss_MB", peakMb},
                                   {"evaluations_per_frame", one.evaluationsPerFrame},
+                                  {"subtrees_searched_afresh_share", one.searchedAfresh},
                                   {"cycle_seconds_1_thread_differences", differences.cycleSeconds},
                                   {"evaluations_per_frame_differences", differences.evaluationsPerFrame}}
                        .dump()
@@ -183,7 +189,7 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
                 << one.evaluationSeconds * 1e6 / one.inContact << std::setw(14) << std::setprecision(1) << peakMb
                 << std::setw(11) << one.evaluationsPerFrame << std::setw(12) << std::setprecision(3)
                 << differences.cycleSeconds << std::setw(14) << std::setprecision(1) << differences.evaluationsPerFrame
-                << '\n';
+                << std::setw(10) << std::setprecision(2) << one.searchedAfresh << '\n';
         }
     }
     return 0;

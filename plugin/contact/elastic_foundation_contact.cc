@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -93,6 +94,7 @@ struct SearchScratch {
     };
     std::vector<Ray> rays;        // per slot of the layer tree's order
     std::vector<Worker> workers;
+    std::vector<int> subtreeOrder;  // the order the workers take the subtrees in
     std::atomic<int> nextSubtree{0};
     int lastNumInReach = 0;       // elements found by the previous search
 
@@ -481,6 +483,14 @@ void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& 
     if (!lock.owns_lock()) own = makeSearchScratch(1);
     SearchScratch& ws = own ? *own : *m_scratch;
 
+    // Largest first (by last evaluation's candidates), so neither thread is
+    // left with a big subtree at the end: the contact is in a few of them.
+    ws.subtreeOrder.resize(m_layerSubtrees.size());
+    std::iota(ws.subtreeOrder.begin(), ws.subtreeOrder.end(), 0);
+    std::sort(ws.subtreeOrder.begin(), ws.subtreeOrder.end(), [&](int a, int b) {
+        const size_t na = cache.subtrees[a].triangles.size(), nb = cache.subtrees[b].triangles.size();
+        return na != nb ? na > nb : a < b;
+    });
     ws.nextSubtree = 0;
     for (SearchScratch::Worker& w : ws.workers) w.found.clear();
     // One worker: takes layer subtrees from the shared counter until none is left.
@@ -491,7 +501,7 @@ void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& 
             w.stamp = 1;
         }
         for (int i; (i = ws.nextSubtree.fetch_add(1)) < static_cast<int>(m_layerSubtrees.size());)
-            searchSubtree(i, k, ws, w, cache);
+            searchSubtree(ws.subtreeOrder[i], k, ws, w, cache);
     };
     if (!own && m_pool && ws.lastNumInReach >= kMinElementsInReachForThreads) m_pool->run(search);
     else search(0);

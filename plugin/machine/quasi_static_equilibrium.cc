@@ -189,38 +189,49 @@ void QuasiStaticEquilibrium::relax(SimTK::State& s) const {
     }
 }
 
-bool QuasiStaticEquilibrium::solve(SimTK::State& s, double frameStep) const {
-    if (frameStep == SimTK::Infinity || m_settings.jacobian == EquilibriumJacobian::Exact)
-        return solve(s, frameStep, false);
+QuasiStaticEquilibrium::Bounds QuasiStaticEquilibrium::calcFrameBounds(const SimTK::State& last,
+                                                                       double frameStep) const {
+    Bounds b;
+    for (const EquilibriumAxis& a : m_unknowns) {
+        const double q = a.mobod.getOneQ(last, 0), region = a.maxSpeed * frameStep;
+        b.lo.push_back(q - region);
+        b.hi.push_back(q + region);
+    }
+    return b;
+}
+
+bool QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds) const {
+    if (bounds.lo.empty() || bounds.hi[0] == SimTK::Infinity || m_settings.jacobian == EquilibriumJacobian::Exact)
+        return solve(s, bounds, false);
     // Reusing the Jacobian is about twice as fast; where it fails (it can
     // wander off on a worn surface), the fresh-Jacobian solve decides.
     // Only the unknowns' q change in a solve: restoring them restores the start.
     std::vector<double> q0;
     for (const EquilibriumAxis& a : m_unknowns) q0.push_back(a.mobod.getOneQ(s, 0));
-    if (solve(s, frameStep, true)) return true;
+    if (solve(s, bounds, true)) return true;
     m_jacobian.clear();
     for (size_t i = 0; i < q0.size(); ++i) m_unknowns[i].mobod.setOneQ(s, 0, q0[i]);
-    return solve(s, frameStep, false);
+    return solve(s, bounds, false);
 }
 
-bool QuasiStaticEquilibrium::solve(SimTK::State& s, double frameStep, bool reuseJacobian) const {
+bool QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds, bool reuseJacobian) const {
     const int n = static_cast<int>(m_unknowns.size());
     if (n == 0) return true;
     const std::vector<double> scale = calcResidualScales(s);
-    std::vector<double> q(n), step(n), lo(n), hi(n);
+    const std::vector<double>&lo = bounds.lo, &hi = bounds.hi;
+    std::vector<double> q(n), step(n);
     for (int i = 0; i < n; ++i) {
         const EquilibriumAxis& a = m_unknowns[i];
         step[i] = a.rotational ? 1e-5 : 1e-6;
         q[i] = a.mobod.getOneQ(s, 0);
-        const double region = a.maxSpeed * frameStep;
-        lo[i] = q[i] - region;
-        hi[i] = q[i] + region;
     }
     auto setQ = [&](const std::vector<double>& x) {
         for (int i = 0; i < n; ++i) m_unknowns[i].mobod.setOneQ(s, 0, x[i]);
     };
     auto merit = [&](const std::vector<double>& r) { return calcMerit(r, scale); };
     auto energy = [&] { return calcEnergy(s); };
+    // Stalled below this, a solve has found its equilibrium (see the end).
+    const double stalled = m_settings.jacobian == EquilibriumJacobian::Exact ? 1e-6 : 1e-8;
     std::vector<double> r = calcResiduals(s);
     double e = energy();
     double mu = 1e-6;
@@ -317,6 +328,9 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, double frameStep, bool reuse
                 }
             }
             if (improved) break;
+            // Already as close as a stall accepts: a stiffer damping would
+            // only try shorter versions of the same step.
+            if (merit(r) < stalled) break;
             if (!fresh || !central) {
                 calcJacobian(fresh);  // forward differences first, then central
                 central = fresh;
@@ -334,7 +348,7 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, double frameStep, bool reuse
     // them need not be 0; within 1e-3 of the force scale (0.17 N of the
     // 167.6 N swing load) that is an equilibrium for the wear. (The
     // differences solver keeps round 1's criterion.)
-    return merit(calcResiduals(s)) < (m_settings.jacobian == EquilibriumJacobian::Exact ? 1e-6 : 1e-8);
+    return merit(calcResiduals(s)) < stalled;
 }
 
 void QuasiStaticEquilibrium::throwNoEquilibrium(const SimTK::State& s) const {
@@ -414,38 +428,40 @@ SimTK::State QuasiStaticEquilibrium::findStaticPose() const {
     seat(s);
     // Where Newton stalls on a worn surface's kinks, relax to rest along
     // the generalized forces and let Newton finish from there.
-    if (!solve(s, SimTK::Infinity)) {
+    const Bounds anywhere = calcFrameBounds(s, SimTK::Infinity);
+    if (!solve(s, anywhere)) {
         relax(s);
-        if (!solve(s, SimTK::Infinity)) throwNoEquilibrium(s);
+        if (!solve(s, anywhere)) throwNoEquilibrium(s);
     }
     m_system.realize(s, SimTK::Stage::Velocity);
     return s;
 }
 
 void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameStep, int depth,
-                                     const std::vector<double>* rate) const {
+                                     const std::vector<double>* guess) const {
     const SimTK::State before = s;
+    const Bounds bounds = calcFrameBounds(before, frameStep);
     s.updTime() = t;
     m_system.realize(s, SimTK::Stage::Time);
     m_system.prescribe(s);
-    if (rate) {
-        // Start from the secant prediction; where it fails, from the last pose.
+    if (guess) {
+        // Start from the prediction; where it fails, from the last pose.
         for (size_t k = 0; k < m_unknowns.size(); ++k)
-            m_unknowns[k].mobod.setOneQ(s, 0, m_unknowns[k].mobod.getOneQ(before, 0) + (*rate)[k] * frameStep);
-        if (solve(s, frameStep)) return;
+            m_unknowns[k].mobod.setOneQ(s, 0, std::clamp((*guess)[k], bounds.lo[k], bounds.hi[k]));
+        if (solve(s, bounds)) return;
         s = before;
         s.updTime() = t;
         m_system.realize(s, SimTK::Stage::Time);
         m_system.prescribe(s);
     }
-    if (solve(s, frameStep)) return;
+    if (solve(s, bounds)) return;
     // Stalled close in (within about 3 % of the force scale): the kinks of a
     // worn or flat surface; move the axes one by one to their own balance and
     // let Newton finish. Stopped far away: the frame is too far, halve the
     // time step (the deepest level tries the relaxation too).
     if (depth >= 8 || calcMerit(calcResiduals(s), calcResidualScales(s)) < 1e-3) {
         relax(s);
-        if (solve(s, frameStep)) return;
+        if (solve(s, bounds)) return;
     }
     if (depth >= 8) throwNoEquilibrium(s);
     s = before;
@@ -463,13 +479,32 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     std::vector<SimTK::State> frames;
     frames.reserve(numFrames);
     SimTK::State s = start;
-    // Each frame starts from the last two frames' secant (from the second on).
-    std::vector<double> rate(m_unknowns.size());
-    for (int i = 0; i <= numFrames; ++i) {
-        if (i > 0) advance(s, start.getTime() + i * dt, dt, 0, i > 1 ? &rate : nullptr);
-        if (i > 0)
-            for (size_t k = 0; k < m_unknowns.size(); ++k)
-                rate[k] = (m_unknowns[k].mobod.getOneQ(s, 0) - m_unknowns[k].mobod.getOneQ(frames[i - 1], 0)) / dt;
+    // Each frame (from the second on) starts from an extrapolation of the
+    // frames before, per axis of the degree (0, 1 or 2) that would have
+    // predicted the last frame best: a smooth axis gets the quadratic, an
+    // axis that jumps about in its play (ML on flat condyles) the last value.
+    std::vector<double> guess(m_unknowns.size());
+    frames.push_back(s);
+    for (int i = 1; i <= numFrames; ++i) {
+        for (size_t k = 0; k < m_unknowns.size() && i >= 2; ++k) {
+            auto q = [&](int j) { return m_unknowns[k].mobod.getOneQ(frames[i - j], 0); };
+            // Extrapolation of degree d to frame i - back from the d + 1 frames before it.
+            auto extrapolate = [&](int d, int back) {
+                const double q1 = q(back + 1), q2 = d > 0 ? q(back + 2) : 0, q3 = d > 1 ? q(back + 3) : 0;
+                return d == 0 ? q1 : d == 1 ? 2 * q1 - q2 : 3 * q1 - 3 * q2 + q3;
+            };
+            int degree = 1;  // the second frame: the secant, with nothing to test it on
+            double best = SimTK::Infinity;
+            for (int d = 0; i >= 3 && d <= std::min(2, i - 2); ++d) {
+                const double error = std::abs(q(1) - extrapolate(d, 1));
+                if (error < best) {
+                    best = error;
+                    degree = d;
+                }
+            }
+            guess[k] = extrapolate(degree, 0);
+        }
+        advance(s, start.getTime() + i * dt, dt, 0, i >= 2 ? &guess : nullptr);
         if (i < numFrames) frames.push_back(s);
     }
     // s is now the pose one period on: q_{-1} = q_{n-1} + (q_0 - q_n) keeps

@@ -112,18 +112,22 @@ public:
     std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames, double period) const;
 
 private:
-    // `frameStep` (s): the time between frames; each axis stays within
-    // maxSpeed frameStep of the start (Infinity: anywhere). A solve within a
-    // cycle first reuses the Jacobian, then retries from the start with a
-    // fresh one.
-    bool solve(SimTK::State& s, double frameStep) const;
-    bool solve(SimTK::State& s, double frameStep, bool reuseJacobian) const;
-    /// Moves the equilibrium s to time t; `rate` (dq/dt per unknown, or
-    /// null) predicts the first guess. `frameStep`: the cycle's time between
+    // Where a solve may move each unknown: within maxSpeed frameStep of the
+    // last frame's pose, whatever the first guess (frameStep (s): the time
+    // between frames; Infinity: anywhere). A solve within a cycle first
+    // reuses the Jacobian, then retries from the start with a fresh one.
+    struct Bounds {
+        std::vector<double> lo, hi;  ///< per unknown (m or rad)
+    };
+    Bounds calcFrameBounds(const SimTK::State& last, double frameStep) const;
+    bool solve(SimTK::State& s, const Bounds& bounds) const;
+    bool solve(SimTK::State& s, const Bounds& bounds, bool reuseJacobian) const;
+    /// Moves the equilibrium s to time t; `guess` (q per unknown, or null)
+    /// is the first guess. `frameStep`: the cycle's time between
     /// frames, kept when the step is halved (the trust region stays one
     /// frame's: a halved step may still follow a jump of the equilibrium,
     /// e.g. IE snapping across its free zone when the torque reverses).
-    void advance(SimTK::State& s, double t, double frameStep, int depth, const std::vector<double>* rate = nullptr) const;
+    void advance(SimTK::State& s, double t, double frameStep, int depth, const std::vector<double>* guess = nullptr) const;
     void seat(SimTK::State& s) const;
     /// Residual scale per unknown: the force scale (N), times the moment arm
     /// for a rotational axis (N m).
