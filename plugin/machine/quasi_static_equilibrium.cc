@@ -282,9 +282,14 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds, bool r
             for (int a = 0; a < n; ++a) length[a] = getStepScale(m_unknowns[a]);
             for (int a = 0; a < n; ++a) {
                 rhs[a] = r[a] / scale[a];
-                for (int b = 0; b < n; ++b)
-                    A(a, b) = (-J(a, b) + (a == b ? mu * std::abs(J(a, a)) : 0.0)) * length[b] / scale[a];
+                for (int b = 0; b < n; ++b) A(a, b) = -J(a, b) * length[b] / scale[a];
             }
+            // Damping mu |A_aa|, but (exact) at least mu 1e-2 max |A_bb|: an
+            // axis with about no stiffness (ML in its play on flat condyles)
+            // is damped too, instead of taking the whole step at every mu.
+            // (The differences solver keeps round 1's damping.)
+            const double floor = exact ? 1e-2 * A.diagonal().cwiseAbs().maxCoeff() : 0.0;
+            for (int a = 0; a < n; ++a) A(a, a) += mu * std::max(std::abs(A(a, a)), floor);
             Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(A.rows(), A.cols());
             solver.setThreshold(1e-7);
             solver.compute(A);
@@ -337,7 +342,9 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds, bool r
                 fresh = true;
                 continue;
             }
-            mu *= 10;
+            // Exact: from 1e-3 on, below which the damping changes no step
+            // (a failed step at mu = 1e-6 fails at 1e-5 too).
+            mu = exact ? std::max(10 * mu, 1e-3) : 10 * mu;
         }
         if (!improved) break;
     }
