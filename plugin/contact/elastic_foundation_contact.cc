@@ -56,17 +56,29 @@ constexpr double kCandidateMargin = 5e-5;
 // each ray's candidates, every rigid triangle that could meet its segment
 // while A moves by at most kCandidateMargin relative to B from X_AB.
 struct SubtreeCandidates {
-    bool valid = false;
     SimTK::Transform X_AB;
     std::vector<int> slots;      // rays with candidates, as slots of the layer tree's order
     std::vector<int> begin;      // slots[j]'s triangles are triangles[begin[j] .. begin[j + 1])
     std::vector<int> triangles;
 };
 
-// Per state (copies of a state do not share it, and it may be updated at any
-// stage): it changes the speed of a search, never its result.
+// Per state (it may be updated at any stage): it changes the speed of a
+// search, never its result. A copy of a state shares the subtrees' lists
+// until either state gathers afresh (copy on write): the solver copies
+// states at every frame, the lists change at about one evaluation in three.
 struct SearchCache {
-    std::vector<SubtreeCandidates> subtrees;
+    std::vector<std::shared_ptr<const SubtreeCandidates>> subtrees;  // null: none gathered yet
+};
+
+// The report in the state's cache, with the motion of A and B it was computed
+// at. Simbody's own validity check is not enough: in a copy of a copied
+// State (std::vector<State>{s, s}, or a = b after b = s) it reports a lazy
+// entry as realized after the q it was computed at has changed (Simbody
+// 3.7; tests/contact: CopiesOfAStateShareCandidatesAndSearchConcurrently).
+struct CachedReport {
+    ContactReport report;
+    SimTK::Transform X_GA, X_GB;
+    SimTK::SpatialVec V_GA, V_GB;
 };
 
 // Scratch of one proximity search, sized once. Only entries of elements
@@ -155,27 +167,36 @@ public:
     void realizeTopology(SimTK::State& s) const override {
         m_reportIndex =
             s.allocateLazyCacheEntry(m_forces, SimTK::Stage::Velocity,
-                                     new SimTK::Value<ContactReport>());
+                                     new SimTK::Value<CachedReport>());
         // The search cache lives in the state, never in the force element,
         // so copies of a state do not share it.
         m_searchCacheIndex = s.allocateCacheEntry(
             m_forces, SimTK::Stage::Topology, SimTK::Stage::Infinity,
-            new SimTK::Value<SearchCache>(SearchCache{std::vector<SubtreeCandidates>(m_layerSubtrees.size())}));
+            new SimTK::Value<SearchCache>(SearchCache{{m_layerSubtrees.size(), nullptr}}));
     }
 
     const ContactReport& getReport(const SimTK::State& s) const {
-        auto& report = SimTK::Value<ContactReport>::updDowncast(
-                           s.updCacheEntry(m_forces, m_reportIndex))
-                           .upd();
-        if (!s.isCacheValueRealized(m_forces, m_reportIndex) ||
-            report.damageRevision != getDamageRevision()) {
+        auto& cached = SimTK::Value<CachedReport>::updDowncast(s.updCacheEntry(m_forces, m_reportIndex)).upd();
+        const SimTK::Transform& X_GA = m_rigidBody.getBodyTransform(s);
+        const SimTK::Transform& X_GB = m_layerBody.getBodyTransform(s);
+        const SimTK::SpatialVec& V_GA = m_rigidBody.getBodyVelocity(s);
+        const SimTK::SpatialVec& V_GB = m_layerBody.getBodyVelocity(s);
+        const bool samePoses = X_GA.p() == cached.X_GA.p() && X_GA.R().asMat33() == cached.X_GA.R().asMat33() &&
+                               X_GB.p() == cached.X_GB.p() && X_GB.R().asMat33() == cached.X_GB.R().asMat33() &&
+                               V_GA == cached.V_GA && V_GB == cached.V_GB;
+        if (!s.isCacheValueRealized(m_forces, m_reportIndex) || !samePoses ||
+            cached.report.damageRevision != getDamageRevision()) {
             auto& cache = SimTK::Value<SearchCache>::updDowncast(
                               s.updCacheEntry(m_forces, m_searchCacheIndex))
                               .upd();
-            calcReport(s, &cache, report);
+            calcReport(s, &cache, cached.report);
+            cached.X_GA = X_GA;
+            cached.X_GB = X_GB;
+            cached.V_GA = V_GA;
+            cached.V_GB = V_GB;
             s.markCacheValueRealized(m_forces, m_reportIndex);
         }
-        return report;
+        return cached.report;
     }
 
     long getNumEvaluations() const { return m_numEvaluations; }
@@ -313,11 +334,11 @@ private:
 
 void ElasticFoundationContact::Impl::searchSubtree(int subtree, const RelativePose& k, SearchScratch& ws,
                                                    SearchScratch::Worker& w, SearchCache& cache) const {
-    const SubtreeCandidates& c = cache.subtrees[subtree];
+    const SubtreeCandidates* c = cache.subtrees[subtree].get();
     const Aabb& segments_B = m_layerTree.getNodes()[m_layerSubtrees[subtree]].box;
-    if (c.valid && calcMaxDisplacement(c.X_AB, k.X_AB, segments_B) <= kCandidateMargin) {
+    if (c && calcMaxDisplacement(c->X_AB, k.X_AB, segments_B) <= kCandidateMargin) {
         ++m_numSubtreeReuses;
-        testCandidates(c, k, w);
+        testCandidates(*c, k, w);
     } else {
         ++m_numSubtreeSearches;
         gatherCandidates(subtree, k, ws, w, cache);
@@ -452,8 +473,12 @@ void ElasticFoundationContact::Impl::gatherCandidates(int subtree, const Relativ
             w.stack.emplace_back(li, ri + 1);
         }
     }
-    SubtreeCandidates& c = cache.subtrees[subtree];
-    c.valid = true;
+    // In place if no other state shares the lists (their buffers are grown).
+    std::shared_ptr<const SubtreeCandidates>& shared = cache.subtrees[subtree];
+    std::shared_ptr<SubtreeCandidates> own = shared.use_count() == 1
+                                                 ? std::const_pointer_cast<SubtreeCandidates>(shared)
+                                                 : std::make_shared<SubtreeCandidates>();
+    SubtreeCandidates& c = *own;
     c.X_AB = k.X_AB;
     c.slots.clear();
     c.triangles.clear();
@@ -469,6 +494,7 @@ void ElasticFoundationContact::Impl::gatherCandidates(int subtree, const Relativ
         if (ray.best.triangle >= 0) w.found.push_back(calcElementContact(layerOrder[slot], ray.best, k));
     }
     w.touched.clear();
+    shared = std::move(own);
 }
 
 void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& k, SearchCache& cache,
@@ -488,7 +514,8 @@ void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& 
     ws.subtreeOrder.resize(m_layerSubtrees.size());
     std::iota(ws.subtreeOrder.begin(), ws.subtreeOrder.end(), 0);
     std::sort(ws.subtreeOrder.begin(), ws.subtreeOrder.end(), [&](int a, int b) {
-        const size_t na = cache.subtrees[a].triangles.size(), nb = cache.subtrees[b].triangles.size();
+        auto size = [&](int i) { return cache.subtrees[i] ? cache.subtrees[i]->triangles.size() : 0; };
+        const size_t na = size(a), nb = size(b);
         return na != nb ? na > nb : a < b;
     });
     ws.nextSubtree = 0;

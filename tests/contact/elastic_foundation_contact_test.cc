@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "indenter/sphere_indenter.h"
 #include "mesh/implant_geometry.h"
@@ -434,6 +435,46 @@ TEST(ElasticFoundationContact, ReusedCandidatesEqualTheUncachedSearchOnTheImplan
         EXPECT_GT(rig.contact->getNumSubtreeSearches(), 12);
         EXPECT_GT(rig.contact->getNumSubtreeReuses(), rig.contact->getNumSubtreeSearches());
     }
+}
+
+TEST(ElasticFoundationContact, CopiesOfAStateShareCandidatesAndSearchConcurrently) {
+    // Copies share their candidate lists until one gathers afresh. Two
+    // copies of a state that has gathered walk apart on two threads at once,
+    // each within and beyond the margin, while the original re-evaluates:
+    // every report equals the uncached search (under TSan: without a race).
+    // The copies are copies of copies (the initializer list's): there
+    // Simbody calls the first report realized after q has changed, and the
+    // element must notice by itself.
+    const SurfaceMesh layer = makeRectangleMesh(0.03, 0.03, 50, 50);
+    ElasticFoundationParameters p = makeParams(layer, 0.006, FoundationMaterial::nonlinearUhmwpe());
+    p.numThreads = 1;
+    FreeBodiesRig rig(makeIcosphereMesh(0.02, 5), layer, p);
+    auto pose = [](double x, double z) { return SimTK::Transform(SimTK::Vec3(x, 0, 0.02 - 3e-4 - z)); };
+    SimTK::State s = rig.makeState(pose(0, 0));
+    rig.contact->getContactReport(s);
+    std::vector<SimTK::State> copies{s, s};
+    std::atomic<int> mismatches{0};
+    auto walk = [&](int which) {
+        SimTK::State& c = copies[which];
+        for (int i = 1; i <= 30; ++i) {
+            const double sign = which == 0 ? 1 : -1;
+            rig.rigid.setQToFitTransform(c, pose(sign * 2e-5 * i, 1e-6 * (i % 3)));
+            rig.system.realize(c, SimTK::Stage::Velocity);
+            const ContactReport& cached = rig.contact->getContactReport(c);
+            const ContactReport fresh = rig.contact->calcContactReportUncached(c);
+            if (cached.proximity.size() != fresh.proximity.size() ||
+                cached.total.forceOnLayerInG != fresh.total.forceOnLayerInG)
+                ++mismatches;
+        }
+    };
+    std::thread first(walk, 0), second(walk, 1);
+    first.join();
+    second.join();
+    EXPECT_EQ(mismatches, 0);
+    rig.rigid.setQToFitTransform(s, pose(1e-6, 0));
+    rig.system.realize(s, SimTK::Stage::Velocity);
+    expectSameReport(rig.contact->getContactReport(s), rig.contact->calcContactReportUncached(s), "original");
+    EXPECT_GT(rig.contact->getContactReport(s).total.numInContact, 100);
 }
 
 TEST(ElasticFoundationContact, AWarmEvaluationAllocatesNothing) {
