@@ -168,8 +168,8 @@ public:
         m_reportIndex =
             s.allocateLazyCacheEntry(m_forces, SimTK::Stage::Velocity,
                                      new SimTK::Value<CachedReport>());
-        // The search cache lives in the state, never in the force element,
-        // so copies of a state do not share it.
+        // The search cache lives in the state, never in the force element:
+        // a copy of a state shares its lists only until either gathers.
         m_searchCacheIndex = s.allocateCacheEntry(
             m_forces, SimTK::Stage::Topology, SimTK::Stage::Infinity,
             new SimTK::Value<SearchCache>(SearchCache{{m_layerSubtrees.size(), nullptr}}));
