@@ -127,6 +127,11 @@ add_test(NAME kneewear_bench_cycle_variant
   COMMAND $<TARGET_FILE:kneewear_cli> bench cycle --json --seconds 0.001 --variant coarse)
 set_tests_properties(kneewear_bench_cycle_variant PROPERTIES LABELS unit TIMEOUT 600
   PASS_REGULAR_EXPRESSION "\"elements\":2940,.*\"variant\":\"coarse\"")
+# The same on the force-controlled station (the rig's example study).
+add_test(NAME kneewear_bench_cycle_iso_variant
+  COMMAND $<TARGET_FILE:kneewear_cli> bench cycle --json --seconds 0.001 --rig iso14243-1 --variant coarse)
+set_tests_properties(kneewear_bench_cycle_iso_variant PROPERTIES LABELS unit TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "\"elements\":2940,.*\"rig\":\"iso14243-1\",.*\"variant\":\"coarse\"")
 add_test(NAME kneewear_run_hardening
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hardening.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/hardening)

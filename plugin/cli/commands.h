@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/osim/osim_import.h"
+#include "mesh/implant_geometry.h"
 #include "run/study_run.h"
 
 namespace kneewear::cli {
@@ -17,10 +18,12 @@ int runContactDemo(double loadNewtons, int layerCells, std::ostream& out);
 /// Contact-evaluation benchmark, kneewear vs Simbody's ElasticFoundationForce.
 int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 
-/// Per-cycle and per-evaluation cost of the AMTI station for inserts of
-/// about 4k, 16k and 64k elements, with peak memory.
-/// The default geometry at three insert sizes, or the named implant variants (`variants` not empty).
-int runCycleBench(bool json, double secondsPerCase, const std::vector<std::string>& variants, std::ostream& out);
+/// Per-cycle and per-evaluation cost of a knee station (`rig`: "amti" or
+/// "iso14243-1", its example study) for the default geometry at inserts of
+/// about 4k, 16k and 64k elements, or for the named implant variants
+/// (`variants` not empty), with peak memory.
+int runCycleBench(bool json, double secondsPerCase, const std::vector<std::string>& variants, const std::string& rig,
+                  std::ostream& out);
 
 /// `kneewear run`: reads the study, loads its and `plugins`' rig plug-ins,
 /// makes the rig and runs the pipeline (run/study_run.h) into `outDir`.
@@ -81,6 +84,9 @@ int runListRigs(const std::vector<std::string>& plugins, std::ostream& out);
 /// Writes the parametric implant's meshes, or a named variant's
 /// (makeImplantVariant), as binary STL in mm to `outDir`.
 int runMeshImplant(const std::string& outDir, const std::string& variant, std::ostream& out);
+
+/// Writes the implant of `spec` as runMeshImplant does, a line per file to `out`.
+void writeImplant(const CruciateRetainingImplantSpec& spec, const std::string& outDir, std::ostream& out);
 
 /// Wall time of single cylinder-on-plate runs (best of `repeats`).
 int runCylinderBench(bool json, int repeats, std::ostream& out);

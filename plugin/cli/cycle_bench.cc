@@ -1,11 +1,10 @@
-// `kneewear bench cycle`: cost of one simulated cycle of the AMTI station
-// (static pose + 50 quasi-static frames), its contact evaluations per frame
-// with the exact-stiffness solver and the round-1 differences solver side by
-// side, and the cost of one contact evaluation, on
-// the default implant geometry with inserts of about 4k, 16k and 64k
-// elements (the femoral mesh as shipped), or on named implant variants at
-// their own sizes, with peak memory, on one thread and on all processors
-// side by side.
+// `kneewear bench cycle`: cost of one simulated cycle of a knee station (the
+// AMTI or the ISO 14243-1 example study: static pose + 50 quasi-static
+// frames), its contact evaluations per frame with the exact-stiffness solver
+// and the round-1 differences solver side by side, and the cost of one
+// contact evaluation, on the default implant geometry with inserts of about
+// 4k, 16k and 64k elements, or on named implant variants at their own sizes,
+// with peak memory, on one thread and on all processors side by side.
 #include <stdlib.h>
 #include <sys/resource.h>
 
@@ -18,48 +17,49 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
-#include "amti/amti_study.h"
 #include "cli/bench_timing.h"
 #include "cli/commands.h"
 #include "common/fork_join.h"
 #include "common/installation.h"
-#include "mesh/implant_geometry.h"
-#include "mesh/layer_thickness.h"
+#include "registry.h"
 
 namespace kneewear::cli {
 namespace {
 
 // One cycle (static pose + frames) and one contact evaluation at the frame of
-// peak load, on `threads` threads per evaluation.
+// peak load, on `threads` threads per evaluation, with the solver `jacobian`.
 struct CycleTiming {
     double cycleSeconds = 0, staticSeconds = 0, evaluationSeconds = 0, inContact = 0;
     double evaluationsPerFrame = 0;  ///< contact evaluations of the cycle's frames, per frame
     double searchedAfresh = 0;       ///< share of the frames' layer subtrees searched afresh (not from candidates)
+    int elements = 0;                ///< insert elements
 };
 
-CycleTiming timeCycle(AmtiStationSpec spec, int threads, int frames, double secondsPerCase,
-                      EquilibriumJacobian jacobian = EquilibriumJacobian::Exact) {
-    spec.contactThreads = threads;
-    spec.equilibriumJacobian = jacobian;
-    AmtiStation station(spec);
+CycleTiming timeCycle(Study study, int threads, int frames, double secondsPerCase, const std::string& jacobian = "exact") {
+    study.threads = threads;
+    study.equilibriumJacobian = jacobian;
+    const std::unique_ptr<Rig> rig = makeRig(study);
     CycleTiming t;
     auto start = std::chrono::steady_clock::now();
-    const SimTK::State pose = station.findStaticPose();
+    const SimTK::State pose = rig->findStaticPose();
     t.staticSeconds = getSeconds(start);
-    const ElasticFoundationContact& contact = station.getContact();
+    const ElasticFoundationContact& contact = rig->getContact();
     const long before = contact.getNumEvaluations();
     const long searchesBefore = contact.getNumSubtreeSearches(), reusesBefore = contact.getNumSubtreeReuses();
     start = std::chrono::steady_clock::now();
-    const std::vector<SimTK::State> cycle = station.simulateCycle(pose, frames);
+    const std::vector<SimTK::State> cycle = rig->simulateCycle(pose, frames);
     t.cycleSeconds = getSeconds(start) + t.staticSeconds;
     t.evaluationsPerFrame = double(contact.getNumEvaluations() - before) / frames;
     const double searches = contact.getNumSubtreeSearches() - searchesBefore;
     t.searchedAfresh = searches / std::max(1.0, searches + contact.getNumSubtreeReuses() - reusesBefore);
-    for (const SimTK::State& s : cycle) t.inContact += station.getContact().getContactReport(s).total.numInContact;
+    for (const SimTK::State& s : cycle) t.inContact += contact.getContactReport(s).total.numInContact;
     t.inContact /= frames;
+    t.elements = contact.getNumElements();
 
-    // q[0] is the flexion angle: nudging it moves the femur against the insert.
-    t.evaluationSeconds = 1e-6 * timeEvaluation(station.getSystem(), cycle[frames * 13 / 100], 0, 2e-7, secondsPerCase);
+    // q[0] is a coordinate of the stations' first mobilizer (flexion): nudging
+    // it moves the femur against the insert.
+    t.evaluationSeconds = 1e-6 * timeEvaluation(contact.getForceSubsystem().getMultibodySystem(), cycle[frames * 13 / 100],
+                                                0, 2e-7, secondsPerCase);
     return t;
 }
 
@@ -93,9 +93,11 @@ HandOffTiming timeHandOff(int threads) {
 
 }  // namespace
 
-int runCycleBench(bool json, double secondsPerCase, const std::vector<std::string>& variants, std::ostream& out) {
-    const Study study = readStudy(getDataDirectory() + "/rigs/amti/default.toml");
-    const AmtiStationSpec base = makeAmtiStationSpec(study);
+int runCycleBench(bool json, double secondsPerCase, const std::vector<std::string>& variants, const std::string& rig,
+                  std::ostream& out) {
+    Study named;
+    named.rig = rig;
+    const std::string studyPath = findRigType(named).exampleStudy;
     const int frames = 50;
     const int threads = std::max(2, ForkJoinPool::getNumProcessors());
     const HandOffTiming handOff = timeHandOff(threads);
@@ -110,8 +112,8 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
             << std::setprecision(3) << handOff.poolMicroseconds << " us, SimTK::ParallelExecutor " << handOff.simbodyMicroseconds
             << " us\n";
     if (!json)
-        out << "kneewear bench cycle: AMTI station, " << (variants.empty() ? "default implant geometry" : "implant variants")
-            << " and default waveforms, " << frames
+        out << "kneewear bench cycle: " << rig << " station (" << studyPath << "), "
+            << (variants.empty() ? "default implant geometry" : "implant variants") << ", " << frames
             << " quasi-static frames; one evaluation = set q + realize(Dynamics); 1 vs " << threads
             << " threads per evaluation\n"
             << std::setw(16) << "variant" << std::setw(10) << "elements" << std::setw(12) << "in_contact" << std::setw(12) << "cycle_s_1"
@@ -120,49 +122,45 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
             << std::setw(10) << "speedup" << std::setw(16) << "us_per_contact" << std::setw(14)
             << "peak_rss_MB" << std::setw(11) << "evals_fr" << std::setw(12) << "cycle_s_fd" << std::setw(14)
             << "evals_fr_fd" << std::setw(10) << "afresh" << '\n';
-    // (name, station): the default geometry's insert refined in place, or a
-    // variant's meshes placed as a study places them (flexion axis found
-    // from its femoral component), through files in a temporary folder.
-    std::vector<std::pair<std::string, AmtiStationSpec>> cases;
+    // (name, study): the example study with the meshes of the default geometry
+    // refined in place, or of a variant, placed as a study places them
+    // (flexion axis found from the femoral component), through files in a
+    // temporary folder.
+    std::string folder = (std::filesystem::temp_directory_path() / "kneewear-bench-cycle-XXXXXX").string();
+    if (!mkdtemp(folder.data())) throw std::runtime_error("bench cycle: cannot make a temporary folder " + folder);
+    const std::unique_ptr<std::string, void (*)(std::string*)> removeFolder(
+        &folder, [](std::string* f) { std::filesystem::remove_all(*f); });
+    std::vector<std::pair<std::string, CruciateRetainingImplantSpec>> implants;
     if (variants.empty())
         for (const int cellsMl : {56, 110, 220}) {
             CruciateRetainingImplantSpec implant;
             implant.insertCellsMl = cellsMl;
             implant.insertCellsAp = cellsMl * 2 / 3;
-            const ImplantMeshes meshes = makeCruciateRetainingImplant(implant);
-            AmtiStationSpec spec = base;
-            spec.insertInI = meshes.insertSurface;
-            spec.thickness = calcThicknessToBacking(meshes.insertSurface, meshes.insertBacking);
-            spec.regions = ContactRegions::splitByPlane(meshes.insertSurface, SimTK::Vec3(0),
-                                                        SimTK::UnitVec3(0, 1, 0), "medial", "lateral");
-            cases.emplace_back("default", std::move(spec));
+            implants.emplace_back("default", implant);
         }
-    std::string folder = (std::filesystem::temp_directory_path() / "kneewear-bench-cycle-XXXXXX").string();
-    if (!variants.empty() && !mkdtemp(folder.data()))
-        throw std::runtime_error("bench cycle: cannot make a temporary folder " + folder);
-    const std::unique_ptr<std::string, void (*)(std::string*)> removeFolder(
-        variants.empty() ? nullptr : &folder, [](std::string* f) { std::filesystem::remove_all(*f); });
-    for (const std::string& name : variants) {
-        const std::string dir = folder + "/" + name;
+    for (const std::string& name : variants) implants.emplace_back(name, makeImplantVariant(name));
+    std::vector<std::pair<std::string, Study>> cases;
+    for (const auto& [name, implant] : implants) {
+        const std::string dir = folder + "/" + std::to_string(cases.size());
         std::ostringstream quiet;
-        runMeshImplant(dir, name, quiet);
-        cases.emplace_back(name, makeAmtiStationSpec(readStudy(getDataDirectory() + "/rigs/amti/default.toml",
-                                                               {"implant.femoral=\"" + dir + "/femoral_component.stl\"",
-                                                                "implant.insert=\"" + dir + "/insert_articular.stl\"",
-                                                                "implant.backing=\"" + dir + "/insert_backing.stl\""})));
+        writeImplant(implant, dir, quiet);
+        cases.emplace_back(name, readStudy(studyPath, {"implant.femoral=\"" + dir + "/femoral_component.stl\"",
+                                                       "implant.insert=\"" + dir + "/insert_articular.stl\"",
+                                                       "implant.backing=\"" + dir + "/insert_backing.stl\""}));
     }
-    for (const auto& [variant, spec] : cases) {
-        const CycleTiming one = timeCycle(spec, 1, frames, secondsPerCase);
-        const CycleTiming many = timeCycle(spec, threads, frames, secondsPerCase);
+    for (const auto& [variant, study] : cases) {
+        const CycleTiming one = timeCycle(study, 1, frames, secondsPerCase);
+        const CycleTiming many = timeCycle(study, threads, frames, secondsPerCase);
         // The round-1 solver (differences), one thread, side by side.
-        const CycleTiming differences = timeCycle(spec, 1, frames, secondsPerCase, EquilibriumJacobian::Differences);
+        const CycleTiming differences = timeCycle(study, 1, frames, secondsPerCase, "differences");
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
         const double peakMb = usage.ru_maxrss / 1024.0;
-        const int elements = spec.insertInI.getNumElements();
+        const int elements = one.elements;
         const double speedup = one.evaluationSeconds / many.evaluationSeconds;
         if (json) {
-            out << nlohmann::json{{"variant", variant},
+            out << nlohmann::json{{"rig", rig},
+                                  {"variant", variant},
                                   {"elements", elements},
                                   {"in_contact_mean", one.inContact},
                                   {"threads", threads},

@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 100));
 
     CLI::App* benchCycle = bench->add_subcommand(
-        "cycle", "One simulated cycle and one contact evaluation of the AMTI station, inserts of 4k/16k/64k elements");
+        "cycle", "One simulated cycle and one contact evaluation of a knee station, inserts of 4k/16k/64k elements");
     benchCycle->add_flag("--json", json, "Print one JSON object per size");
     benchCycle->add_option("--seconds", seconds, "Timing budget per evaluation case (s)")->check(positiveUpTo(3600));
     std::vector<std::string> benchVariants;
@@ -151,6 +151,9 @@ int main(int argc, char** argv) {
                      "Named implant variants at their own mesh sizes instead of the default geometry's three sizes "
                      "(repeatable; kneewear mesh implant --help)")
         ->check(CLI::IsMember(kneewear::getImplantVariantNames()));
+    std::string benchRig = "amti";
+    benchCycle->add_option("--rig", benchRig, "The knee station whose example study is timed")
+        ->check(CLI::IsMember({"amti", "iso14243-1"}));
 
     CLI::App* validate = app.add_subcommand("validate", "Runs a validation against a closed form");
     validate->require_subcommand(1);
@@ -232,7 +235,7 @@ int main(int argc, char** argv) {
         if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, meshVariant, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
         if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);
-        if (benchCycle->parsed()) return kneewear::cli::runCycleBench(json, seconds, benchVariants, std::cout);
+        if (benchCycle->parsed()) return kneewear::cli::runCycleBench(json, seconds, benchVariants, benchRig, std::cout);
         if (benchCylinder->parsed()) return kneewear::cli::runCylinderBench(json, repeats, std::cout);
         if (sweepStatus->parsed()) return kneewear::cli::runSweepStatus(sweepDir, std::cout);
         if (sweepCollect->parsed()) return kneewear::cli::runSweepCollect(sweepDir, sweepOptions.skipFigures, std::cout);

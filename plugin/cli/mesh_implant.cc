@@ -10,17 +10,20 @@
 
 namespace kneewear::cli {
 
-int runMeshImplant(const std::string& outDir, const std::string& variant, std::ostream& out) {
+void writeImplant(const CruciateRetainingImplantSpec& spec, const std::string& outDir, std::ostream& out) {
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);
     if (ec) throw InputError(outDir, "output folder cannot be created: " + ec.message(), "Choose a writable --out folder");
-    const CruciateRetainingImplantSpec spec = makeImplantVariant(variant);
     const ImplantMeshes m = makeCruciateRetainingImplant(spec);
     for (const ImplantFile& f : getImplantFiles(m)) {
         writeSurfaceMesh(f.mesh, outDir + "/" + f.name, MeshFormat::StlBinary, LengthUnit::Millimetre);
         out << outDir << "/" << f.name << ": " << f.mesh.getNumElements() << " triangles\n";
     }
     out << "flexion axis " << spec.calcFlexionAxisHeight() * 1e3 << " mm above the insert underside\n";
+}
+
+int runMeshImplant(const std::string& outDir, const std::string& variant, std::ostream& out) {
+    writeImplant(makeImplantVariant(variant), outDir, out);
     return 0;
 }
 

@@ -200,7 +200,7 @@ QuasiStaticEquilibrium::Bounds QuasiStaticEquilibrium::calcFrameBounds(const Sim
     return b;
 }
 
-bool QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds) const {
+QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds) const {
     if (bounds.lo.empty() || bounds.hi[0] == SimTK::Infinity || m_settings.jacobian == EquilibriumJacobian::Exact)
         return solve(s, bounds, false);
     // Reusing the Jacobian is about twice as fast; where it fails (it can
@@ -208,15 +208,17 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds) const 
     // Only the unknowns' q change in a solve: restoring them restores the start.
     std::vector<double> q0;
     for (const EquilibriumAxis& a : m_unknowns) q0.push_back(a.mobod.getOneQ(s, 0));
-    if (solve(s, bounds, true)) return true;
+    const Outcome reused = solve(s, bounds, true);
+    if (reused != Outcome::Stalled) return reused;
     m_jacobian.clear();
     for (size_t i = 0; i < q0.size(); ++i) m_unknowns[i].mobod.setOneQ(s, 0, q0[i]);
     return solve(s, bounds, false);
 }
 
-bool QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds, bool reuseJacobian) const {
+QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds,
+                                                              bool reuseJacobian) const {
     const int n = static_cast<int>(m_unknowns.size());
-    if (n == 0) return true;
+    if (n == 0) return Outcome::Converged;
     const std::vector<double> scale = calcResidualScales(s);
     const std::vector<double>&lo = bounds.lo, &hi = bounds.hi;
     std::vector<double> q(n), step(n);
@@ -235,8 +237,24 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds, bool r
     std::vector<double> r = calcResiduals(s);
     double e = energy();
     double mu = 1e-6;
+    // An axis at its bound whose own residual (unconverged) pushes it out:
+    // r_a > 0 pushes q_a up (K = -dr/dq), so at hi the equilibrium is beyond.
+    // (Exact only: the round-1 solver had no such test.)
+    const auto isHeld = [&] {
+        if (m_settings.jacobian != EquilibriumJacobian::Exact || merit(r) < stalled) return false;
+        for (int a = 0; a < n; ++a)
+            if ((q[a] >= hi[a] ? r[a] > 0 : q[a] <= lo[a] && r[a] < 0) && (r[a] / scale[a]) * (r[a] / scale[a]) > 1e-8)
+                return true;
+        return false;
+    };
+    int held = 0;  // consecutive iterations that started held
     for (int iter = 0; iter < 60; ++iter) {
-        if (merit(r) < 1e-8) return true;
+        if (merit(r) < 1e-8) return Outcome::Converged;
+        held = isHeld() ? held + 1 : 0;
+        if (held >= 3) {
+            setQ(q);
+            return Outcome::Pinned;
+        }
         // Exact: -K at q (s holds q here), fresh at every iteration and final.
         // Differences: the Jacobian of the last accepted step, Broyden-updated,
         // until a step fails with it; then forward differences, then central
@@ -270,8 +288,8 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds, bool r
             calcJacobian(false);
             fresh = true;
         }
-        bool improved = false;
-        for (int tries = 0; tries < 10 && !improved; ++tries) {
+        bool improved = false, blocked = false;
+        for (int tries = 0; tries < 10 && !improved && !blocked; ++tries) {
             // (K + mu diag) dx = r in units of the residual scales and of 1 mm
             // or 0.02 rad, solved for the least-norm dx: a direction without
             // stiffness (a neutral axis: flat-on-flat ML inside its play)
@@ -307,6 +325,10 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds, bool r
             for (int halvings = 0; halvings < 4 && !improved; ++halvings, limit *= 0.5) {
                 std::vector<double> trial(n);
                 for (int a = 0; a < n; ++a) trial[a] = std::clamp(q[a] + limit * dx[a], lo[a], hi[a]);
+                // Every axis that would move is at its bound: shorter or
+                // more damped steps cannot move either.
+                blocked = exact && trial == q;
+                if (blocked) break;
                 setQ(trial);
                 const double et = energy();
                 const std::vector<double> rt = calcResiduals(s);
@@ -349,13 +371,14 @@ bool QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds, bool r
         if (!improved) break;
     }
     setQ(q);
+    if (isHeld()) return Outcome::Pinned;  // no step lowers the residual but one beyond the bound
     // Stalled: no step lowers the residual. The discretised contact's
     // residual has kinks (elements entering contact, rays crossing rigid
     // edges: many at once on flat-on-flat condyles) and its least value near
     // them need not be 0; within 1e-3 of the force scale (0.17 N of the
     // 167.6 N swing load) that is an equilibrium for the wear. (The
     // differences solver keeps round 1's criterion.)
-    return merit(calcResiduals(s)) < stalled;
+    return merit(calcResiduals(s)) < stalled ? Outcome::Converged : Outcome::Stalled;
 }
 
 void QuasiStaticEquilibrium::throwNoEquilibrium(const SimTK::State& s) const {
@@ -436,9 +459,9 @@ SimTK::State QuasiStaticEquilibrium::findStaticPose() const {
     // Where Newton stalls on a worn surface's kinks, relax to rest along
     // the generalized forces and let Newton finish from there.
     const Bounds anywhere = calcFrameBounds(s, SimTK::Infinity);
-    if (!solve(s, anywhere)) {
+    if (solve(s, anywhere) != Outcome::Converged) {
         relax(s);
-        if (!solve(s, anywhere)) throwNoEquilibrium(s);
+        if (solve(s, anywhere) != Outcome::Converged) throwNoEquilibrium(s);
     }
     m_system.realize(s, SimTK::Stage::Velocity);
     return s;
@@ -451,24 +474,31 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameStep
     s.updTime() = t;
     m_system.realize(s, SimTK::Stage::Time);
     m_system.prescribe(s);
+    Outcome outcome = Outcome::Stalled;
     if (guess) {
-        // Start from the prediction; where it fails, from the last pose.
+        // Start from the prediction; where it stalls, from the last pose.
         for (size_t k = 0; k < m_unknowns.size(); ++k)
             m_unknowns[k].mobod.setOneQ(s, 0, std::clamp((*guess)[k], bounds.lo[k], bounds.hi[k]));
-        if (solve(s, bounds)) return;
-        s = before;
-        s.updTime() = t;
-        m_system.realize(s, SimTK::Stage::Time);
-        m_system.prescribe(s);
+        outcome = solve(s, bounds);
+        if (outcome == Outcome::Converged) return;
+        if (outcome == Outcome::Stalled) {
+            s = before;
+            s.updTime() = t;
+            m_system.realize(s, SimTK::Stage::Time);
+            m_system.prescribe(s);
+        }
     }
-    if (solve(s, bounds)) return;
+    if (outcome == Outcome::Stalled) outcome = solve(s, bounds);
+    if (outcome == Outcome::Converged) return;
     // Stalled close in (within about 3 % of the force scale): the kinks of a
     // worn or flat surface; move the axes one by one to their own balance and
-    // let Newton finish. Stopped far away: the frame is too far, halve the
-    // time step (the deepest level tries the relaxation too).
-    if (depth >= 8 || calcMerit(calcResiduals(s), calcResidualScales(s)) < 1e-3) {
+    // let Newton finish. Stopped far away or held at the trust region's edge:
+    // the frame is too far, halve the time step (the deepest level tries the
+    // relaxation too).
+    if (depth >= 8 ||
+        (outcome == Outcome::Stalled && calcMerit(calcResiduals(s), calcResidualScales(s)) < 1e-3)) {
         relax(s);
-        if (solve(s, bounds)) return;
+        if (solve(s, bounds) == Outcome::Converged) return;
     }
     if (depth >= 8) throwNoEquilibrium(s);
     s = before;

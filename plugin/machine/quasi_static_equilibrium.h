@@ -120,8 +120,17 @@ private:
         std::vector<double> lo, hi;  ///< per unknown (m or rad)
     };
     Bounds calcFrameBounds(const SimTK::State& last, double frameStep) const;
-    bool solve(SimTK::State& s, const Bounds& bounds) const;
-    bool solve(SimTK::State& s, const Bounds& bounds, bool reuseJacobian) const;
+    enum class Outcome {
+        Converged,  ///< s holds the equilibrium
+        Stalled,    ///< no step lowers the merit (kinks), or 60 iterations
+        /// An axis held at its bound by its own residual for three
+        /// iterations: the equilibrium has moved further than one frame's
+        /// trust region (IE snapping across its free zone); a shorter time
+        /// step reaches it, not more iterations or a relaxation.
+        Pinned,
+    };
+    Outcome solve(SimTK::State& s, const Bounds& bounds) const;
+    Outcome solve(SimTK::State& s, const Bounds& bounds, bool reuseJacobian) const;
     /// Moves the equilibrium s to time t; `guess` (q per unknown, or null)
     /// is the first guess. `frameStep`: the cycle's time between
     /// frames, kept when the step is halved (the trust region stays one

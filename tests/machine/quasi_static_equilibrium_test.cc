@@ -31,7 +31,8 @@ struct LoadedSphere {
     std::unique_ptr<ElasticFoundationContact> contact;
     std::unique_ptr<QuasiStaticEquilibrium> equilibrium;
 
-    LoadedSphere() {  // sphere centre at z = R + q: indentation -q
+    /// maxSpeed (m/s): the slider's trust region is maxSpeed T / n per frame.
+    explicit LoadedSphere(double maxSpeed = 0.05) {  // sphere centre at z = R + q: indentation -q
         const SimTK::Transform X_z(SimTK::Rotation(SimTK::UnitVec3(0, 0, 1), SimTK::XAxis));
         slider = SimTK::MobilizedBody::Slider(matter.updGround(), SimTK::Transform(X_z.R(), SimTK::Vec3(0, 0, kRadius)),
                                               SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1))),
@@ -50,7 +51,7 @@ struct LoadedSphere {
         contact = std::make_unique<ElasticFoundationContact>(forces, slider, makeIcosphereMesh(kRadius, 6),
                                                              matter.updGround(), std::move(layer), std::move(params));
         system.realizeTopology();
-        EquilibriumAxis z{slider, "z", false, 0.05,
+        EquilibriumAxis z{slider, "z", false, maxSpeed,
                           [load](const SimTK::State& s) { return load.calcValue(s.getTime()); }};
         EquilibriumSettings settings;
         settings.calcForceScale = [](const SimTK::State& s) { return calcLoad(s.getTime()); };
@@ -90,6 +91,35 @@ TEST(QuasiStaticEquilibrium, FramesFollowTheClosedFormPositionAndVelocity) {
         EXPECT_GE(s.getSystemStage(), SimTK::Stage::Velocity);
     }
     EXPECT_GT(maxSpeed, 1e-4);  // m/s: the slider does move
+}
+
+// Where the equilibrium moves further in a frame than the trust region
+// allows (here up to 3x: 20 frames, maxSpeed 1/3 of the fastest indentation
+// rate), the solve held at the region's edge gives up after three iterations
+// and the halved time steps reach it, to the same poses as an unbounded run,
+// for a few evaluations a frame (creeping along the edge for 60 iterations
+// and relaxing took tens to hundreds: low-conformity inserts on the ISO
+// station at toe-off, IE snapping across its free zone).
+TEST(QuasiStaticEquilibrium, AFrameBeyondItsTrustRegionIsReachedByHalvingTheStep) {
+    const int n = 20;
+    LoadedSphere free;
+    const std::vector<SimTK::State> reference = free.equilibrium->simulateCycle(free.equilibrium->findStaticPose(), n, 1.0);
+    double fastest = 0;  // m/s
+    for (const SimTK::State& s : reference) fastest = std::max(fastest, std::abs(free.slider.getOneU(s, 0)));
+    LoadedSphere held(fastest / 3);
+    const SimTK::State start = held.equilibrium->findStaticPose();
+    const long before = held.contact->getNumEvaluations();
+    const std::vector<SimTK::State> frames = held.equilibrium->simulateCycle(start, n, 1.0);
+    const double evaluationsPerFrame = double(held.contact->getNumEvaluations() - before) / n;
+    for (int i = 0; i < n; ++i) {
+        // Within what the solver accepts (1e-4 of the load, or 1e-3 where no
+        // step lowers the residual): 1e-3 of the load is 0.1 um here.
+        EXPECT_NEAR(held.equilibrium->calcResiduals(frames[i])[0] / calcLoad(frames[i].getTime()), 0, 1e-3);
+        EXPECT_NEAR(held.slider.getOneQ(frames[i], 0), free.slider.getOneQ(reference[i], 0), 2e-7) << "frame " << i;
+    }
+    // Each frame at most 3x as far as its region: two halvings, each half
+    // a solve of a few iterations.
+    EXPECT_LT(evaluationsPerFrame, 20);
 }
 
 TEST(QuasiStaticEquilibrium, BadSettingsNameTheValue) {
