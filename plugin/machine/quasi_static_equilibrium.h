@@ -23,10 +23,15 @@
 // is below 1e-4 of the force scale and every moment below that times the
 // moment arm (a weighted norm); a solve that stalls (no step lowers the
 // residual: the kinks of a worn or flat surface) is accepted within 1e-3.
-// Within a cycle each frame starts from the secant of the last two, inside a
-// trust region per axis (its maximum speed times the time between frames). Where Newton stalls, the axes are moved one by one to their own
-// balance (relax) and Newton tries again; then the time step is halved (up
-// to 8 times): the solution follows one equilibrium branch.
+// Within a cycle each frame starts from an extrapolation of the frames
+// before (per axis constant, linear or quadratic: whichever would have
+// predicted the last frame best), inside a trust region per axis centred on
+// the last frame (its maximum speed times the time between frames).
+// Where Newton stalls close in, the axes are moved one by one to their own
+// balance (relax) and Newton tries again; where it stops far away, or an axis
+// is held at the trust region's edge by its own residual (the equilibrium
+// moved further than a frame allows), the time step is halved (up to 8
+// times): the solution follows one equilibrium branch.
 //
 // Velocities: frames are returned realized to Velocity. Motion axes carry
 // their waveforms' exact rates; the unknown axes get the periodic central
