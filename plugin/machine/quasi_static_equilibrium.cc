@@ -237,6 +237,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
     std::vector<double> r = calcResiduals(s);
     double e = energy();
     double mu = 1e-6;
+    bool energyDecides = true;  // far out (merit above 1e-2), a step must lower V
     // An axis at its bound whose own residual (unconverged) pushes it out:
     // r_a > 0 pushes q_a up (K = -dr/dq), so at hi the equilibrium is beyond.
     // (Exact only: the round-1 solver had no such test.)
@@ -332,7 +333,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
                 setQ(trial);
                 const double et = energy();
                 const std::vector<double> rt = calcResiduals(s);
-                if (merit(r) > 1e-2 ? et < e : merit(rt) < merit(r)) {
+                if (energyDecides && merit(r) > 1e-2 ? et < e : merit(rt) < merit(r)) {
                     improved = true;
                     // Broyden: J += (dr - J dq) (D dq)^T / (dq^T D dq), D = diag(1 / step^2).
                     std::vector<double> dq(n), Ddq(n);
@@ -358,6 +359,15 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // Already as close as a stall accepts: a stiffer damping would
             // only try shorter versions of the same step.
             if (merit(r) < stalled) break;
+            // Far out, no energy descent even at a damping that makes the
+            // step mostly a short one along r: the generalized force is not
+            // -grad V here (the ray-cast force off the rigid normal on a
+            // steep wall, or a load V does not know). Exact: from now on the
+            // residual decides; the energy would only let mu grow unbounded.
+            if (exact && energyDecides && merit(r) > 1e-2 && mu >= 0.1) {
+                energyDecides = false;
+                continue;
+            }
             if (!fresh || !central) {
                 calcJacobian(fresh);  // forward differences first, then central
                 central = fresh;

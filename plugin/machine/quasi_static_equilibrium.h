@@ -19,7 +19,9 @@
 // (applied loads): energy descent heads for a stable equilibrium where a
 // residual descent can climb to an unstable one. Close in, the residual norm
 // decides (the ray-cast contact force is V's gradient only up to the angle
-// between the layer and rigid normals). Converged when every force residual
+// between the layer and rigid normals), and far out too once no step lowers V
+// even at a damping of 0.1 (there the force is not V's gradient: steep walls
+// of a J-curve femur). Converged when every force residual
 // is below 1e-4 of the force scale and every moment below that times the
 // moment arm (a weighted norm); a solve that stalls (no step lowers the
 // residual: the kinks of a worn or flat surface) is accepted within 1e-3.

@@ -32,7 +32,9 @@ struct LoadedSphere {
     std::unique_ptr<QuasiStaticEquilibrium> equilibrium;
 
     /// maxSpeed (m/s): the slider's trust region is maxSpeed T / n per frame.
-    explicit LoadedSphere(double maxSpeed = 0.05) {  // sphere centre at z = R + q: indentation -q
+    /// loadInEnergy false: the solver is not told of the load, so to it the
+    /// load is a non-conservative force, and V is not the residual's potential.
+    explicit LoadedSphere(double maxSpeed = 0.05, bool loadInEnergy = true) {  // sphere centre at z = R + q: indentation -q
         const SimTK::Transform X_z(SimTK::Rotation(SimTK::UnitVec3(0, 0, 1), SimTK::XAxis));
         slider = SimTK::MobilizedBody::Slider(matter.updGround(), SimTK::Transform(X_z.R(), SimTK::Vec3(0, 0, kRadius)),
                                               SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1))),
@@ -51,8 +53,8 @@ struct LoadedSphere {
         contact = std::make_unique<ElasticFoundationContact>(forces, slider, makeIcosphereMesh(kRadius, 6),
                                                              matter.updGround(), std::move(layer), std::move(params));
         system.realizeTopology();
-        EquilibriumAxis z{slider, "z", false, maxSpeed,
-                          [load](const SimTK::State& s) { return load.calcValue(s.getTime()); }};
+        EquilibriumAxis z{slider, "z", false, maxSpeed, {}};
+        if (loadInEnergy) z.calcAppliedLoad = [load](const SimTK::State& s) { return load.calcValue(s.getTime()); };
         EquilibriumSettings settings;
         settings.calcForceScale = [](const SimTK::State& s) { return calcLoad(s.getTime()); };
         settings.seatAxis = 0;
@@ -120,6 +122,30 @@ TEST(QuasiStaticEquilibrium, AFrameBeyondItsTrustRegionIsReachedByHalvingTheStep
     // Each frame at most 3x as far as its region: two halvings, each half
     // a solve of a few iterations.
     EXPECT_LT(evaluationsPerFrame, 20);
+}
+
+// Far from equilibrium a step must lower V, unless no step does even at a
+// damping of 0.1: then the residual decides. Here V misses the load (for the
+// solver it is a non-conservative force), so V falls only as the sphere
+// rises, and frames 1/4 cycle apart start with residuals up to 40 % of the
+// load: every frame where the load grows would stall far out. The poses are
+// those of the solve that knows the load, for a few Newton iterations.
+TEST(QuasiStaticEquilibrium, WhereTheEnergyIsNotThePotentialOfTheForcesTheResidualDecides) {
+    const int n = 4;
+    LoadedSphere knows;
+    const std::vector<SimTK::State> reference = knows.equilibrium->simulateCycle(knows.equilibrium->findStaticPose(), n, 1.0);
+    LoadedSphere blind(0.05, false);
+    const SimTK::State start = blind.equilibrium->findStaticPose();
+    const long before = blind.contact->getNumEvaluations();
+    const std::vector<SimTK::State> frames = blind.equilibrium->simulateCycle(start, n, 1.0);
+    const double evaluationsPerFrame = double(blind.contact->getNumEvaluations() - before) / n;
+    for (int i = 0; i < n; ++i) {
+        EXPECT_NEAR(blind.equilibrium->calcResiduals(frames[i])[0] / calcLoad(frames[i].getTime()), 0, 1e-3);
+        EXPECT_NEAR(blind.slider.getOneQ(frames[i], 0), knows.slider.getOneQ(reference[i], 0), 2e-7) << "frame " << i;
+    }
+    // The halved time steps get there too, for about ten times the
+    // evaluations (126 a frame here, against 12).
+    EXPECT_LT(evaluationsPerFrame, 30);
 }
 
 TEST(QuasiStaticEquilibrium, BadSettingsNameTheValue) {
