@@ -69,6 +69,25 @@ double calcClosedFormIndentation(double load) {
                     0.9 * kThickness, "closed form");
 }
 
+// Runs `rig`'s cycle of n frames from its static pose and checks each frame
+// against `reference` (frames of the same cycle): in equilibrium within what
+// the solver accepts (1e-4 of the load, or 1e-3 where no step lowers the
+// residual; 1e-3 of the load is 0.1 um here) and at the same pose. Returns
+// the contact evaluations per frame.
+double simulateCycleLike(LoadedSphere& rig, int n, const LoadedSphere& referenceRig,
+                         const std::vector<SimTK::State>& reference) {
+    const SimTK::State start = rig.equilibrium->findStaticPose();
+    const long before = rig.contact->getNumEvaluations();
+    const std::vector<SimTK::State> frames = rig.equilibrium->simulateCycle(start, n, 1.0);
+    const double evaluationsPerFrame = double(rig.contact->getNumEvaluations() - before) / n;
+    for (int i = 0; i < n; ++i) {
+        EXPECT_NEAR(rig.equilibrium->calcResiduals(frames[i])[0] / calcLoad(frames[i].getTime()), 0, 1e-3);
+        EXPECT_NEAR(rig.slider.getOneQ(frames[i], 0), referenceRig.slider.getOneQ(reference[i], 0), 2e-7)
+            << "frame " << i;
+    }
+    return evaluationsPerFrame;
+}
+
 }  // namespace
 
 TEST(QuasiStaticEquilibrium, FramesFollowTheClosedFormPositionAndVelocity) {
@@ -109,19 +128,9 @@ TEST(QuasiStaticEquilibrium, AFrameBeyondItsTrustRegionIsReachedByHalvingTheStep
     double fastest = 0;  // m/s
     for (const SimTK::State& s : reference) fastest = std::max(fastest, std::abs(free.slider.getOneU(s, 0)));
     LoadedSphere held(fastest / 3);
-    const SimTK::State start = held.equilibrium->findStaticPose();
-    const long before = held.contact->getNumEvaluations();
-    const std::vector<SimTK::State> frames = held.equilibrium->simulateCycle(start, n, 1.0);
-    const double evaluationsPerFrame = double(held.contact->getNumEvaluations() - before) / n;
-    for (int i = 0; i < n; ++i) {
-        // Within what the solver accepts (1e-4 of the load, or 1e-3 where no
-        // step lowers the residual): 1e-3 of the load is 0.1 um here.
-        EXPECT_NEAR(held.equilibrium->calcResiduals(frames[i])[0] / calcLoad(frames[i].getTime()), 0, 1e-3);
-        EXPECT_NEAR(held.slider.getOneQ(frames[i], 0), free.slider.getOneQ(reference[i], 0), 2e-7) << "frame " << i;
-    }
     // Each frame at most 3x as far as its region: two halvings, each half
     // a solve of a few iterations.
-    EXPECT_LT(evaluationsPerFrame, 20);
+    EXPECT_LT(simulateCycleLike(held, n, free, reference), 20);
 }
 
 // Far from equilibrium a step must lower V, unless no step does even at a
@@ -129,23 +138,15 @@ TEST(QuasiStaticEquilibrium, AFrameBeyondItsTrustRegionIsReachedByHalvingTheStep
 // solver it is a non-conservative force), so V falls only as the sphere
 // rises, and frames 1/4 cycle apart start with residuals up to 40 % of the
 // load: every frame where the load grows would stall far out. The poses are
-// those of the solve that knows the load, for a few Newton iterations.
+// those of the solve that knows the load.
 TEST(QuasiStaticEquilibrium, WhereTheEnergyIsNotThePotentialOfTheForcesTheResidualDecides) {
     const int n = 4;
     LoadedSphere knows;
     const std::vector<SimTK::State> reference = knows.equilibrium->simulateCycle(knows.equilibrium->findStaticPose(), n, 1.0);
     LoadedSphere blind(0.05, false);
-    const SimTK::State start = blind.equilibrium->findStaticPose();
-    const long before = blind.contact->getNumEvaluations();
-    const std::vector<SimTK::State> frames = blind.equilibrium->simulateCycle(start, n, 1.0);
-    const double evaluationsPerFrame = double(blind.contact->getNumEvaluations() - before) / n;
-    for (int i = 0; i < n; ++i) {
-        EXPECT_NEAR(blind.equilibrium->calcResiduals(frames[i])[0] / calcLoad(frames[i].getTime()), 0, 1e-3);
-        EXPECT_NEAR(blind.slider.getOneQ(frames[i], 0), knows.slider.getOneQ(reference[i], 0), 2e-7) << "frame " << i;
-    }
     // The halved time steps get there too, for about ten times the
     // evaluations (126 a frame here, against 12).
-    EXPECT_LT(evaluationsPerFrame, 30);
+    EXPECT_LT(simulateCycleLike(blind, n, knows, reference), 30);
 }
 
 TEST(QuasiStaticEquilibrium, BadSettingsNameTheValue) {
