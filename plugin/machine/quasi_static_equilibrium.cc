@@ -149,12 +149,12 @@ SimTK::Matrix QuasiStaticEquilibrium::calcStiffness(const SimTK::State& s) const
     return K;
 }
 
-void QuasiStaticEquilibrium::relax(SimTK::State& s) const {
+void QuasiStaticEquilibrium::relax(SimTK::State& s, int maxSweeps) const {
     const int n = static_cast<int>(m_unknowns.size());
     const std::vector<double> scale = calcResidualScales(s);
     RootOptions options;
     options.maxIterations = 40;
-    for (int sweep = 0; sweep < 12 && calcMerit(calcResiduals(s), scale) > 1e-8; ++sweep) {
+    for (int sweep = 0; sweep < maxSweeps && calcMerit(calcResiduals(s), scale) > 1e-8; ++sweep) {
         bool moved = false;
         for (int k = 0; k < n; ++k) {
             const EquilibriumAxis& a = m_unknowns[k];
@@ -470,7 +470,7 @@ SimTK::State QuasiStaticEquilibrium::findStaticPose() const {
     // the generalized forces and let Newton finish from there.
     const Bounds anywhere = calcFrameBounds(s, SimTK::Infinity);
     if (solve(s, anywhere) != Outcome::Converged) {
-        relax(s);
+        relax(s, 12);
         if (solve(s, anywhere) != Outcome::Converged) throwNoEquilibrium(s);
     }
     m_system.realize(s, SimTK::Stage::Velocity);
@@ -504,10 +504,13 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameStep
     // worn or flat surface; move the axes one by one to their own balance and
     // let Newton finish. Stopped far away or held at the trust region's edge:
     // the frame is too far, halve the time step (the deepest level tries the
-    // relaxation too).
+    // relaxation too). Exact: two sweeps above the deepest level, for Newton
+    // to leave the kink from (coupled axes, AP and IE on a force-controlled
+    // station, converge slowly axis by axis: 12 sweeps took 700 evaluations),
+    // then the halved steps; twelve at the deepest.
     if (depth >= 8 ||
         (outcome == Outcome::Stalled && calcMerit(calcResiduals(s), calcResidualScales(s)) < 1e-3)) {
-        relax(s);
+        relax(s, depth < 8 && m_settings.jacobian == EquilibriumJacobian::Exact ? 2 : 12);
         if (solve(s, bounds) == Outcome::Converged) return;
     }
     if (depth >= 8) throwNoEquilibrium(s);

@@ -154,12 +154,12 @@ private:
     /// surface: Gauss-Seidel sweeps of 1-D bracketed root searches (TOMS
     /// 748, which kinks do not stop), each axis moved along its generalized
     /// force to where its own residual changes sign, the others held; up to
-    /// 12 sweeps or until converged. An axis whose residual keeps its sign
+    /// maxSweeps sweeps or until converged. An axis whose residual keeps its sign
     /// within 2 mm or 0.05 rad (neutral, or running away) stays; Newton
     /// finishes from the result. No energy test: the contact's generalized
     /// force is not exactly minus the gradient of its strain energy in
     /// sliding (the layer pushes along its own normal, calcContactStiffnessInG).
-    void relax(SimTK::State& s) const;
+    void relax(SimTK::State& s, int maxSweeps) const;
     /// Residuals at m_frozenState's q with the contact replaced by the wrench
     /// `wrenchOnBInB` (moment about B's origin; force; in B) fixed on the
     /// layer body B, and its opposite on A: kinematics only.
