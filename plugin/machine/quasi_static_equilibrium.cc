@@ -233,7 +233,8 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
     auto merit = [&](const std::vector<double>& r) { return calcMerit(r, scale); };
     auto energy = [&] { return calcEnergy(s); };
     // Stalled below this, a solve has found its equilibrium (see the end).
-    const double stalled = m_settings.jacobian == EquilibriumJacobian::Exact ? 1e-6 : 1e-8;
+    const bool exact = m_settings.jacobian == EquilibriumJacobian::Exact;
+    const double stalled = exact ? 1e-6 : 1e-8;
     std::vector<double> r = calcResiduals(s);
     double e = energy();
     double mu = 1e-6;
@@ -242,7 +243,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
     // r_a > 0 pushes q_a up (K = -dr/dq), so at hi the equilibrium is beyond.
     // (Exact only: the round-1 solver had no such test.)
     const auto isHeld = [&] {
-        if (m_settings.jacobian != EquilibriumJacobian::Exact || merit(r) < stalled) return false;
+        if (!exact || merit(r) < stalled) return false;
         for (int a = 0; a < n; ++a)
             if ((q[a] >= hi[a] ? r[a] > 0 : q[a] <= lo[a] && r[a] < 0) && (r[a] / scale[a]) * (r[a] / scale[a]) > 1e-8)
                 return true;
@@ -262,7 +263,6 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
         // ones (the soft AP-IE mode of a force-controlled station makes the
         // Newton step sensitive to the forward differences' O(h) error).
         SimTK::Matrix& J = m_jacobian;
-        const bool exact = m_settings.jacobian == EquilibriumJacobian::Exact;
         auto calcJacobian = [&](bool central) {
             if (exact) {
                 J = calcStiffness(s);
