@@ -101,6 +101,13 @@ add_test(NAME kneewear_run_survives_sigkill
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/kill_resume)
 set_tests_properties(kneewear_run_survives_sigkill PROPERTIES LABELS slow TIMEOUT 600)
+# The variant-table row that stopped at 2.5 Mc (IE's stiffness negative along
+# a worn low-conformity insert at 12 frames): it must complete 5 Mc.
+add_test(NAME kneewear_run_low_conformity_iso_invivo_12fr
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variant_run.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/low_conformity_iso_invivo_12fr low-conformity iso14243
+          invivo_like_waveforms.csv --set run.frames_per_cycle=12)
+set_tests_properties(kneewear_run_low_conformity_iso_invivo_12fr PROPERTIES LABELS slow TIMEOUT 900)
 add_test(NAME kneewear_run_output_folder_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_folder.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/output_folder)

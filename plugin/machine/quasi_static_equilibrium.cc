@@ -477,7 +477,57 @@ SimTK::State QuasiStaticEquilibrium::findStaticPose() const {
     return s;
 }
 
-void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameStep, int depth,
+void QuasiStaticEquilibrium::relaxPseudoTransient(SimTK::State& s, const Bounds& bounds) const {
+    const int n = static_cast<int>(m_unknowns.size());
+    const std::vector<double> scale = calcResidualScales(s);
+    std::vector<double> q(n);
+    Eigen::VectorXd length(n), rhs(n);
+    for (int a = 0; a < n; ++a) {
+        q[a] = m_unknowns[a].mobod.getOneQ(s, 0);
+        length[a] = getStepScale(m_unknowns[a]);
+    }
+    std::vector<double> r = calcResiduals(s);
+    double damping = 1;  // 1 / the pseudo-time step, in units of the largest |A_aa|
+    for (int iter = 0; iter < 20 && calcMerit(r, scale) >= 1e-8; ++iter) {
+        const SimTK::Matrix K = calcStiffness(s);
+        Eigen::MatrixXd A(n, n);
+        for (int a = 0; a < n; ++a) {
+            rhs[a] = r[a] / scale[a];
+            for (int b = 0; b < n; ++b) A(a, b) = K(a, b) * length[b] / scale[a];
+        }
+        const double unit = A.diagonal().cwiseAbs().maxCoeff();
+        // (A + mu I) dx = r: backward Euler in pseudo-time 1 / mu; along an
+        // unstable mode (lambda < 0) the step follows the force as long as
+        // mu outweighs |lambda|.
+        const double softest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (A + A.transpose()),
+                                                                               Eigen::EigenvaluesOnly)
+                                   .eigenvalues()[0];
+        const double mu = std::max(damping * unit, -2 * softest);
+        const Eigen::VectorXd dx =
+            length.cwiseProduct((A + mu * Eigen::MatrixXd::Identity(n, n)).colPivHouseholderQr().solve(rhs));
+        double limit = 1;
+        for (int a = 0; a < n; ++a)
+            limit = std::min(limit, (m_unknowns[a].rotational ? 0.02 : 5e-4) / std::max(std::abs(dx[a]), 1e-300));
+        for (int a = 0; a < n; ++a) q[a] = std::clamp(q[a] + limit * dx[a], bounds.lo[a], bounds.hi[a]);
+        for (int a = 0; a < n; ++a) m_unknowns[a].mobod.setOneQ(s, 0, q[a]);
+        const double before = calcMerit(r, scale);
+        r = calcResiduals(s);
+        // Switched evolution relaxation: the pseudo-time step grows as the residual falls.
+        damping = std::clamp(damping * std::sqrt(calcMerit(r, scale) / before), 1e-8, 1e2);
+    }
+}
+
+bool QuasiStaticEquilibrium::isBalancedToOneElement(const SimTK::State& s) const {
+    const std::vector<double> r = calcResiduals(s);
+    double largest = 0;  // N
+    for (const ElementContact& c : m_contact.getContactReport(s).proximity)
+        largest = std::max(largest, c.forceOnLayerInG.norm());
+    for (size_t a = 0; a < r.size(); ++a)
+        if (!(std::abs(r[a]) <= largest * (m_unknowns[a].rotational ? m_settings.momentArm : 1.0))) return false;
+    return largest > 0;
+}
+
+void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameTime, double frameStep, int depth,
                                      const std::vector<double>* guess) const {
     const SimTK::State before = s;
     const Bounds bounds = calcFrameBounds(before, frameStep);
@@ -513,10 +563,22 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameStep
         relax(s, depth < 8 && m_settings.jacobian == EquilibriumJacobian::Exact ? 2 : 12);
         if (solve(s, bounds) == Outcome::Converged) return;
     }
-    if (depth >= 8) throwNoEquilibrium(s);
+    if (depth >= 8) {
+        if (m_settings.jacobian == EquilibriumJacobian::Exact) {
+            relaxPseudoTransient(s, bounds);
+            if (solve(s, bounds) == Outcome::Converged) return;
+        }
+        // Exact: a sub-step between frames only seeds the next one. Where it
+        // is balanced to within one element's force (a worn low-conformity
+        // insert near IE's instability: 3 N of 1557 N left, no step lowers
+        // it, the largest element carrying 11 N), the mesh resolves no
+        // better; the frame itself must converge.
+        if (m_settings.jacobian == EquilibriumJacobian::Exact && t < frameTime && isBalancedToOneElement(s)) return;
+        throwNoEquilibrium(s);
+    }
     s = before;
-    advance(s, 0.5 * (before.getTime() + t), frameStep, depth + 1);
-    advance(s, t, frameStep, depth + 1);
+    advance(s, 0.5 * (before.getTime() + t), frameTime, frameStep, depth + 1);
+    advance(s, t, frameTime, frameStep, depth + 1);
 }
 
 std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::State& start, int numFrames,
@@ -554,7 +616,8 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
             }
             guess[k] = extrapolate(degree, 0);
         }
-        advance(s, start.getTime() + i * dt, dt, 0, i >= 2 ? &guess : nullptr);
+        const double t = start.getTime() + i * dt;
+        advance(s, t, t, dt, 0, i >= 2 ? &guess : nullptr);
         if (i < numFrames) frames.push_back(s);
     }
     // s is now the pose one period on: q_{-1} = q_{n-1} + (q_0 - q_n) keeps

@@ -33,7 +33,13 @@
 // balance (relax) and Newton tries again; where it stops far away, or an axis
 // is held at the trust region's edge by its own residual (the equilibrium
 // moved further than a frame allows), the time step is halved (up to 8
-// times): the solution follows one equilibrium branch.
+// times): the solution follows one equilibrium branch. At the deepest
+// halving (exact K only) two last fallbacks come before the error: damped
+// pseudo-dynamics to rest (relaxPseudoTransient), then, for a sub-step
+// between frames only, a balance within one element's force (the largest
+// element force in contact, times the moment arm for moments: as close as
+// the mesh resolves, the worn low-conformity insert next to IE's
+// instability). A frame itself is always converged as above.
 //
 // Velocities: frames are returned realized to Velocity. Motion axes carry
 // their waveforms' exact rates; the unknown axes get the periodic central
@@ -138,12 +144,32 @@ private:
     };
     Outcome solve(SimTK::State& s, const Bounds& bounds) const;
     Outcome solve(SimTK::State& s, const Bounds& bounds, bool reuseJacobian) const;
-    /// Moves the equilibrium s to time t; `guess` (q per unknown, or null)
-    /// is the first guess. `frameStep`: the cycle's time between
+    /// Moves the equilibrium s to time t <= frameTime, the frame's time (t <
+    /// frameTime: a sub-step of a halved one); `guess` (q per unknown, or
+    /// null) is the first guess. `frameStep`: the cycle's time between
     /// frames, kept when the step is halved (the trust region stays one
     /// frame's: a halved step may still follow a jump of the equilibrium,
     /// e.g. IE snapping across its free zone when the torque reverses).
-    void advance(SimTK::State& s, double t, double frameStep, int depth, const std::vector<double>* guess = nullptr) const;
+    void advance(SimTK::State& s, double t, double frameTime, double frameStep, int depth,
+                 const std::vector<double>* guess = nullptr) const;
+    /// The last fallback, at the deepest halving, where Newton and the
+    /// relaxation stall with the stiffness negative along a mode (a worn
+    /// low-conformity insert that the in-vivo IE torque turns towards its
+    /// ridge): damped pseudo-dynamics to rest, 20 steps of pseudo-transient
+    /// continuation (Kelley and Keyes 1998, SIAM J Numer Anal 35:508):
+    /// (A + mu I) dx = r in the residual scales and steps of 1 mm or
+    /// 0.02 rad, every step taken, mu at least twice the most negative
+    /// eigenvalue of A's symmetric part (so the step follows the force along
+    /// an unstable mode, not Newton's way towards its saddle) and scaled by
+    /// the residual's fall (switched evolution relaxation). No energy test:
+    /// where this runs, no step lowered V (the layer pushes along its own
+    /// normal: the contact's force is not exactly -grad V). Newton finishes
+    /// from the result.
+    void relaxPseudoTransient(SimTK::State& s, const Bounds& bounds) const;
+    /// Whether every residual at s is within the largest single element
+    /// force in contact (N; times the moment arm for a rotational axis, N m):
+    /// as balanced as the mesh resolves.
+    bool isBalancedToOneElement(const SimTK::State& s) const;
     void seat(SimTK::State& s) const;
     /// Residual scale per unknown: the force scale (N), times the moment arm
     /// for a rotational axis (N m).
