@@ -496,6 +496,7 @@ void QuasiStaticEquilibrium::relaxPseudoTransient(SimTK::State& s, const Bounds&
             for (int b = 0; b < n; ++b) A(a, b) = K(a, b) * length[b] / scale[a];
         }
         const double unit = A.diagonal().cwiseAbs().maxCoeff();
+        if (!(unit > 0)) return;  // nothing holds any axis (the contact lost): no step to take
         // (A + mu I) dx = r: backward Euler in pseudo-time 1 / mu; along an
         // unstable mode (lambda < 0) the step follows the force as long as
         // mu outweighs |lambda|.
@@ -505,6 +506,7 @@ void QuasiStaticEquilibrium::relaxPseudoTransient(SimTK::State& s, const Bounds&
         const double mu = std::max(damping * unit, -2 * softest);
         const Eigen::VectorXd dx =
             length.cwiseProduct((A + mu * Eigen::MatrixXd::Identity(n, n)).colPivHouseholderQr().solve(rhs));
+        if (!dx.allFinite()) return;
         double limit = 1;
         for (int a = 0; a < n; ++a)
             limit = std::min(limit, (m_unknowns[a].rotational ? 0.02 : 5e-4) / std::max(std::abs(dx[a]), 1e-300));

@@ -34,7 +34,9 @@ struct LoadedSphere {
     /// maxSpeed (m/s): the slider's trust region is maxSpeed T / n per frame.
     /// loadInEnergy false: the solver is not told of the load, so to it the
     /// load is a non-conservative force, and V is not the residual's potential.
-    explicit LoadedSphere(double maxSpeed = 0.05, bool loadInEnergy = true) {  // sphere centre at z = R + q: indentation -q
+    /// meanLoad (N): the load is meanLoad + kSwing sin(2 pi t), pushing down.
+    explicit LoadedSphere(double maxSpeed = 0.05, bool loadInEnergy = true, double meanLoad = kMeanLoad) {
+        // sphere centre at z = R + q: indentation -q
         const SimTK::Transform X_z(SimTK::Rotation(SimTK::UnitVec3(0, 0, 1), SimTK::XAxis));
         slider = SimTK::MobilizedBody::Slider(matter.updGround(), SimTK::Transform(X_z.R(), SimTK::Vec3(0, 0, kRadius)),
                                               SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1))),
@@ -42,7 +44,7 @@ struct LoadedSphere {
         std::vector<double> t, f;
         for (int i = 0; i < 200; ++i) {
             t.push_back(i / 200.0);
-            f.push_back(-calcLoad(t.back()));  // pushes the sphere down
+            f.push_back(-(calcLoad(t.back()) - kMeanLoad + meanLoad));
         }
         const PeriodicSpline load(t, f, 1.0);
         WaveformMobilityForce(forces, slider, 0, load);
@@ -56,7 +58,7 @@ struct LoadedSphere {
         EquilibriumAxis z{slider, "z", false, maxSpeed, {}};
         if (loadInEnergy) z.calcAppliedLoad = [load](const SimTK::State& s) { return load.calcValue(s.getTime()); };
         EquilibriumSettings settings;
-        settings.calcForceScale = [](const SimTK::State& s) { return calcLoad(s.getTime()); };
+        settings.calcForceScale = [meanLoad](const SimTK::State& s) { return calcLoad(s.getTime()) - kMeanLoad + meanLoad; };
         settings.seatAxis = 0;
         equilibrium = std::make_unique<QuasiStaticEquilibrium>(system, *contact, std::vector<EquilibriumAxis>{z}, settings);
     }
@@ -147,6 +149,24 @@ TEST(QuasiStaticEquilibrium, WhereTheEnergyIsNotThePotentialOfTheForcesTheResidu
     // The halved time steps get there too, for about ten times the
     // evaluations (126 a frame here, against 12).
     EXPECT_LT(simulateCycleLike(blind, n, knows, reference), 30);
+}
+
+// From t = 0.635 s on, 300 N + 400 N sin(2 pi t) pulls: the sphere has no
+// equilibrium. The last fallbacks (pseudo-dynamics to rest; a sub-step
+// balanced within one element's force) must not pass that off as one: the
+// run stops with the error, naming the time, the axis and the contact.
+TEST(QuasiStaticEquilibrium, APullWithoutEquilibriumIsAnErrorNotAResult) {
+    LoadedSphere pulled(0.05, true, 300);
+    const SimTK::State start = pulled.equilibrium->findStaticPose();
+    try {
+        pulled.equilibrium->simulateCycle(start, 20, 1.0);
+        FAIL() << "expected no equilibrium";
+    } catch (const std::runtime_error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("no quasi-static equilibrium at t = 0.63"), std::string::npos) << what;
+        EXPECT_NE(what.find("residuals z="), std::string::npos) << what;
+        EXPECT_EQ(what.find("nan"), std::string::npos) << what;  // the pose the fallbacks leave is a pose
+    }
 }
 
 TEST(QuasiStaticEquilibrium, BadSettingsNameTheValue) {
