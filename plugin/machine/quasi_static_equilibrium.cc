@@ -59,6 +59,28 @@ namespace {
 // The motion (m or rad) the solver weighs an axis's steps and stiffness in.
 double getStepScale(const EquilibriumAxis& a) { return a.rotational ? 0.02 : 1e-3; }
 
+// The Newton system in those units: A = K L / S and rhs = r / S, with K =
+// -dr/dq, L = diag(getStepScale) and S = diag(scale).
+void calcScaledSystem(const SimTK::Matrix& K, const std::vector<double>& r, const std::vector<double>& scale,
+                      const Eigen::VectorXd& length, Eigen::MatrixXd& A, Eigen::VectorXd& rhs) {
+    const int n = static_cast<int>(r.size());
+    A.resize(n, n);
+    rhs.resize(n);
+    for (int a = 0; a < n; ++a) {
+        rhs[a] = r[a] / scale[a];
+        for (int b = 0; b < n; ++b) A(a, b) = K(a, b) * length[b] / scale[a];
+    }
+}
+
+// The largest fraction (at most 1) of the step dx that moves no axis by more
+// than 0.5 mm or 0.02 rad.
+double calcStepLimit(const std::vector<EquilibriumAxis>& axes, const Eigen::VectorXd& dx) {
+    double limit = 1;
+    for (size_t a = 0; a < axes.size(); ++a)
+        limit = std::min(limit, (axes[a].rotational ? 0.02 : 5e-4) / std::max(std::abs(dx[a]), 1e-300));
+    return limit;
+}
+
 // sum (r_i / scale_i)^2: converged below 1e-8.
 double calcMerit(const std::vector<double>& r, const std::vector<double>& scale) {
     double sum = 0;
@@ -296,13 +318,10 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // stiffness (a neutral axis: flat-on-flat ML inside its play)
             // gets no step instead of an unbounded one that would scale
             // every other axis's step down to nothing.
-            Eigen::MatrixXd A(n, n);
-            Eigen::VectorXd rhs(n), length(n);
+            Eigen::MatrixXd A;
+            Eigen::VectorXd rhs, length(n);
             for (int a = 0; a < n; ++a) length[a] = getStepScale(m_unknowns[a]);
-            for (int a = 0; a < n; ++a) {
-                rhs[a] = r[a] / scale[a];
-                for (int b = 0; b < n; ++b) A(a, b) = -J(a, b) * length[b] / scale[a];
-            }
+            calcScaledSystem(-J, r, scale, length, A, rhs);
             // Damping mu |A_aa|, but (exact) at least mu 1e-2 max |A_bb|: an
             // axis with about no stiffness (ML in its play on flat condyles)
             // is damped too, instead of taking the whole step at every mu.
@@ -320,9 +339,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // At most 0.5 mm or 0.02 rad per axis and iteration, inside the
             // trust region; then halved up to three times (the Newton model
             // can hold for a fraction of the step only, near contact kinks).
-            double limit = 1;
-            for (int a = 0; a < n; ++a)
-                limit = std::min(limit, (m_unknowns[a].rotational ? 0.02 : 5e-4) / std::max(std::abs(dx[a]), 1e-300));
+            double limit = calcStepLimit(m_unknowns, dx);
             for (int halvings = 0; halvings < 4 && !improved; ++halvings, limit *= 0.5) {
                 std::vector<double> trial(n);
                 for (int a = 0; a < n; ++a) trial[a] = std::clamp(q[a] + limit * dx[a], lo[a], hi[a]);
@@ -481,7 +498,7 @@ void QuasiStaticEquilibrium::relaxPseudoTransient(SimTK::State& s, const Bounds&
     const int n = static_cast<int>(m_unknowns.size());
     const std::vector<double> scale = calcResidualScales(s);
     std::vector<double> q(n);
-    Eigen::VectorXd length(n), rhs(n);
+    Eigen::VectorXd length(n), rhs;
     for (int a = 0; a < n; ++a) {
         q[a] = m_unknowns[a].mobod.getOneQ(s, 0);
         length[a] = getStepScale(m_unknowns[a]);
@@ -489,12 +506,8 @@ void QuasiStaticEquilibrium::relaxPseudoTransient(SimTK::State& s, const Bounds&
     std::vector<double> r = calcResiduals(s);
     double damping = 1;  // 1 / the pseudo-time step, in units of the largest |A_aa|
     for (int iter = 0; iter < 20 && calcMerit(r, scale) >= 1e-8; ++iter) {
-        const SimTK::Matrix K = calcStiffness(s);
-        Eigen::MatrixXd A(n, n);
-        for (int a = 0; a < n; ++a) {
-            rhs[a] = r[a] / scale[a];
-            for (int b = 0; b < n; ++b) A(a, b) = K(a, b) * length[b] / scale[a];
-        }
+        Eigen::MatrixXd A;
+        calcScaledSystem(calcStiffness(s), r, scale, length, A, rhs);
         const double unit = A.diagonal().cwiseAbs().maxCoeff();
         if (!(unit > 0)) return;  // nothing holds any axis (the contact lost): no step to take
         // (A + mu I) dx = r: backward Euler in pseudo-time 1 / mu; along an
@@ -507,9 +520,7 @@ void QuasiStaticEquilibrium::relaxPseudoTransient(SimTK::State& s, const Bounds&
         const Eigen::VectorXd dx =
             length.cwiseProduct((A + mu * Eigen::MatrixXd::Identity(n, n)).colPivHouseholderQr().solve(rhs));
         if (!dx.allFinite()) return;
-        double limit = 1;
-        for (int a = 0; a < n; ++a)
-            limit = std::min(limit, (m_unknowns[a].rotational ? 0.02 : 5e-4) / std::max(std::abs(dx[a]), 1e-300));
+        const double limit = calcStepLimit(m_unknowns, dx);
         for (int a = 0; a < n; ++a) q[a] = std::clamp(q[a] + limit * dx[a], bounds.lo[a], bounds.hi[a]);
         for (int a = 0; a < n; ++a) m_unknowns[a].mobod.setOneQ(s, 0, q[a]);
         const double before = calcMerit(r, scale);
@@ -533,6 +544,7 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameTime
                                      const std::vector<double>* guess) const {
     const SimTK::State before = s;
     const Bounds bounds = calcFrameBounds(before, frameStep);
+    const bool exact = m_settings.jacobian == EquilibriumJacobian::Exact;
     s.updTime() = t;
     m_system.realize(s, SimTK::Stage::Time);
     m_system.prescribe(s);
@@ -562,11 +574,11 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameTime
     // then the halved steps; twelve at the deepest.
     if (depth >= 8 ||
         (outcome == Outcome::Stalled && calcMerit(calcResiduals(s), calcResidualScales(s)) < 1e-3)) {
-        relax(s, depth < 8 && m_settings.jacobian == EquilibriumJacobian::Exact ? 2 : 12);
+        relax(s, depth < 8 && exact ? 2 : 12);
         if (solve(s, bounds) == Outcome::Converged) return;
     }
     if (depth >= 8) {
-        if (m_settings.jacobian == EquilibriumJacobian::Exact) {
+        if (exact) {
             relaxPseudoTransient(s, bounds);
             if (solve(s, bounds) == Outcome::Converged) return;
         }
@@ -575,7 +587,7 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameTime
         // insert near IE's instability: 3 N of 1557 N left, no step lowers
         // it, the largest element carrying 11 N), the mesh resolves no
         // better; the frame itself must converge.
-        if (m_settings.jacobian == EquilibriumJacobian::Exact && t < frameTime && isBalancedToOneElement(s)) return;
+        if (exact && t < frameTime && isBalancedToOneElement(s)) return;
         throwNoEquilibrium(s);
     }
     s = before;

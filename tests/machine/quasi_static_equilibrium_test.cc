@@ -41,10 +41,11 @@ struct LoadedSphere {
         slider = SimTK::MobilizedBody::Slider(matter.updGround(), SimTK::Transform(X_z.R(), SimTK::Vec3(0, 0, kRadius)),
                                               SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1))),
                                               X_z);
+        const auto calcLoadAt = [meanLoad](double time) { return calcLoad(time) - kMeanLoad + meanLoad; };
         std::vector<double> t, f;
         for (int i = 0; i < 200; ++i) {
             t.push_back(i / 200.0);
-            f.push_back(-(calcLoad(t.back()) - kMeanLoad + meanLoad));
+            f.push_back(-calcLoadAt(t.back()));
         }
         const PeriodicSpline load(t, f, 1.0);
         WaveformMobilityForce(forces, slider, 0, load);
@@ -58,7 +59,7 @@ struct LoadedSphere {
         EquilibriumAxis z{slider, "z", false, maxSpeed, {}};
         if (loadInEnergy) z.calcAppliedLoad = [load](const SimTK::State& s) { return load.calcValue(s.getTime()); };
         EquilibriumSettings settings;
-        settings.calcForceScale = [meanLoad](const SimTK::State& s) { return calcLoad(s.getTime()) - kMeanLoad + meanLoad; };
+        settings.calcForceScale = [calcLoadAt](const SimTK::State& s) { return calcLoadAt(s.getTime()); };
         settings.seatAxis = 0;
         equilibrium = std::make_unique<QuasiStaticEquilibrium>(system, *contact, std::vector<EquilibriumAxis>{z}, settings);
     }
