@@ -18,10 +18,14 @@ int runContactDemo(double loadNewtons, int layerCells, std::ostream& out);
 /// Contact-evaluation benchmark, kneewear vs Simbody's ElasticFoundationForce.
 int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 
-/// Per-cycle and per-evaluation cost of a knee station (`rig`: "amti" or
-/// "iso14243-1", its example study) for the default geometry at inserts of
-/// about 4k, 16k and 64k elements, or for the named implant variants
-/// (`variants` not empty), with peak memory.
+/// The rigs runCycleBench can time: knee stations (rigs that read every
+/// study table, the implant's included) with an example study.
+std::vector<std::string> getCycleBenchRigNames();
+
+/// Per-cycle and per-evaluation cost of a knee station (`rig`: one of
+/// getCycleBenchRigNames(), its example study) for the default geometry at
+/// inserts of about 4k, 16k and 64k elements, or for the named implant
+/// variants (`variants` not empty), with peak memory.
 int runCycleBench(bool json, double secondsPerCase, const std::vector<std::string>& variants, const std::string& rig,
                   std::ostream& out);
 

@@ -93,6 +93,13 @@ HandOffTiming timeHandOff(int threads) {
 
 }  // namespace
 
+std::vector<std::string> getCycleBenchRigNames() {
+    std::vector<std::string> names;
+    for (const RigType& t : getRigTypes())
+        if (t.sections.empty() && !t.exampleStudy.empty()) names.push_back(t.name);
+    return names;
+}
+
 int runCycleBench(bool json, double secondsPerCase, const std::vector<std::string>& variants, const std::string& rig,
                   std::ostream& out) {
     Study named;
@@ -122,7 +129,7 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
             << std::setw(10) << "speedup" << std::setw(16) << "us_per_contact" << std::setw(14)
             << "peak_rss_MB" << std::setw(11) << "evals_fr" << std::setw(12) << "cycle_s_fd" << std::setw(14)
             << "evals_fr_fd" << std::setw(10) << "afresh" << '\n';
-    // (name, study): the example study with the meshes of the default geometry
+    // Each case is the example study with the meshes of the default geometry
     // refined in place, or of a variant, placed as a study places them
     // (flexion axis found from the femoral component), through files in a
     // temporary folder.
@@ -139,16 +146,14 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
             implants.emplace_back("default", implant);
         }
     for (const std::string& name : variants) implants.emplace_back(name, makeImplantVariant(name));
-    std::vector<std::pair<std::string, Study>> cases;
-    for (const auto& [name, implant] : implants) {
-        const std::string dir = folder + "/" + std::to_string(cases.size());
+    for (size_t i = 0; i < implants.size(); ++i) {
+        const auto& [variant, implant] = implants[i];
+        const std::string dir = folder + "/" + std::to_string(i);
         std::ostringstream quiet;
         writeImplant(implant, dir, quiet);
-        cases.emplace_back(name, readStudy(studyPath, {"implant.femoral=\"" + dir + "/femoral_component.stl\"",
-                                                       "implant.insert=\"" + dir + "/insert_articular.stl\"",
-                                                       "implant.backing=\"" + dir + "/insert_backing.stl\""}));
-    }
-    for (const auto& [variant, study] : cases) {
+        const Study study = readStudy(studyPath, {"implant.femoral=\"" + dir + "/femoral_component.stl\"",
+                                                  "implant.insert=\"" + dir + "/insert_articular.stl\"",
+                                                  "implant.backing=\"" + dir + "/insert_backing.stl\""});
         const CycleTiming one = timeCycle(study, 1, frames, secondsPerCase);
         const CycleTiming many = timeCycle(study, threads, frames, secondsPerCase);
         // The round-1 solver (differences), one thread, side by side.

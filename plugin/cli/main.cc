@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember(kneewear::getImplantVariantNames()));
     std::string benchRig = "amti";
     benchCycle->add_option("--rig", benchRig, "The knee station whose example study is timed")
-        ->check(CLI::IsMember({"amti", "iso14243-1"}));
+        ->check(CLI::IsMember(kneewear::cli::getCycleBenchRigNames()));
 
     CLI::App* validate = app.add_subcommand("validate", "Runs a validation against a closed form");
     validate->require_subcommand(1);

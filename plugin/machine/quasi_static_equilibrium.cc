@@ -223,8 +223,7 @@ QuasiStaticEquilibrium::Bounds QuasiStaticEquilibrium::calcFrameBounds(const Sim
 }
 
 QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, const Bounds& bounds) const {
-    if (bounds.lo.empty() || bounds.hi[0] == SimTK::Infinity || m_settings.jacobian == EquilibriumJacobian::Exact)
-        return solve(s, bounds, false);
+    if (m_settings.jacobian == EquilibriumJacobian::Exact) return solve(s, bounds, false);
     // Reusing the Jacobian is about twice as fast; where it fails (it can
     // wander off on a worn surface), the fresh-Jacobian solve decides.
     // Only the unknowns' q change in a solve: restoring them restores the start.
@@ -486,9 +485,9 @@ SimTK::State QuasiStaticEquilibrium::findStaticPose() const {
     // Where Newton stalls on a worn surface's kinks, relax to rest along
     // the generalized forces and let Newton finish from there.
     const Bounds anywhere = calcFrameBounds(s, SimTK::Infinity);
-    if (solve(s, anywhere) != Outcome::Converged) {
+    if (solve(s, anywhere, false) != Outcome::Converged) {
         relax(s, 12);
-        if (solve(s, anywhere) != Outcome::Converged) throwNoEquilibrium(s);
+        if (solve(s, anywhere, false) != Outcome::Converged) throwNoEquilibrium(s);
     }
     m_system.realize(s, SimTK::Stage::Velocity);
     return s;

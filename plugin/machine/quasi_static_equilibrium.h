@@ -127,8 +127,7 @@ public:
 private:
     // Where a solve may move each unknown: within maxSpeed frameStep of the
     // last frame's pose, whatever the first guess (frameStep (s): the time
-    // between frames; Infinity: anywhere). A solve within a cycle first
-    // reuses the Jacobian, then retries from the start with a fresh one.
+    // between frames; Infinity: anywhere).
     struct Bounds {
         std::vector<double> lo, hi;  ///< per unknown (m or rad)
     };
@@ -142,7 +141,13 @@ private:
         /// step reaches it, not more iterations or a relaxation.
         Pinned,
     };
+    /// A solve within a cycle. The differences solver first reuses the last
+    /// Jacobian, then retries from the start with a fresh one; the exact one
+    /// computes K afresh at every iteration anyway.
     Outcome solve(SimTK::State& s, const Bounds& bounds) const;
+    /// One Newton solve from s; `reuseJacobian` (differences solver only):
+    /// start from m_jacobian, else compute one (the static pose: no frame
+    /// before it).
     Outcome solve(SimTK::State& s, const Bounds& bounds, bool reuseJacobian) const;
     /// Moves the equilibrium s to time t <= frameTime, the frame's time (t <
     /// frameTime: a sub-step of a halved one); `guess` (q per unknown, or
