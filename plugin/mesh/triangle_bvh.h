@@ -4,6 +4,8 @@
 // backing surface for layer thickness).
 #pragma once
 
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "mesh/surface_mesh.h"
@@ -101,5 +103,45 @@ private:
     std::vector<Aabb> m_boxes;
     AabbTree m_tree;
 };
+
+// Inline: the contact's candidate gathering calls these per ray and box.
+inline bool TriangleBvh::intersectTriangle(int tri, const SimTK::Vec3& origin, const SimTK::Vec3& dir,
+                                           double tMin, double tMax, RayFacing facing, double* t) const {
+    const Tri& T = m_tri[tri];
+    if (facing == RayFacing::Opposing && SimTK::dot(T.normal, dir) >= 0) return false;
+    if (facing == RayFacing::Along && SimTK::dot(T.normal, dir) <= 0) return false;
+    const SimTK::Vec3 p = SimTK::cross(dir, T.e2);
+    const double det = SimTK::dot(T.e1, p);
+    if (det == 0) return false;
+    const double inv = 1.0 / det;
+    const SimTK::Vec3 s = origin - T.a;
+    const double u = SimTK::dot(s, p) * inv;
+    if (u < 0 || u > 1) return false;
+    const SimTK::Vec3 q = SimTK::cross(s, T.e1);
+    const double v = SimTK::dot(dir, q) * inv;
+    if (v < 0 || u + v > 1) return false;
+    const double tt = SimTK::dot(T.e2, q) * inv;
+    if (tt < tMin || tt > tMax) return false;
+    *t = tt;
+    return true;
+}
+
+inline double TriangleBvh::enterBox(const Aabb& box, const SimTK::Vec3& origin, const SimTK::Vec3& dir,
+                                    const SimTK::Vec3& invDir, double tMin, double tMax) {
+    double t0 = tMin, t1 = tMax;
+    for (int k = 0; k < 3; ++k) {
+        const double lo = box.centre[k] - box.half[k], hi = box.centre[k] + box.half[k];
+        if (dir[k] == 0) {  // parallel to this slab: inside or out
+            if (origin[k] < lo || origin[k] > hi) return std::numeric_limits<double>::infinity();
+            continue;
+        }
+        double a = (lo - origin[k]) * invDir[k], b = (hi - origin[k]) * invDir[k];
+        if (a > b) std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+        if (t0 > t1) return std::numeric_limits<double>::infinity();
+    }
+    return t0;
+}
 
 }  // namespace kneewear
