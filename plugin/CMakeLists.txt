@@ -58,6 +58,12 @@ target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon nlohman
 target_compile_options(kneewear PUBLIC -UNDEBUG)
 # Calls inside the shared library bind directly (no interposition through the PLT).
 target_compile_options(kneewear PRIVATE -Wall -Wextra -fno-semantic-interposition)
+# The contact's ray casts and candidate gathering, most of a run's time, are
+# about 9 % faster at -O3 than at the optimized build types' -O2, with
+# byte-identical results (no -ffast-math: the same operations in the same
+# order). Later on the command line, so it wins.
+set_source_files_properties(contact/elastic_foundation_contact.cc mesh/triangle_bvh.cc PROPERTIES
+  COMPILE_OPTIONS "$<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-O3>")
 set_source_files_properties(common/installation.cc PROPERTIES COMPILE_DEFINITIONS
   "KNEEWEAR_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/kneewear\"")
 
