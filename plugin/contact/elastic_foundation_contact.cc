@@ -177,20 +177,25 @@ public:
 
     const ContactReport& getReport(const SimTK::State& s) const {
         auto& cached = SimTK::Value<CachedReport>::updDowncast(s.updCacheEntry(m_forces, m_reportIndex)).upd();
-        const RelativePose k = calcRelativePose(s);
-        const bool samePoses = k.X_GA.p() == cached.X_GA.p() && k.X_GA.R().asMat33() == cached.X_GA.R().asMat33() &&
-                               k.X_GB.p() == cached.X_GB.p() && k.X_GB.R().asMat33() == cached.X_GB.R().asMat33() &&
-                               k.V_GA == cached.V_GA && k.V_GB == cached.V_GB;
+        // References on a hit (the common case: every force, energy and
+        // report query of one state); the relative pose only on a miss.
+        const SimTK::Transform& X_GA = m_rigidBody.getBodyTransform(s);
+        const SimTK::Transform& X_GB = m_layerBody.getBodyTransform(s);
+        const SimTK::SpatialVec& V_GA = m_rigidBody.getBodyVelocity(s);
+        const SimTK::SpatialVec& V_GB = m_layerBody.getBodyVelocity(s);
+        const bool samePoses = X_GA.p() == cached.X_GA.p() && X_GA.R().asMat33() == cached.X_GA.R().asMat33() &&
+                               X_GB.p() == cached.X_GB.p() && X_GB.R().asMat33() == cached.X_GB.R().asMat33() &&
+                               V_GA == cached.V_GA && V_GB == cached.V_GB;
         if (!s.isCacheValueRealized(m_forces, m_reportIndex) || !samePoses ||
             cached.report.damageRevision != getDamageRevision()) {
             auto& cache = SimTK::Value<SearchCache>::updDowncast(
                               s.updCacheEntry(m_forces, m_searchCacheIndex))
                               .upd();
-            calcReport(k, &cache, cached.report);
-            cached.X_GA = k.X_GA;
-            cached.X_GB = k.X_GB;
-            cached.V_GA = k.V_GA;
-            cached.V_GB = k.V_GB;
+            calcReport(makeRelativePose(X_GA, X_GB, V_GA, V_GB), &cache, cached.report);
+            cached.X_GA = X_GA;
+            cached.X_GB = X_GB;
+            cached.V_GA = V_GA;
+            cached.V_GB = V_GB;
             s.markCacheValueRealized(m_forces, m_reportIndex);
         }
         return cached.report;
@@ -202,7 +207,9 @@ public:
 
     ContactReport calcReportUncached(const SimTK::State& s) const {
         ContactReport report;
-        calcReport(calcRelativePose(s), nullptr, report);
+        calcReport(makeRelativePose(m_rigidBody.getBodyTransform(s), m_layerBody.getBodyTransform(s),
+                                    m_rigidBody.getBodyVelocity(s), m_layerBody.getBodyVelocity(s)),
+                   nullptr, report);
         return report;
     }
 
@@ -309,14 +316,9 @@ private:
     void findContactsBruteForce(const RelativePose& k, std::vector<ElementContact>& found) const;
     ElementContact calcElementContact(int e, const RayHit& hit, const RelativePose& k) const;
     /// cache null: the reference search (brute force, no warm starts).
-    RelativePose calcRelativePose(const SimTK::State& s) const {
-        RelativePose k;
-        k.X_GA = m_rigidBody.getBodyTransform(s);
-        k.X_GB = m_layerBody.getBodyTransform(s);
-        k.X_AB = ~k.X_GA * k.X_GB;
-        k.V_GA = m_rigidBody.getBodyVelocity(s);
-        k.V_GB = m_layerBody.getBodyVelocity(s);
-        return k;
+    static RelativePose makeRelativePose(const SimTK::Transform& X_GA, const SimTK::Transform& X_GB,
+                                         const SimTK::SpatialVec& V_GA, const SimTK::SpatialVec& V_GB) {
+        return {X_GA, X_GB, ~X_GA * X_GB, V_GA, V_GB};
     }
     void calcReport(const RelativePose& k, SearchCache* cache, ContactReport& r) const;
 
