@@ -271,6 +271,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
         return false;
     };
     int held = 0;  // consecutive iterations that started held
+    int wallProbes = 0;  // iterates taken inside a wall (see below), at most two a solve
     for (int iter = 0; iter < 60; ++iter) {
         if (merit(r) < 1e-8) return Outcome::Converged;
         held = isHeld() ? held + 1 : 0;
@@ -326,7 +327,11 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // is damped too, instead of taking the whole step at every mu.
             // (The differences solver keeps round 1's damping.)
             const double floor = exact ? 1e-2 * A.diagonal().cwiseAbs().maxCoeff() : 0.0;
-            for (int a = 0; a < n; ++a) A(a, a) += mu * std::max(std::abs(A(a, a)), floor);
+            std::vector<bool> neutral(n);
+            for (int a = 0; a < n; ++a) {
+                neutral[a] = std::abs(A(a, a)) < floor;
+                A(a, a) += mu * std::max(std::abs(A(a, a)), floor);
+            }
             Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(A.rows(), A.cols());
             solver.setThreshold(1e-7);
             solver.compute(A);
@@ -339,6 +344,11 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // trust region; then halved up to three times (the Newton model
             // can hold for a fraction of the step only, near contact kinks).
             double limit = calcStepLimit(m_unknowns, dx);
+            // The failed trial nearest q where a neutral axis ran into a wall:
+            // its residual reversed and grew (ML past its play, into the
+            // eminence's side). Empty: none.
+            std::vector<double> wall, wallR;
+            double wallE = 0;
             for (int halvings = 0; halvings < 4 && !improved; ++halvings, limit *= 0.5) {
                 std::vector<double> trial(n);
                 for (int a = 0; a < n; ++a) trial[a] = std::clamp(q[a] + limit * dx[a], lo[a], hi[a]);
@@ -369,9 +379,32 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
                     r = rt;
                     e = et;
                     mu = std::max(mu / 10, 1e-6);
+                } else {
+                    for (int a = 0; a < n; ++a)
+                        if (neutral[a] && rt[a] * r[a] < 0 && std::abs(rt[a]) > std::abs(r[a])) {
+                            wall = trial;
+                            wallR = rt;
+                            wallE = et;
+                        }
                 }
             }
             if (improved) break;
+            // Exact: the next iterate is that trial, inside the wall, where K
+            // sees the wall and Newton returns to its surface (from the flat,
+            // the model sees neither the wall nor where it begins: halvings
+            // land in the flat or past it, and the damping grows; 10460 ->
+            // 8627 trial steps on the flat-on-flat AMTI run). At most twice a
+            // solve, so that it cannot cycle between the walls.
+            if (exact && !wall.empty() && wallProbes < 2) {
+                ++wallProbes;
+                q = wall;
+                r = wallR;
+                e = wallE;
+                mu = 1e-6;  // undamped: from inside the wall, K is the wall's
+                setQ(q);
+                improved = true;
+                break;
+            }
             // Already as close as a stall accepts: a stiffer damping would
             // only try shorter versions of the same step.
             if (merit(r) < stalled) break;

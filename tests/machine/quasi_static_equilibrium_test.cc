@@ -12,6 +12,7 @@
 
 #include "common/root_finding.h"
 #include "indenter/sphere_indenter.h"
+#include "machine/restraint_spring.h"
 #include "machine/waveform_axis.h"
 #include "mesh/layer_thickness.h"
 #include "mesh/mesh_generators.h"
@@ -22,6 +23,38 @@ namespace {
 constexpr double kRadius = 0.02, kThickness = 0.006, kMeanLoad = 1000, kSwing = 400;  // m, m, N, N
 
 double calcLoad(double t) { return kMeanLoad + kSwing * std::sin(2 * SimTK::Pi * t); }
+
+// f over a 1 s cycle, sampled 200 times.
+PeriodicSpline sampleCycle(const std::function<double(double)>& f) {
+    std::vector<double> t, v;
+    for (int i = 0; i < 200; ++i) {
+        t.push_back(i / 200.0);
+        v.push_back(f(t.back()));
+    }
+    return PeriodicSpline(t, v, 1.0);
+}
+
+// A sphere of kRadius on `sphere`, its centre at z = R + q along the
+// slider's axis, on a flat linear layer of kThickness (60 x 60, 30 mm square).
+std::unique_ptr<ElasticFoundationContact> makeSphereOnLayer(SimTK::GeneralForceSubsystem& forces,
+                                                            const SimTK::MobilizedBody& sphere,
+                                                            SimTK::MobilizedBody& ground) {
+    SurfaceMesh layer = makeRectangleMesh(0.03, 0.03, 60, 60);
+    ElasticFoundationParameters params;
+    params.material = FoundationMaterial::linearUhmwpe();
+    params.thickness = makeUniformThickness(layer, kThickness);
+    return std::make_unique<ElasticFoundationContact>(forces, sphere, makeIcosphereMesh(kRadius, 6), ground,
+                                                      std::move(layer), std::move(params));
+}
+
+// A vertical slider on `parent` whose q is minus the indentation of a sphere
+// of kRadius resting on the plane z = 0.
+SimTK::MobilizedBody::Slider makeVerticalSlider(SimTK::MobilizedBody& parent) {
+    const SimTK::Transform X_z(SimTK::Rotation(SimTK::UnitVec3(0, 0, 1), SimTK::XAxis));
+    return SimTK::MobilizedBody::Slider(parent, SimTK::Transform(X_z.R(), SimTK::Vec3(0, 0, kRadius)),
+                                        SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1))),
+                                        X_z);
+}
 
 struct LoadedSphere {
     SimTK::MultibodySystem system;
@@ -36,25 +69,11 @@ struct LoadedSphere {
     /// load is a non-conservative force, and V is not the residual's potential.
     /// meanLoad (N): the load is meanLoad + kSwing sin(2 pi t), pushing down.
     explicit LoadedSphere(double maxSpeed = 0.05, bool loadInEnergy = true, double meanLoad = kMeanLoad) {
-        // sphere centre at z = R + q: indentation -q
-        const SimTK::Transform X_z(SimTK::Rotation(SimTK::UnitVec3(0, 0, 1), SimTK::XAxis));
-        slider = SimTK::MobilizedBody::Slider(matter.updGround(), SimTK::Transform(X_z.R(), SimTK::Vec3(0, 0, kRadius)),
-                                              SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1))),
-                                              X_z);
+        slider = makeVerticalSlider(matter.updGround());
         const auto calcLoadAt = [meanLoad](double time) { return calcLoad(time) - kMeanLoad + meanLoad; };
-        std::vector<double> t, f;
-        for (int i = 0; i < 200; ++i) {
-            t.push_back(i / 200.0);
-            f.push_back(-calcLoadAt(t.back()));
-        }
-        const PeriodicSpline load(t, f, 1.0);
+        const PeriodicSpline load = sampleCycle([&](double t) { return -calcLoadAt(t); });
         WaveformMobilityForce(forces, slider, 0, load);
-        SurfaceMesh layer = makeRectangleMesh(0.03, 0.03, 60, 60);
-        ElasticFoundationParameters params;
-        params.material = FoundationMaterial::linearUhmwpe();
-        params.thickness = makeUniformThickness(layer, kThickness);
-        contact = std::make_unique<ElasticFoundationContact>(forces, slider, makeIcosphereMesh(kRadius, 6),
-                                                             matter.updGround(), std::move(layer), std::move(params));
+        contact = makeSphereOnLayer(forces, slider, matter.updGround());
         system.realizeTopology();
         EquilibriumAxis z{slider, "z", false, maxSpeed, {}};
         if (loadInEnergy) z.calcAppliedLoad = [load](const SimTK::State& s) { return load.calcValue(s.getTime()); };
@@ -90,6 +109,44 @@ double simulateCycleLike(LoadedSphere& rig, int n, const LoadedSphere& reference
     }
     return evaluationsPerFrame;
 }
+
+// The sphere of LoadedSphere on a lateral slider x as well, free (the flat
+// layer gives it no stiffness) within a play of +-kPlay, and walled in
+// beyond it by a restraint of kWall: flat-on-flat condyles' ML between the
+// eminence's sides. The play (0.4 mm) is narrower than a Newton step's
+// 0.5 mm cap, as the flat-on-flat variant's is (0.6 mm between walls that
+// slope). A lateral load kSideLoad sin(2 pi t) drives it from wall
+// to wall twice a cycle; its equilibrium is x = sign(f) (kPlay + |f| / kWall).
+constexpr double kPlay = 2e-4, kWall = 1e6, kSideLoad = 10;  // m, N/m, N
+
+double calcSideLoad(double t) { return kSideLoad * std::sin(2 * SimTK::Pi * t); }
+
+struct SphereInAPlay {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    SimTK::MobilizedBody::Slider x, z;
+    std::unique_ptr<ElasticFoundationContact> contact;
+    std::unique_ptr<QuasiStaticEquilibrium> equilibrium;
+
+    SphereInAPlay() {
+        x = SimTK::MobilizedBody::Slider(  // along ground x
+            matter.updGround(), SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1))));
+        z = makeVerticalSlider(x);
+        WaveformMobilityForce(forces, z, 0, sampleCycle([](double t) { return -calcLoad(t); }));
+        WaveformMobilityForce(forces, x, 0, sampleCycle(calcSideLoad));
+        RestraintSpring(forces, x, {kWall, kPlay});
+        contact = makeSphereOnLayer(forces, z, matter.updGround());
+        system.realizeTopology();
+        EquilibriumAxis side_{x, "x", false, 0.05, [](const SimTK::State& s) { return calcSideLoad(s.getTime()); }};
+        EquilibriumAxis down_{z, "z", false, 0.05, [](const SimTK::State& s) { return -calcLoad(s.getTime()); }};
+        EquilibriumSettings settings;
+        settings.calcForceScale = [](const SimTK::State& s) { return calcLoad(s.getTime()); };
+        settings.seatAxis = 1;
+        equilibrium = std::make_unique<QuasiStaticEquilibrium>(system, *contact, std::vector<EquilibriumAxis>{side_, down_},
+                                                               settings);
+    }
+};
 
 }  // namespace
 
@@ -150,6 +207,35 @@ TEST(QuasiStaticEquilibrium, WhereTheEnergyIsNotThePotentialOfTheForcesTheResidu
     // The halved time steps get there too, for about ten times the
     // evaluations (126 a frame here, against 12).
     EXPECT_LT(simulateCycleLike(blind, n, knows, reference), 30);
+}
+
+// A neutral axis whose equilibrium is at a wall beyond its play: the
+// Newton step along it (the damping's, there being no stiffness) overshoots
+// into the wall, and the halvings land in the flat, where nothing changes.
+// The trial inside the wall becomes the next iterate, and from there K
+// (the wall's) returns it to the wall's surface: each frame at the closed
+// form, for 3.6 evaluations a frame (without that iterate 10: the solves
+// that cross the play stall, start again from the last frame and relax).
+TEST(QuasiStaticEquilibrium, ANeutralAxisReachesTheWallBeyondItsPlay) {
+    SphereInAPlay rig;
+    const int n = 20;
+    const SimTK::State start = rig.equilibrium->findStaticPose();
+    const long before = rig.contact->getNumEvaluations();
+    const std::vector<SimTK::State> frames = rig.equilibrium->simulateCycle(start, n, 1.0);
+    const double evaluationsPerFrame = double(rig.contact->getNumEvaluations() - before) / n;
+    int walled = 0;
+    for (const SimTK::State& s : frames) {
+        const double t = s.getTime(), f = calcSideLoad(t);
+        const std::vector<double> r = rig.equilibrium->calcResiduals(s);
+        EXPECT_NEAR(r[1] / calcLoad(t), 0, 1e-3) << "t = " << t;
+        // Within 1e-4 of the load anywhere in the play is an equilibrium too.
+        if (std::abs(f) < 1e-4 * calcLoad(t)) continue;
+        ++walled;
+        // 1e-3 of the load (a stalled solve's tolerance) is 1 um of the wall.
+        EXPECT_NEAR(rig.x.getOneQ(s, 0), (f > 0 ? 1 : -1) * (kPlay + std::abs(f) / kWall), 1.5e-6) << "t = " << t;
+    }
+    EXPECT_EQ(walled, n - 2);  // all but t = 0 and 0.5 s, where the side load vanishes
+    EXPECT_LT(evaluationsPerFrame, 6);
 }
 
 // From t = 0.635 s on, 300 N + 400 N sin(2 pi t) pulls: the sphere has no
