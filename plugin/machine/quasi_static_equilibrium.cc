@@ -328,8 +328,10 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // (The differences solver keeps round 1's damping.)
             const double floor = exact ? 1e-2 * A.diagonal().cwiseAbs().maxCoeff() : 0.0;
             std::vector<bool> neutral(n);
+            int numNeutral = 0;
             for (int a = 0; a < n; ++a) {
                 neutral[a] = std::abs(A(a, a)) < floor;
+                numNeutral += neutral[a];
                 A(a, a) += mu * std::max(std::abs(A(a, a)), floor);
             }
             Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(A.rows(), A.cols());
@@ -381,7 +383,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
                     mu = std::max(mu / 10, 1e-6);
                 } else {
                     for (int a = 0; a < n; ++a)
-                        if (neutral[a] && rt[a] * r[a] < 0 && std::abs(rt[a]) > std::abs(r[a])) {
+                        if (neutral[a] && numNeutral == 1 && rt[a] * r[a] < 0 && std::abs(rt[a]) > std::abs(r[a])) {
                             wall = trial;
                             wallR = rt;
                             wallE = et;
@@ -394,7 +396,11 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // the model sees neither the wall nor where it begins: halvings
             // land in the flat or past it, and the damping grows; 10460 ->
             // 8627 trial steps on the flat-on-flat AMTI run). At most twice a
-            // solve, so that it cannot cycle between the walls.
+            // solve, so that it cannot cycle between the walls. Only where one
+            // axis is neutral: with several (AP, IE and ML in their free zones
+            // on the ISO station) the trial's place along the others is the
+            // damping's guess, no better a start inside one's wall than the
+            // flat (flat-on-flat ISO: 9 % slower a simulation).
             if (exact && !wall.empty() && wallProbes < 2) {
                 ++wallProbes;
                 q = wall;
