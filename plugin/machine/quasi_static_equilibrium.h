@@ -25,6 +25,12 @@
 // is below 1e-4 of the force scale and every moment below that times the
 // moment arm (a weighted norm); a solve that stalls (no step lowers the
 // residual: the kinks of a worn or flat surface) is accepted within 1e-3.
+// A neutral axis (no stiffness: flat-on-flat ML in its play) whose
+// equilibrium is at a wall: where its step overshoots into the wall (its
+// residual reversed and grew) and every halving fails, that trial is the
+// next iterate, from which the exact K, the wall's, leads back to the
+// wall's surface (only where that axis is the one neutral axis; twice a
+// solve at most).
 // Within a cycle each frame starts from an extrapolation of the frames
 // before (per axis constant, linear or quadratic: whichever would have
 // predicted the last frame best), inside a trust region per axis centred on
