@@ -171,41 +171,47 @@ SimTK::Matrix QuasiStaticEquilibrium::calcStiffness(const SimTK::State& s) const
     return K;
 }
 
-void QuasiStaticEquilibrium::relax(SimTK::State& s, int maxSweeps) const {
-    const int n = static_cast<int>(m_unknowns.size());
-    const std::vector<double> scale = calcResidualScales(s);
+bool QuasiStaticEquilibrium::balanceAxis(SimTK::State& s, int k, const std::vector<double>& scale, double below,
+                                         double above) const {
+    const EquilibriumAxis& a = m_unknowns[k];
+    const double q0 = a.mobod.getOneQ(s, 0);
+    const auto residual = [&](double q) {
+        a.mobod.setOneQ(s, 0, q);
+        return calcResiduals(s)[k];
+    };
+    const double r0 = residual(q0);
+    if (std::abs(r0) < 1e-5 * scale[k]) return false;
     RootOptions options;
     options.maxIterations = 40;
+    options.absTolerance = a.rotational ? 1e-8 : 1e-9;
+    // Along the generalized force (downhill), doubling from 10 um or 0.2 mrad
+    // to the reach that way, to the first change of sign.
+    const double direction = r0 > 0 ? 1 : -1, reach = r0 > 0 ? above : below;
+    double last = q0;
+    for (double step = a.rotational ? 2e-4 : 1e-5; step <= reach; step *= 2) {
+        const double q = q0 + direction * step;
+        if (residual(q) * r0 <= 0) {
+            double root = q;  // the iteration limit on a kink: the bracket's end will do
+            try {
+                root = findRoot(residual, std::min(last, q), std::max(last, q), a.name, options);
+            } catch (const std::runtime_error&) {
+            }
+            a.mobod.setOneQ(s, 0, root);
+            return true;
+        }
+        last = q;
+    }
+    a.mobod.setOneQ(s, 0, q0);  // no sign change: a neutral or runaway axis stays
+    return false;
+}
+
+void QuasiStaticEquilibrium::relax(SimTK::State& s, int maxSweeps) const {
+    const std::vector<double> scale = calcResidualScales(s);
     for (int sweep = 0; sweep < maxSweeps && calcMerit(calcResiduals(s), scale) > 1e-8; ++sweep) {
         bool moved = false;
-        for (int k = 0; k < n; ++k) {
-            const EquilibriumAxis& a = m_unknowns[k];
-            const double q0 = a.mobod.getOneQ(s, 0);
-            const auto residual = [&](double q) {
-                a.mobod.setOneQ(s, 0, q);
-                return calcResiduals(s)[k];
-            };
-            const double r0 = residual(q0);
-            if (std::abs(r0) < 1e-5 * scale[k]) continue;
-            // Along the generalized force (downhill), doubling from 10 um or
-            // 0.2 mrad to 2 mm or 0.05 rad, to the first change of sign.
-            const double direction = r0 > 0 ? 1 : -1, reach = a.rotational ? 0.05 : 2e-3;
-            double step = a.rotational ? 2e-4 : 1e-5, last = q0;
-            std::optional<double> root;
-            for (; step <= reach && !root; step *= 2) {
-                const double q = q0 + direction * step;
-                if (residual(q) * r0 <= 0) {
-                    options.absTolerance = a.rotational ? 1e-8 : 1e-9;
-                    try {
-                        root = findRoot(residual, std::min(last, q), std::max(last, q), a.name, options);
-                    } catch (const std::runtime_error&) {
-                        root = q;  // the iteration limit on a kink: the bracket's end will do
-                    }
-                }
-                last = q;
-            }
-            a.mobod.setOneQ(s, 0, root ? *root : q0);  // no sign change: a neutral or runaway axis stays
-            moved = moved || root.has_value();
+        for (int k = 0; k < static_cast<int>(m_unknowns.size()); ++k) {
+            const double reach = m_unknowns[k].rotational ? 0.05 : 2e-3;
+            moved = balanceAxis(s, k, scale, reach, reach) || moved;
         }
         if (!moved) break;
     }
@@ -586,12 +592,25 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameTime
     s.updTime() = t;
     m_system.realize(s, SimTK::Stage::Time);
     m_system.prescribe(s);
+    // A start with nothing in contact (the femur lifted clear between frames
+    // far apart: a J-curve's shorter posterior radius coming round at 12
+    // frames a cycle) gives Newton no stiffness along the load, so no step:
+    // the seat axis first moves alone to its own balance.
+    const auto solveSeated = [&] {
+        if (exact && m_settings.seatAxis >= 0) {
+            m_system.realize(s, SimTK::Stage::Dynamics);
+            if (m_contact.getContactReport(s).total.numInContact == 0)
+                balanceAxis(s, m_settings.seatAxis, calcResidualScales(s), m_settings.seatBelow,
+                            m_settings.seatAbove);
+        }
+        return solve(s, bounds);
+    };
     Outcome outcome = Outcome::Stalled;
     if (guess) {
         // Start from the prediction; where it stalls, from the last pose.
         for (size_t k = 0; k < m_unknowns.size(); ++k)
             m_unknowns[k].mobod.setOneQ(s, 0, std::clamp((*guess)[k], bounds.lo[k], bounds.hi[k]));
-        outcome = solve(s, bounds);
+        outcome = solveSeated();
         if (outcome == Outcome::Converged) return;
         if (outcome == Outcome::Stalled) {
             s = before;
@@ -600,7 +619,7 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameTime
             m_system.prescribe(s);
         }
     }
-    if (outcome == Outcome::Stalled) outcome = solve(s, bounds);
+    if (outcome == Outcome::Stalled) outcome = solveSeated();
     if (outcome == Outcome::Converged) return;
     // Stalled close in (within about 3 % of the force scale): the kinks of a
     // worn or flat surface; move the axes one by one to their own balance and

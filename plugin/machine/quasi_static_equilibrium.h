@@ -34,7 +34,11 @@
 // Within a cycle each frame starts from an extrapolation of the frames
 // before (per axis constant, linear or quadratic: whichever would have
 // predicted the last frame best), inside a trust region per axis centred on
-// the last frame (its maximum speed times the time between frames).
+// the last frame (its maximum speed times the time between frames). A start
+// with nothing in contact (the femur clear of the insert: a J-curve's
+// shorter posterior radius coming round between frames far apart) gives
+// Newton no stiffness along the load: the seat axis first moves alone to
+// its own balance (relax's 1-D search, within the seat range).
 // Where Newton stalls close in, the axes are moved one by one to their own
 // balance (relax) and Newton tries again; where it stops far away, or an axis
 // is held at the trust region's edge by its own residual (the equilibrium
@@ -197,6 +201,10 @@ private:
     /// force is not exactly minus the gradient of its strain energy in
     /// sliding (the layer pushes along its own normal, calcContactStiffnessInG).
     void relax(SimTK::State& s, int maxSweeps) const;
+    /// One axis of relax: unknown k alone, the others held, along its
+    /// generalized force to where its residual changes sign, searched up to
+    /// `below` under its q or `above` over it (m or rad). Whether it moved.
+    bool balanceAxis(SimTK::State& s, int k, const std::vector<double>& scale, double below, double above) const;
     /// Residuals at m_frozenState's q with the contact replaced by the wrench
     /// `wrenchOnBInB` (moment about B's origin; force; in B) fixed on the
     /// layer body B, and its opposite on A: kinematics only.

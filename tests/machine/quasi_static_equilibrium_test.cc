@@ -48,21 +48,34 @@ std::unique_ptr<ElasticFoundationContact> makeSphereOnLayer(SimTK::GeneralForceS
 }
 
 // A vertical slider on `parent` whose q is minus the indentation of a sphere
-// of kRadius resting on the plane z = 0.
-SimTK::MobilizedBody::Slider makeVerticalSlider(SimTK::MobilizedBody& parent) {
+// of kRadius resting on the plane z = 0 (height kRadius; height 0: the
+// plane's own slider).
+SimTK::MobilizedBody::Slider makeVerticalSlider(SimTK::MobilizedBody& parent, double height = kRadius) {
     const SimTK::Transform X_z(SimTK::Rotation(SimTK::UnitVec3(0, 0, 1), SimTK::XAxis));
-    return SimTK::MobilizedBody::Slider(parent, SimTK::Transform(X_z.R(), SimTK::Vec3(0, 0, kRadius)),
+    return SimTK::MobilizedBody::Slider(parent, SimTK::Transform(X_z.R(), SimTK::Vec3(0, 0, height)),
                                         SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1))),
                                         X_z);
 }
 
-struct LoadedSphere {
+// What every sphere rig below has: a system, its contact (the sphere of
+// makeSphereOnLayer on `layer`) and the solver of `unknowns`.
+struct SphereRig {
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter{system};
     SimTK::GeneralForceSubsystem forces{system};
-    SimTK::MobilizedBody::Slider slider;
     std::unique_ptr<ElasticFoundationContact> contact;
     std::unique_ptr<QuasiStaticEquilibrium> equilibrium;
+
+    void finish(const SimTK::MobilizedBody& sphere, SimTK::MobilizedBody& layer, std::vector<EquilibriumAxis> unknowns,
+                EquilibriumSettings settings) {
+        contact = makeSphereOnLayer(forces, sphere, layer);
+        system.realizeTopology();
+        equilibrium = std::make_unique<QuasiStaticEquilibrium>(system, *contact, std::move(unknowns), std::move(settings));
+    }
+};
+
+struct LoadedSphere : SphereRig {
+    SimTK::MobilizedBody::Slider slider;
 
     /// maxSpeed (m/s): the slider's trust region is maxSpeed T / n per frame.
     /// loadInEnergy false: the solver is not told of the load, so to it the
@@ -73,16 +86,28 @@ struct LoadedSphere {
         const auto calcLoadAt = [meanLoad](double time) { return calcLoad(time) - kMeanLoad + meanLoad; };
         const PeriodicSpline load = sampleCycle([&](double t) { return -calcLoadAt(t); });
         WaveformMobilityForce(forces, slider, 0, load);
-        contact = makeSphereOnLayer(forces, slider, matter.updGround());
-        system.realizeTopology();
         EquilibriumAxis z{slider, "z", false, maxSpeed, {}};
         if (loadInEnergy) z.calcAppliedLoad = [load](const SimTK::State& s) { return load.calcValue(s.getTime()); };
         EquilibriumSettings settings;
         settings.calcForceScale = [calcLoadAt](const SimTK::State& s) { return calcLoadAt(s.getTime()); };
         settings.seatAxis = 0;
-        equilibrium = std::make_unique<QuasiStaticEquilibrium>(system, *contact, std::vector<EquilibriumAxis>{z}, settings);
+        finish(slider, matter.updGround(), {z}, settings);
     }
 };
+
+// `rig`'s cycle of n frames from its static pose, and the contact
+// evaluations a frame it took (the static pose's not counted).
+struct CountedCycle {
+    std::vector<SimTK::State> frames;
+    double evaluationsPerFrame;
+};
+CountedCycle simulateCounting(SphereRig& rig, int n) {
+    const SimTK::State start = rig.equilibrium->findStaticPose();
+    const long before = rig.contact->getNumEvaluations();
+    CountedCycle c{rig.equilibrium->simulateCycle(start, n, 1.0), 0};
+    c.evaluationsPerFrame = double(rig.contact->getNumEvaluations() - before) / n;
+    return c;
+}
 
 double calcClosedFormIndentation(double load) {
     const double K = calcConfinedModulus(FoundationMaterial::linearUhmwpe().youngsModulus,
@@ -98,10 +123,7 @@ double calcClosedFormIndentation(double load) {
 // the contact evaluations per frame.
 double simulateCycleLike(LoadedSphere& rig, int n, const LoadedSphere& referenceRig,
                          const std::vector<SimTK::State>& reference) {
-    const SimTK::State start = rig.equilibrium->findStaticPose();
-    const long before = rig.contact->getNumEvaluations();
-    const std::vector<SimTK::State> frames = rig.equilibrium->simulateCycle(start, n, 1.0);
-    const double evaluationsPerFrame = double(rig.contact->getNumEvaluations() - before) / n;
+    const auto [frames, evaluationsPerFrame] = simulateCounting(rig, n);
     for (int i = 0; i < n; ++i) {
         EXPECT_NEAR(rig.equilibrium->calcResiduals(frames[i])[0] / calcLoad(frames[i].getTime()), 0, 1e-3);
         EXPECT_NEAR(rig.slider.getOneQ(frames[i], 0), referenceRig.slider.getOneQ(reference[i], 0), 2e-7)
@@ -121,13 +143,8 @@ constexpr double kPlay = 2e-4, kWall = 1e6, kSideLoad = 10;  // m, N/m, N
 
 double calcSideLoad(double t) { return kSideLoad * std::sin(2 * SimTK::Pi * t); }
 
-struct SphereInAPlay {
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter{system};
-    SimTK::GeneralForceSubsystem forces{system};
+struct SphereInAPlay : SphereRig {
     SimTK::MobilizedBody::Slider x, z;
-    std::unique_ptr<ElasticFoundationContact> contact;
-    std::unique_ptr<QuasiStaticEquilibrium> equilibrium;
 
     SphereInAPlay() {
         x = SimTK::MobilizedBody::Slider(  // along ground x
@@ -136,15 +153,38 @@ struct SphereInAPlay {
         WaveformMobilityForce(forces, z, 0, sampleCycle([](double t) { return -calcLoad(t); }));
         WaveformMobilityForce(forces, x, 0, sampleCycle(calcSideLoad));
         RestraintSpring(forces, x, {kWall, kPlay});
-        contact = makeSphereOnLayer(forces, z, matter.updGround());
-        system.realizeTopology();
         EquilibriumAxis side_{x, "x", false, 0.05, [](const SimTK::State& s) { return calcSideLoad(s.getTime()); }};
         EquilibriumAxis down_{z, "z", false, 0.05, [](const SimTK::State& s) { return -calcLoad(s.getTime()); }};
         EquilibriumSettings settings;
         settings.calcForceScale = [](const SimTK::State& s) { return calcLoad(s.getTime()); };
         settings.seatAxis = 1;
-        equilibrium = std::make_unique<QuasiStaticEquilibrium>(system, *contact, std::vector<EquilibriumAxis>{side_, down_},
-                                                               settings);
+        finish(z, matter.updGround(), {side_, down_}, settings);
+    }
+};
+
+// LoadedSphere's sphere under a constant kMeanLoad on a layer that is
+// itself on a vertical slider, prescribed to sink by kDrop (1 - cos 2 pi t)
+// / 2 and rise again: between frames a quarter cycle apart the layer moves
+// 1 mm, three times the indentation, so a frame that starts from the last
+// pose starts with the sphere 0.7 mm clear of the layer, as a J-curve
+// femur's shorter posterior radius comes round at 12 frames a cycle.
+constexpr double kDrop = 2e-3;  // m
+
+double calcLayerHeight(double t) { return -0.5 * kDrop * (1 - std::cos(2 * SimTK::Pi * t)); }
+
+struct SphereOnASinkingLayer : SphereRig {
+    SimTK::MobilizedBody::Slider sphere, layer;
+
+    SphereOnASinkingLayer() {
+        sphere = makeVerticalSlider(matter.updGround());
+        layer = makeVerticalSlider(matter.updGround(), 0);
+        WaveformMotion(layer, sampleCycle(calcLayerHeight));
+        WaveformMobilityForce(forces, sphere, 0, sampleCycle([](double) { return -kMeanLoad; }));
+        EquilibriumAxis z{sphere, "z", false, 0.05, [](const SimTK::State&) { return -kMeanLoad; }};
+        EquilibriumSettings settings;
+        settings.calcForceScale = [](const SimTK::State&) { return kMeanLoad; };
+        settings.seatAxis = 0;
+        finish(sphere, layer, {z}, settings);
     }
 };
 
@@ -219,10 +259,7 @@ TEST(QuasiStaticEquilibrium, WhereTheEnergyIsNotThePotentialOfTheForcesTheResidu
 TEST(QuasiStaticEquilibrium, ANeutralAxisReachesTheWallBeyondItsPlay) {
     SphereInAPlay rig;
     const int n = 20;
-    const SimTK::State start = rig.equilibrium->findStaticPose();
-    const long before = rig.contact->getNumEvaluations();
-    const std::vector<SimTK::State> frames = rig.equilibrium->simulateCycle(start, n, 1.0);
-    const double evaluationsPerFrame = double(rig.contact->getNumEvaluations() - before) / n;
+    const auto [frames, evaluationsPerFrame] = simulateCounting(rig, n);
     int walled = 0;
     for (const SimTK::State& s : frames) {
         const double t = s.getTime(), f = calcSideLoad(t);
@@ -236,6 +273,27 @@ TEST(QuasiStaticEquilibrium, ANeutralAxisReachesTheWallBeyondItsPlay) {
     }
     EXPECT_EQ(walled, n - 2);  // all but t = 0 and 0.5 s, where the side load vanishes
     EXPECT_LT(evaluationsPerFrame, 6);
+}
+
+// A frame that starts with nothing in contact gives Newton no stiffness
+// along the load, so no step: the seat axis moves alone to its balance
+// first (a 1-D search along the load), and Newton finishes. Each frame at
+// the closed-form indentation below the sinking layer, for 10 evaluations a
+// frame (without the seating 16.5: the solves stall, and the halved time
+// steps go down until a sub-step leaves the sphere in contact).
+TEST(QuasiStaticEquilibrium, AStartClearOfTheLayerIsSeatedFirst) {
+    SphereOnASinkingLayer rig;
+    const int n = 4;
+    const auto [frames, evaluationsPerFrame] = simulateCounting(rig, n);
+    const double expected = calcClosedFormIndentation(kMeanLoad);
+    for (const SimTK::State& s : frames) {
+        const double t = s.getTime();
+        EXPECT_NEAR(rig.equilibrium->calcResiduals(s)[0] / kMeanLoad, 0, 1e-4) << "t = " << t;
+        EXPECT_NEAR(rig.layer.getOneQ(s, 0), calcLayerHeight(t), 1e-12) << "t = " << t;
+        // Faceting of the 60 x 60 layer and the icosphere: ~1 %, as above.
+        EXPECT_NEAR((rig.layer.getOneQ(s, 0) - rig.sphere.getOneQ(s, 0)) / expected, 1, 0.02) << "t = " << t;
+    }
+    EXPECT_LT(evaluationsPerFrame, 13);
 }
 
 // From t = 0.635 s on, 300 N + 400 N sin(2 pi t) pulls: the sphere has no
