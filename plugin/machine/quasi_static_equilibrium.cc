@@ -348,6 +348,19 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
                 mu *= 10;
                 continue;
             }
+            // Far out, where a step must lower V: a step along which V rises
+            // (dV = -r . dx to first order; K indefinite there, a femur
+            // rocking onto one condyle) fails at every halving, four
+            // evaluations each. A stiffer damping turns it downhill (at large
+            // mu each axis steps along its own residual), without one.
+            if (exact && energyDecides && merit(r) > 1e-2) {
+                double slope = 0;  // -dV/dlimit at q (J)
+                for (int a = 0; a < n; ++a) slope += r[a] * dx[a];
+                if (!(slope > 0)) {
+                    mu = std::max(10 * mu, 1e-3);
+                    continue;
+                }
+            }
             // At most 0.5 mm or 0.02 rad per axis and iteration, inside the
             // trust region; then halved up to three times (the Newton model
             // can hold for a fraction of the step only, near contact kinks).

@@ -17,7 +17,8 @@
 // lowers the potential energy at frozen time, V = sum of the system's
 // potential energies (layer strain energy, springs) - sum_k f_k(t) q_k
 // (applied loads): energy descent heads for a stable equilibrium where a
-// residual descent can climb to an unstable one. Close in, the residual norm
+// residual descent can climb to an unstable one. There a step along which
+// V rises to first order (r . dx <= 0) is damped further before it is tried. Close in, the residual norm
 // decides (the ray-cast contact force is V's gradient only up to the angle
 // between the layer and rigid normals), and far out too once no step lowers V
 // even at a damping of 0.1 (there the force is not V's gradient: steep walls

@@ -18,8 +18,9 @@
 namespace kneewear {
 namespace {
 
-// The default implant, or a coarser one (fewer triangles, same geometry).
-AmtiStationSpec makeCoarseSpec(int insertCellsMl = 50) {
+// The default implant, or a coarser one (fewer triangles, same geometry),
+// driven by `waveforms` (a file in rigs/amti).
+AmtiStationSpec makeCoarseSpec(int insertCellsMl = 50, const std::string& waveforms = "default_waveforms.csv") {
     CruciateRetainingImplantSpec implant;
     implant.insertCellsMl = insertCellsMl;
     implant.insertCellsAp = insertCellsMl * 2 / 3;
@@ -31,7 +32,7 @@ AmtiStationSpec makeCoarseSpec(int insertCellsMl = 50) {
     spec.X_GF0 = SimTK::Transform(SimTK::Vec3(0, 0, implant.calcFlexionAxisHeight()));
     spec.regions = ContactRegions::splitByPlane(m.insertSurface, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0), "medial",
                                                 "lateral");
-    const Waveforms w(readWaveformTable(KNEEWEAR_SOURCE_DIR "/rigs/amti/default_waveforms.csv"), {"time_s", 1.0},
+    const Waveforms w(readWaveformTable(KNEEWEAR_SOURCE_DIR "/rigs/amti/" + waveforms), {"time_s", 1.0},
                       getAmtiInputs());
     spec.flexion = w.get("flexion");
     spec.setDisplacementControl(w.get("ap"), w.get("ie"), w.get("axial"));
@@ -80,6 +81,27 @@ TEST(AmtiStation, QuasiStaticContactCarriesTheAxialLoadAtEveryFrame) {
         EXPECT_GT(r.regions[0].numInContact, 0);  // both condyles carry load
         EXPECT_GT(r.regions[1].numInContact, 0);
     }
+}
+
+// In-vivo-like kinematics (IE -8..+10 deg, AP +2..-8 mm) at 12 frames a
+// cycle: each frame starts far from its equilibrium (the femur rocked onto
+// one condyle, residuals of 5-10 force scales), where the Newton step can
+// raise the energy V. Such a step is damped towards its residual before any
+// evaluation (each of its halvings would fail): 28 evaluations a frame
+// here, against 67 without that rule; every frame in equilibrium.
+TEST(AmtiStation, FramesFarApartConvergeWithoutUphillTrials) {
+    AmtiStation station(makeCoarseSpec(50, "invivo_like_waveforms.csv"));
+    const SimTK::State start = station.findStaticPose();
+    const long before = station.getContact().getNumEvaluations();
+    const int n = 12;
+    const std::vector<SimTK::State> frames = station.simulateCycle(start, n);
+    const double evaluationsPerFrame = double(station.getContact().getNumEvaluations() - before) / n;
+    for (const SimTK::State& s : frames) {
+        const double load = station.calcAppliedLoad(s, AmtiAxis::Si);
+        EXPECT_NEAR(-station.getContact().getContactReport(s).total.forceOnLayerInG[2] / load, 1, 0.01)
+            << "t = " << s.getTime();
+    }
+    EXPECT_LT(evaluationsPerFrame, 40);
 }
 
 TEST(AmtiStation, DynamicCycleMeanContactForceEqualsTheMeanLoad) {
