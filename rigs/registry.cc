@@ -24,13 +24,15 @@ std::vector<RigType>& updRigTypes() {
          getDataDirectory() + "/rigs/amti/default.toml",
          [](const Study& s, std::vector<std::string>* w) -> std::unique_ptr<Rig> {
              return std::make_unique<AmtiStation>(makeAmtiStationSpec(s, w));
-         }},
+         },
+         {}},  // every table
         {"iso14243-1",
          "Force-controlled station (ISO 14243-1): flexion motion; axial force, AP force, IE torque; soft-tissue springs",
          getDataDirectory() + "/rigs/iso14243/default.toml",
          [](const Study& s, std::vector<std::string>* w) -> std::unique_ptr<Rig> {
              return std::make_unique<Iso14243Station>(makeIso14243StationSpec(s, w));
-         }},
+         },
+         {}},
         {"pin-on-plate",
          "Pin-on-plate wear tester: a flat polyethylene pin on a CoCr plate moving along a linear, rectangular, "
          "circular or elliptical path; for wear-law constants (kneewear calibrate wear)",
