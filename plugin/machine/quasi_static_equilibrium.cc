@@ -265,6 +265,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
     double e = energy();
     double mu = 1e-6;
     bool energyDecides = true;  // far out (merit above 1e-2), a step must lower V
+    const auto mustLowerEnergy = [&] { return energyDecides && merit(r) > 1e-2; };
     // An axis at its bound whose own residual (unconverged) pushes it out:
     // r_a > 0 pushes q_a up (K = -dr/dq), so at hi the equilibrium is beyond.
     // (Exact only: the round-1 solver had no such test.)
@@ -352,7 +353,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // rocking onto one condyle) fails at every halving, four
             // evaluations each. A stiffer damping turns it downhill (at large
             // mu each axis steps along its own residual), without one.
-            if (exact && energyDecides && merit(r) > 1e-2) {
+            if (exact && mustLowerEnergy()) {
                 double slope = 0;  // -dV/dlimit at q (J)
                 for (int a = 0; a < n; ++a) slope += r[a] * dx[a];
                 if (!(slope > 0)) {
@@ -379,7 +380,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
                 setQ(trial);
                 const double et = energy();
                 const std::vector<double> rt = calcResiduals(s);
-                if (energyDecides && merit(r) > 1e-2 ? et < e : merit(rt) < merit(r)) {
+                if (mustLowerEnergy() ? et < e : merit(rt) < merit(r)) {
                     improved = true;
                     // Broyden: J += (dr - J dq) (D dq)^T / (dq^T D dq), D = diag(1 / step^2).
                     std::vector<double> dq(n), Ddq(n);
@@ -437,7 +438,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // -grad V here (the ray-cast force off the rigid normal on a
             // steep wall, or a load V does not know). Exact: from now on the
             // residual decides; the energy would only let mu grow unbounded.
-            if (exact && energyDecides && merit(r) > 1e-2 && mu >= 0.1) {
+            if (exact && mustLowerEnergy() && mu >= 0.1) {
                 energyDecides = false;
                 continue;
             }

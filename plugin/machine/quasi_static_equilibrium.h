@@ -18,13 +18,13 @@
 // potential energies (layer strain energy, springs) - sum_k f_k(t) q_k
 // (applied loads): energy descent heads for a stable equilibrium where a
 // residual descent can climb to an unstable one. There a step along which
-// V rises to first order (r . dx <= 0) is damped further before it is tried. Close in, the residual norm
-// decides (the ray-cast contact force is V's gradient only up to the angle
-// between the layer and rigid normals), and far out too once no step lowers V
-// even at a damping of 0.1 (there the force is not V's gradient: steep walls
-// of a J-curve femur). Converged when every force residual
-// is below 1e-4 of the force scale and every moment below that times the
-// moment arm (a weighted norm); a solve that stalls (no step lowers the
+// V rises to first order (r . dx <= 0) is damped further before it is
+// tried. Close in, the residual norm decides (the ray-cast contact force is
+// V's gradient only up to the angle between the layer and rigid normals),
+// and far out too once no step lowers V even at a damping of 0.1 (there the
+// force is not V's gradient: steep walls of a J-curve femur). Converged when
+// every force residual is below 1e-4 of the force scale and every moment
+// below that times the moment arm (a weighted norm); a solve that stalls (no step lowers the
 // residual: the kinks of a worn or flat surface) is accepted within 1e-3.
 // A neutral axis (no stiffness: flat-on-flat ML in its play) whose
 // equilibrium is at a wall: where its step overshoots into the wall (its
