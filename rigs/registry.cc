@@ -49,6 +49,10 @@ std::vector<RigType>& updRigTypes() {
 
 const std::vector<RigType>& getRigTypes() { return updRigTypes(); }
 
+bool readsTable(const RigType& type, const std::string& table) {
+    return type.sections.empty() || std::find(type.sections.begin(), type.sections.end(), table) != type.sections.end();
+}
+
 void addRigType(RigType type) {
     if (type.name.empty() || !type.make)
         throw std::invalid_argument("addRigType: rig '" + type.name + "' needs a name and a factory");
@@ -126,15 +130,14 @@ std::string findRigPlugin(const std::string& name, const std::string& folder) {
 
 std::unique_ptr<Rig> makeRig(const Study& study, std::vector<std::string>* warnings) {
     const RigType& type = findRigType(study);
-    if (!type.sections.empty())
-        for (const std::string& given : study.sectionsGiven)
-            if (std::find(type.sections.begin(), type.sections.end(), given) == type.sections.end()) {
-                std::string reads;
-                for (const std::string& r : type.sections) reads += (reads.empty() ? "[" : ", [") + r + "]";
-                throw InputError(study.source.empty() ? "(study)" : study.source,
-                                 "table [" + given + "] is not read by rig '" + type.name + "'",
-                                 "Remove it; this rig reads " + reads);
-            }
+    for (const std::string& given : study.sectionsGiven)
+        if (!readsTable(type, given)) {
+            std::string reads;
+            for (const std::string& r : type.sections) reads += (reads.empty() ? "[" : ", [") + r + "]";
+            throw InputError(study.source.empty() ? "(study)" : study.source,
+                             "table [" + given + "] is not read by rig '" + type.name + "'",
+                             "Remove it; this rig reads " + reads);
+        }
     return type.make(study, warnings);
 }
 

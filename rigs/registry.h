@@ -32,6 +32,10 @@ struct RigType {
     std::vector<std::string> sections;
 };
 
+/// Whether `type` reads the study table `table` ("implant", "waveforms", ...):
+/// it is in its `sections`, or `sections` is empty (every table).
+bool readsTable(const RigType& type, const std::string& table);
+
 /// Every registered rig: the built-in ones, then those added, in order.
 const std::vector<RigType>& getRigTypes();
 

@@ -96,7 +96,7 @@ HandOffTiming timeHandOff(int threads) {
 std::vector<std::string> getCycleBenchRigNames() {
     std::vector<std::string> names;
     for (const RigType& t : getRigTypes())
-        if (t.sections.empty() && !t.exampleStudy.empty()) names.push_back(t.name);
+        if (readsTable(t, "implant") && readsTable(t, "waveforms") && !t.exampleStudy.empty()) names.push_back(t.name);
     return names;
 }
 

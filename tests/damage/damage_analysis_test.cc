@@ -11,7 +11,11 @@ namespace kneewear {
 namespace {
 
 CycleLoading makeLoading(std::vector<double> archard, std::vector<double> mean, double T = 1.0) {
-    return {T, std::move(archard), std::move(mean)};
+    CycleLoading loading;
+    loading.cycleDuration = T;
+    loading.archardIntegral = std::move(archard);
+    loading.meanPressure = std::move(mean);
+    return loading;
 }
 
 }  // namespace

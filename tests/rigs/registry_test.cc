@@ -152,6 +152,11 @@ TEST(RigRegistry, ATableTheRigDoesNotReadIsAClearError) {
         "ball.toml", "rig = \"ball-on-plate\"\n[station]\nload_N = 50.0\n[implant]\nfemoral = \"f.stl\"\n"));
     expectInputError([&] { makeRig(study); },
                      {"ball.toml", "table [implant] is not read by rig 'ball-on-plate'", "[station], [wear]"});
+    EXPECT_FALSE(readsTable(findRigType(study), "implant"));
+    EXPECT_TRUE(readsTable(findRigType(study), "station"));
+    Study knee;
+    knee.rig = "amti";  // the knee stations read every table
+    EXPECT_TRUE(readsTable(findRigType(knee), "implant"));
     EXPECT_EQ(makeRig(readStudy(testing::writeTestFile("ball_ok.toml", "rig = \"ball-on-plate\"\n[station]\nload_N = 50.0\n")))
                   ->getName(),
               "ball-on-plate");
@@ -166,7 +171,8 @@ TEST(RigRegistry, AnUnknownRigOrStationFieldIsAClearError) {
     study.rig = "ball-on-plate";
     study.station = {{"lod_N", 1.0}};
     expectInputError([&] { makeRig(study); }, {"s.toml", "station.lod_N", "load_N"});
-    EXPECT_THROW(addRigType({"amti", "again", "", [](const Study&, std::vector<std::string>*) { return std::unique_ptr<Rig>(); }}),
+    EXPECT_THROW(addRigType({"amti", "again", "",
+                             [](const Study&, std::vector<std::string>*) { return std::unique_ptr<Rig>(); }, {}}),
                  std::invalid_argument);
 }
 
