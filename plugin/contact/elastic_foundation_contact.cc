@@ -70,6 +70,17 @@ struct SearchCache {
     std::vector<std::shared_ptr<const SubtreeCandidates>> subtrees;  // null: none gathered yet
 };
 
+// Poses and velocities of A and B in G, and of B in A, at one state.
+struct RelativePose {
+    SimTK::Transform X_GA, X_GB, X_AB;
+    SimTK::SpatialVec V_GA, V_GB;
+};
+
+RelativePose makeRelativePose(const SimTK::Transform& X_GA, const SimTK::Transform& X_GB,
+                              const SimTK::SpatialVec& V_GA, const SimTK::SpatialVec& V_GB) {
+    return {X_GA, X_GB, ~X_GA * X_GB, V_GA, V_GB};
+}
+
 // The report in the state's cache, with the motion of A and B it was computed
 // at. Simbody's own validity check is not enough: in a copy of a copied
 // State (std::vector<State>{s, s}, or a = b after b = s) it reports a lazy
@@ -77,8 +88,7 @@ struct SearchCache {
 // 3.7; tests/contact: CopiesOfAStateShareCandidatesAndSearchConcurrently).
 struct CachedReport {
     ContactReport report;
-    SimTK::Transform X_GA, X_GB;
-    SimTK::SpatialVec V_GA, V_GB;
+    RelativePose at;
 };
 
 // Scratch of one proximity search, sized once. Only entries of elements
@@ -183,19 +193,17 @@ public:
         const SimTK::Transform& X_GB = m_layerBody.getBodyTransform(s);
         const SimTK::SpatialVec& V_GA = m_rigidBody.getBodyVelocity(s);
         const SimTK::SpatialVec& V_GB = m_layerBody.getBodyVelocity(s);
-        const bool samePoses = X_GA.p() == cached.X_GA.p() && X_GA.R().asMat33() == cached.X_GA.R().asMat33() &&
-                               X_GB.p() == cached.X_GB.p() && X_GB.R().asMat33() == cached.X_GB.R().asMat33() &&
-                               V_GA == cached.V_GA && V_GB == cached.V_GB;
+        const RelativePose& at = cached.at;
+        const bool samePoses = X_GA.p() == at.X_GA.p() && X_GA.R().asMat33() == at.X_GA.R().asMat33() &&
+                               X_GB.p() == at.X_GB.p() && X_GB.R().asMat33() == at.X_GB.R().asMat33() &&
+                               V_GA == at.V_GA && V_GB == at.V_GB;
         if (!s.isCacheValueRealized(m_forces, m_reportIndex) || !samePoses ||
             cached.report.damageRevision != getDamageRevision()) {
             auto& cache = SimTK::Value<SearchCache>::updDowncast(
                               s.updCacheEntry(m_forces, m_searchCacheIndex))
                               .upd();
-            calcReport(makeRelativePose(X_GA, X_GB, V_GA, V_GB), &cache, cached.report);
-            cached.X_GA = X_GA;
-            cached.X_GB = X_GB;
-            cached.V_GA = V_GA;
-            cached.V_GB = V_GB;
+            cached.at = makeRelativePose(X_GA, X_GB, V_GA, V_GB);
+            calcReport(cached.at, &cache, cached.report);
             s.markCacheValueRealized(m_forces, m_reportIndex);
         }
         return cached.report;
@@ -296,12 +304,6 @@ private:
     }
     double getRayStart(int e) const { return -(m_params.thickness[e] + m_params.reach); }
 
-    // Poses and velocities of A and B in G, and of B in A, at one state.
-    struct RelativePose {
-        SimTK::Transform X_GA, X_GB, X_AB;
-        SimTK::SpatialVec V_GA, V_GB;
-    };
-
     std::unique_ptr<SearchScratch> makeSearchScratch(int numWorkers) const {
         return std::make_unique<SearchScratch>(
             m_layer.getNumElements(), static_cast<int>(m_bvh.getTree().getNodes().size()), numWorkers);
@@ -316,10 +318,6 @@ private:
     void findContactsBruteForce(const RelativePose& k, std::vector<ElementContact>& found) const;
     ElementContact calcElementContact(int e, const RayHit& hit, const RelativePose& k) const;
     /// cache null: the reference search (brute force, no warm starts).
-    static RelativePose makeRelativePose(const SimTK::Transform& X_GA, const SimTK::Transform& X_GB,
-                                         const SimTK::SpatialVec& V_GA, const SimTK::SpatialVec& V_GB) {
-        return {X_GA, X_GB, ~X_GA * X_GB, V_GA, V_GB};
-    }
     void calcReport(const RelativePose& k, SearchCache* cache, ContactReport& r) const;
 
     SimTK::SubsystemIndex m_forces;
