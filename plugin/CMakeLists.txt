@@ -33,6 +33,7 @@ add_library(kneewear
   io/result_files.cc
   machine/waveform_axis.cc
   machine/quasi_static_equilibrium.cc
+  machine/pseudo_transient.cc
   machine/knee_kinematics.cc
   machine/restraint_spring.cc
   machine/tibial_axes.cc
@@ -71,5 +72,6 @@ install(TARGETS kneewear EXPORT kneewearTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# pseudo_transient.h stays internal: its interface is Eigen's, a private dependency.
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kneewear
-        FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)
+        FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "pseudo_transient.h" EXCLUDE)

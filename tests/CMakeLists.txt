@@ -80,6 +80,8 @@ set_tests_properties(ndebug_guard_rejects_NDEBUG PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "kneewear: NDEBUG is defined, but Debian's Simbody 3.7 is built without it")
 kneewear_add_test(restraint_spring_test machine/restraint_spring_test.cc)
 kneewear_add_test(quasi_static_equilibrium_test machine/quasi_static_equilibrium_test.cc)
+kneewear_add_test(pseudo_transient_test machine/pseudo_transient_test.cc)
+target_link_libraries(pseudo_transient_test PRIVATE Eigen3::Eigen)  # the kernel's interface (an internal header)
 # Plug-ins the registry must refuse: built for another version, registering nothing.
 add_library(test_plugin_other_version MODULE rigs/plugins/bad_plugins.cc)
 target_compile_definitions(test_plugin_other_version PRIVATE KNEEWEAR_TEST_OTHER_VERSION)

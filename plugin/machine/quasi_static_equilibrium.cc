@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Dense>
 
 #include "common/root_finding.h"
+#include "machine/pseudo_transient.h"
 
 namespace kneewear {
 
@@ -565,25 +567,15 @@ void QuasiStaticEquilibrium::relaxPseudoTransient(SimTK::State& s, const Bounds&
     for (int iter = 0; iter < 20 && calcMerit(r, scale) >= 1e-8; ++iter) {
         Eigen::MatrixXd A;
         calcScaledSystem(calcStiffness(s), r, scale, length, A, rhs);
-        const double unit = A.diagonal().cwiseAbs().maxCoeff();
-        if (!(unit > 0)) return;  // nothing holds any axis (the contact lost): no step to take
-        // (A + mu I) dx = r: backward Euler in pseudo-time 1 / mu; along an
-        // unstable mode (lambda < 0) the step follows the force as long as
-        // mu outweighs |lambda|.
-        const double softest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (A + A.transpose()),
-                                                                               Eigen::EigenvaluesOnly)
-                                   .eigenvalues()[0];
-        const double mu = std::max(damping * unit, -2 * softest);
-        const Eigen::VectorXd dx =
-            length.cwiseProduct((A + mu * Eigen::MatrixXd::Identity(n, n)).colPivHouseholderQr().solve(rhs));
-        if (!dx.allFinite()) return;
+        const std::optional<Eigen::VectorXd> step = calcPseudoTransientStep(A, rhs, damping);
+        if (!step) return;  // nothing holds any axis (the contact lost): no step to take
+        const Eigen::VectorXd dx = length.cwiseProduct(*step);
         const double limit = calcStepLimit(m_unknowns, dx);
         for (int a = 0; a < n; ++a) q[a] = std::clamp(q[a] + limit * dx[a], bounds.lo[a], bounds.hi[a]);
         for (int a = 0; a < n; ++a) m_unknowns[a].mobod.setOneQ(s, 0, q[a]);
         const double before = calcMerit(r, scale);
         r = calcResiduals(s);
-        // Switched evolution relaxation: the pseudo-time step grows as the residual falls.
-        damping = std::clamp(damping * std::sqrt(calcMerit(r, scale) / before), 1e-8, 1e2);
+        damping = calcNextPseudoTransientDamping(damping, before, calcMerit(r, scale));
     }
 }
 

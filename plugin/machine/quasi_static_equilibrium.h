@@ -172,7 +172,7 @@ private:
     /// relaxation stall with the stiffness negative along a mode (a worn
     /// low-conformity insert that the in-vivo IE torque turns towards its
     /// ridge): damped pseudo-dynamics to rest, 20 steps of pseudo-transient
-    /// continuation (Kelley and Keyes 1998, SIAM J Numer Anal 35:508):
+    /// continuation (machine/pseudo_transient.h; Kelley and Keyes 1998):
     /// (A + mu I) dx = r in the residual scales and steps of 1 mm or
     /// 0.02 rad, every step taken, mu at least twice the most negative
     /// eigenvalue of A's symmetric part (so the step follows the force along
