@@ -51,6 +51,13 @@ DriverSettings makeSettings(EvolutionRule::Method method, double cycles = 1e6) {
     return s;
 }
 
+// The contact's vertical force at frame s carries the applied axial load to 1 %.
+void expectContactCarriesTheAxialLoad(const AmtiStation& station, const SimTK::State& s) {
+    const double load = station.calcAppliedLoad(s, AmtiAxis::Si);
+    EXPECT_NEAR(-station.getContact().getContactReport(s).total.forceOnLayerInG[2] / load, 1, 0.01)
+        << "t = " << s.getTime();
+}
+
 }  // namespace
 
 // The solver's exact stiffness (contact part analytic, kinematics and springs
@@ -69,9 +76,8 @@ TEST(AmtiStation, QuasiStaticContactCarriesTheAxialLoadAtEveryFrame) {
     const std::vector<SimTK::State> frames = station.simulateCycle(station.findStaticPose(), 25);
     const AmtiStationSpec& spec = station.getSpec();
     for (const SimTK::State& s : frames) {
-        const double load = station.calcAppliedLoad(s, AmtiAxis::Si);
+        expectContactCarriesTheAxialLoad(station, s);
         const ContactReport& r = station.getContact().getContactReport(s);
-        EXPECT_NEAR(-r.total.forceOnLayerInG[2] / load, 1, 0.01) << "t = " << s.getTime();
         // The measurement joint reports the prescribed axes, up to the small
         // free varus-valgus tilt that enters the relative rotation.
         const KneeKinematics k = station.calcKinematics(s);
@@ -96,11 +102,7 @@ TEST(AmtiStation, FramesFarApartConvergeWithoutUphillTrials) {
     const int n = 12;
     const std::vector<SimTK::State> frames = station.simulateCycle(start, n);
     const double evaluationsPerFrame = double(station.getContact().getNumEvaluations() - before) / n;
-    for (const SimTK::State& s : frames) {
-        const double load = station.calcAppliedLoad(s, AmtiAxis::Si);
-        EXPECT_NEAR(-station.getContact().getContactReport(s).total.forceOnLayerInG[2] / load, 1, 0.01)
-            << "t = " << s.getTime();
-    }
+    for (const SimTK::State& s : frames) expectContactCarriesTheAxialLoad(station, s);
     EXPECT_LT(evaluationsPerFrame, 40);
 }
 
