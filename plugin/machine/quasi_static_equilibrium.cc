@@ -600,13 +600,16 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameTime
     // A start with nothing in contact (the femur lifted clear between frames
     // far apart: a J-curve's shorter posterior radius coming round at 12
     // frames a cycle) gives Newton no stiffness along the load, so no step:
-    // the seat axis first moves alone to its own balance.
+    // the seat axis first moves alone to its own balance, within the seat
+    // range and the frame's trust region.
     const auto solveSeated = [&] {
-        if (exact && m_settings.seatAxis >= 0) {
+        const int k = m_settings.seatAxis;
+        if (exact && k >= 0) {
             m_system.realize(s, SimTK::Stage::Dynamics);
+            const double q = m_unknowns[k].mobod.getOneQ(s, 0);
             if (m_contact.getContactReport(s).total.numInContact == 0)
-                balanceAxis(s, m_settings.seatAxis, calcResidualScales(s), m_settings.seatBelow,
-                            m_settings.seatAbove);
+                balanceAxis(s, k, calcResidualScales(s), std::min(m_settings.seatBelow, q - bounds.lo[k]),
+                            std::min(m_settings.seatAbove, bounds.hi[k] - q));
         }
         return solve(s, bounds);
     };

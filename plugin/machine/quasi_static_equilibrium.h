@@ -39,7 +39,8 @@
 // with nothing in contact (the femur clear of the insert: a J-curve's
 // shorter posterior radius coming round between frames far apart) gives
 // Newton no stiffness along the load: the seat axis first moves alone to
-// its own balance (relax's 1-D search, within the seat range).
+// its own balance (relax's 1-D search, within the seat range and the
+// frame's trust region).
 // Where Newton stalls close in, the axes are moved one by one to their own
 // balance (relax) and Newton tries again; where it stops far away, or an axis
 // is held at the trust region's edge by its own residual (the equilibrium
