@@ -5,7 +5,11 @@ Every named implant variant (`kneewear mesh implant --variant`), on both
 knee stations, with the default and the in-vivo-like waveforms, at the
 default numerical settings and at each of the settings below, a full
 `kneewear run` each. Prints one Markdown row per run: simulations, wall time,
-total wear, and the error of a run that stopped.
+total wear, and the error of a run that stopped. Where the default variant
+ran at the same station, waveforms and settings (in this invocation), a row
+also gives its cost against the default's, per simulation and per run (the
+issue's goal: within 2x per simulation at equal element count; the coarse
+and fine inserts have other element counts).
 
     /usr/bin/python3 scripts/variant_table.py --kneewear build/bin/kneewear \
         --out /tmp/variants [--quick] [--variants flat-on-flat,coarse] [--threads 1] \
@@ -79,9 +83,11 @@ def main():
         if unknown:
             parser.error(f"--settings: unknown {unknown}; expected some of {[tag(l) for l, _ in SETTINGS]}")
         settings = [(l, o) for l, o in SETTINGS if tag(l) in wanted]
-    print("| variant | station | waveforms | settings | complete | simulations | wall (s) | s/simulation | wear (mm^3) | stopped because |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| variant | station | waveforms | settings | complete | simulations | wall (s) | s/simulation "
+          "| x default a simulation | x default a run | wear (mm^3) | stopped because |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     failures = 0
+    defaults = {}  # (rig, waveforms, label) -> the default variant's (s/simulation, wall s)
     for variant in a.variants.split(","):
         meshes = os.path.join(a.out, "meshes", variant)
         subprocess.run([a.kneewear, "mesh", "implant", "--variant", variant, "--out", meshes], check=True,
@@ -101,8 +107,12 @@ def main():
                     sims = summary.get("simulations", 0)
                     wear = summary.get("total", {}).get("wear_volume_mm3", float("nan"))
                     per = seconds / sims if sims else float("nan")
+                    if variant == "default" and complete:
+                        defaults[(rig, waveforms, label)] = (per, seconds)
+                    base = defaults.get((rig, waveforms, label))
+                    ratios = f"{per / base[0]:.2f} | {seconds / base[1]:.2f}" if base and complete else " | "
                     print(f"| {variant} | {rig} | {waveforms.split('_')[0]} | {label} | {'yes' if complete else 'NO'} "
-                          f"| {sims} | {seconds:.1f} | {per:.2f} | {wear:.2f} | {error} |", flush=True)
+                          f"| {sims} | {seconds:.1f} | {per:.2f} | {ratios} | {wear:.2f} | {error} |", flush=True)
     return 1 if failures else 0
 
 
