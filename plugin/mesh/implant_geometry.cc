@@ -26,11 +26,6 @@ SimTK::Vec3 calcLowestLine(const CruciateRetainingImplantSpec& s, double R, doub
     return centre + radius * calcSagittalDirection(phi);
 }
 
-// Half-width of a condyle's frontal profile (m).
-double calcFrontalHalfWidth(const CruciateRetainingImplantSpec& s) {
-    return s.femoralFrontalFlatHalfWidth + s.femoralFrontalRadius * std::sin(s.femoralFrontalHalfAngle);
-}
-
 // Eminence height e(y) (m): a flat top and straight flanks, each flank
 // through the point where the inner femoral fillet's tangent has the
 // flank's slope, moved `eminencePlay` towards the centre.

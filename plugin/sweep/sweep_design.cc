@@ -213,7 +213,7 @@ std::vector<SweepVariant> makeSweepVariants(const SweepSpec& spec) {
     }
     std::vector<SweepVariant> variants;
     for (size_t i = 0; i < picks.size(); ++i) {
-        char name[16];
+        char name[24];  // "v" and up to 20 digits: never truncated
         std::snprintf(name, sizeof name, "v%04zu", i + 1);
         SweepVariant v{name, {}, spec.overrides};
         for (size_t k = 0; k < m; ++k) {
