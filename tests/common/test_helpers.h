@@ -8,8 +8,10 @@
 #include <fstream>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "common/input_error.h"
+#include "damage/damage_analysis.h"
 
 namespace kneewear::testing {
 
@@ -34,6 +36,17 @@ inline std::string writeTestFile(const std::string& name, const std::string& tex
     const std::string path = getTestDirectory() + "/" + name;
     std::ofstream(path) << text;
     return path;
+}
+
+/// One cycle's loading with only the Archard integrals W_e (Pa m) and mean
+/// pressures (Pa) set: no cross-shear or sliding terms. T in s.
+inline CycleLoading makeCycleLoading(std::vector<double> archardIntegral, std::vector<double> meanPressure,
+                                     double cycleDuration = 1.0) {
+    CycleLoading loading;
+    loading.cycleDuration = cycleDuration;
+    loading.archardIntegral = std::move(archardIntegral);
+    loading.meanPressure = std::move(meanPressure);
+    return loading;
 }
 
 /// Expects `f` to throw InputError whose message contains every one of `parts`.

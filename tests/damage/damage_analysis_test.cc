@@ -4,27 +4,19 @@
 
 #include <cmath>
 
+#include "common/test_helpers.h"
 #include "cylinder/cylinder_on_plate.h"
 #include "mesh/mesh_generators.h"
 
 namespace kneewear {
-namespace {
 
-CycleLoading makeLoading(std::vector<double> archard, std::vector<double> mean, double T = 1.0) {
-    CycleLoading loading;
-    loading.cycleDuration = T;
-    loading.archardIntegral = std::move(archard);
-    loading.meanPressure = std::move(mean);
-    return loading;
-}
-
-}  // namespace
+using testing::makeCycleLoading;
 
 TEST(DamageAnalysis, CandidateFollowsE4AndE5) {
     const std::vector<double> h = {0.006, 0.008};
     DamageLaws laws;
     laws.wearFactor = 2.59e-16;  // m^3/(N m)
-    const CycleLoading loading = makeLoading({1e5, 2e5}, {4e6, 0});
+    const CycleLoading loading = makeCycleLoading({1e5, 2e5}, {4e6, 0});
     const DamageState start(2);
     const DamageState s = calcDamageCandidate(start, loading, 1e6, laws, h);
     EXPECT_EQ(s.cycles, 1e6);
@@ -43,7 +35,7 @@ TEST(DamageAnalysis, IncrementsCompose) {
     const std::vector<double> h = {0.006};
     DamageLaws laws;
     laws.wearFactor = 1e-16;
-    const CycleLoading loading = makeLoading({3e5}, {5e6});
+    const CycleLoading loading = makeCycleLoading({3e5}, {5e6});
     const DamageState whole = calcDamageCandidate(DamageState(1), loading, 2e6, laws, h);
     const DamageState half = calcDamageCandidate(DamageState(1), loading, 1e6, laws, h);
     const DamageState twice = calcDamageCandidate(half, loading, 1e6, laws, h);
@@ -56,8 +48,8 @@ TEST(DamageAnalysis, CreepRecoversWhenMeanPressureFalls) {
     // the creep total falls (recovery) although time grew.
     const std::vector<double> h = {0.006};
     DamageLaws laws;
-    const DamageState loaded = calcDamageCandidate(DamageState(1), makeLoading({0}, {6e6}), 1e5, laws, h);
-    const DamageState relaxed = calcDamageCandidate(loaded, makeLoading({0}, {1e6}), 1e5, laws, h);
+    const DamageState loaded = calcDamageCandidate(DamageState(1), makeCycleLoading({0}, {6e6}), 1e5, laws, h);
+    const DamageState relaxed = calcDamageCandidate(loaded, makeCycleLoading({0}, {1e6}), 1e5, laws, h);
     EXPECT_LT(relaxed.creepDepth[0], loaded.creepDepth[0]);
     EXPECT_DOUBLE_EQ(relaxed.creepDepth[0], calcCreepStrain(laws.creep, 2e5, 3.5e6) * 0.006);
 }

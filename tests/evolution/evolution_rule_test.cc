@@ -4,12 +4,14 @@
 
 #include <stdexcept>
 
+#include "common/test_helpers.h"
+
 namespace kneewear {
 namespace {
 
 struct Case {
     DamageState state{2};
-    CycleLoading loading{1.0, {2e5, 1e5}, {5e6, 2e6}, {}, {}, {}};  // no cross-shear or sliding terms
+    CycleLoading loading = testing::makeCycleLoading({2e5, 1e5}, {5e6, 2e6});
     std::vector<double> thickness{0.01, 0.01};
     DamageLaws laws;
     Case() { laws.wearFactor = 1e-16; }
@@ -88,7 +90,7 @@ TEST(EvolutionRule, VariableStepIsTheFirstCrossingWhenCreepRecovers) {
     state.cycles = 1e6;
     state.pressureCycleSum = {1e6 * 10e6};
     state.creepDepth = {calcCreepStrain(laws.creep, 1.0 * 1e6, 10e6) * h[0]};
-    const CycleLoading loading{1.0, {1e6}, {0.0}, {}, {}, {}};  // k W = 1e-10 m per cycle, no pressure
+    const CycleLoading loading = testing::makeCycleLoading({1e6}, {0.0});  // k W = 1e-10 m per cycle, no pressure
     EvolutionRule rule;
     rule.method = EvolutionRule::Method::Variable;
     rule.threshold = 0.005;
@@ -118,7 +120,7 @@ TEST(EvolutionRule, NoLayerLeftIsAnError) {
     EvolutionRule rule;
     rule.method = EvolutionRule::Method::Variable;
     try {
-        findEvolutionInterval(rule, state, CycleLoading{1.0, {1.0}, {1.0}, {}, {}, {}}, laws, {0.01}, 1e6);
+        findEvolutionInterval(rule, state, testing::makeCycleLoading({1.0}, {1.0}), laws, {0.01}, 1e6);
         FAIL() << "expected std::domain_error";
     } catch (const std::domain_error& e) {
         EXPECT_NE(std::string(e.what()).find("element 0 has no layer left"), std::string::npos) << e.what();
