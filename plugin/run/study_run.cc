@@ -322,6 +322,7 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
                               {"resumed", options.resume},
                               {"wall_seconds", wall},
                               {"peak_memory_MB", memory},
+                              {"contact_evaluations", rig.getContact().getNumEvaluations()},
                               {"wear_law", study.laws.wearLaw ? study.laws.wearLaw->getName() : "archard"},
                               {"density_g_per_cm3", gramsPerCubicCentimetreFromKilogramsPerCubicMetre(study.density)},
                               {"fingerprint", nlohmann::json::parse(settings.fingerprint)}};

@@ -44,8 +44,9 @@ for f in "$work/whole"/*; do
   case $name in
     summary.json|checkpoint.json)
       # What differs between an uninterrupted and a resumed process: time,
-      # memory, the resumed flag, and the checkpoint's checksum over its time.
-      strip='import json,sys; d=json.load(open(sys.argv[1])); [d.pop(k, None) for k in ("wall_seconds","peak_memory_MB","resumed","checksum")]; print(json.dumps(d, sort_keys=True))'
+      # memory, its own contact evaluations, the resumed flag, and the
+      # checkpoint's checksum over its time.
+      strip='import json,sys; d=json.load(open(sys.argv[1])); [d.pop(k, None) for k in ("wall_seconds","peak_memory_MB","contact_evaluations","resumed","checksum")]; print(json.dumps(d, sort_keys=True))'
       cmp -s <(/usr/bin/python3 -c "$strip" "$f") <(/usr/bin/python3 -c "$strip" "$work/killed/$name") ||
         { echo "differs: $name"; status=1; } ;;
     *) cmp -s "$f" "$work/killed/$name" || { echo "differs: $name"; status=1; } ;;

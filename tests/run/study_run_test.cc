@@ -71,6 +71,8 @@ TEST(StudyRun, AStoppedRunWritesEverythingItFinishedAndResumesWithNewNumericalSe
         const StudyRunResult r = runPipeline(study, station, out, false);
         EXPECT_FALSE(r.isComplete());
         EXPECT_EQ(r.driver.steps.size(), 2u);
+        EXPECT_GT(station.getContact().getNumEvaluations(), 0);
+        EXPECT_EQ(readJson(out + "/summary.json")["contact_evaluations"], station.getContact().getNumEvaluations());
     }
     // The two finished simulations: summary (incomplete, with the error),
     // evolution table, frames and insert maps.
@@ -103,6 +105,8 @@ TEST(StudyRun, AStoppedRunWritesEverythingItFinishedAndResumesWithNewNumericalSe
     const json done = readJson(out + "/summary.json");
     EXPECT_EQ(done["complete"], true);
     EXPECT_EQ(done["simulations"], 3);
+    // This invocation's evaluations only: its rig ran simulation 3 alone.
+    EXPECT_EQ(done["contact_evaluations"], rig->getContact().getNumEvaluations());
     EXPECT_EQ(countLines(out + "/evolution.csv"), 1 + 3);
     EXPECT_EQ(done["resume_changes"],
               json::parse(R"([{"from_simulation": 3, "changed": {"run.frames_per_cycle": {"was": 12, "now": 16}}}])"));
