@@ -73,12 +73,15 @@ void calcScaledSystem(const SimTK::Matrix& K, const std::vector<double>& r, cons
     }
 }
 
+// The most an axis may move in one iteration (m or rad).
+double getStepCap(const EquilibriumAxis& a) { return a.rotational ? 0.02 : 5e-4; }
+
 // The largest fraction (at most 1) of the step dx that moves no axis by more
-// than 0.5 mm or 0.02 rad.
+// than its cap.
 double calcStepLimit(const std::vector<EquilibriumAxis>& axes, const Eigen::VectorXd& dx) {
     double limit = 1;
     for (size_t a = 0; a < axes.size(); ++a)
-        limit = std::min(limit, (axes[a].rotational ? 0.02 : 5e-4) / std::max(std::abs(dx[a]), 1e-300));
+        limit = std::min(limit, getStepCap(axes[a]) / std::max(std::abs(dx[a]), 1e-300));
     return limit;
 }
 
@@ -367,6 +370,19 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // trust region; then halved up to three times (the Newton model
             // can hold for a fraction of the step only, near contact kinks).
             double limit = calcStepLimit(m_unknowns, dx);
+            // Whether a neutral axis's long step (to its cap: ML across its
+            // play) is what shortens the step. If that step fails, halving
+            // it would shorten every axis's step alike, though it is the
+            // neutral one that fails (into a wall, or where the flat's kinks
+            // reverse its small residual); a stiffer damping shortens that
+            // one first (its damping is the floor's). So after a failed full
+            // step the damping grows without the halvings: on flat-on-flat
+            // 5-12 % fewer evaluations a simulation (none on the default
+            // AMTI, +5 % on the default ISO with in-vivo-like loads).
+            bool neutralCapped = false;
+            for (int a = 0; a < n; ++a)
+                neutralCapped = neutralCapped ||
+                                (neutral[a] && std::abs(limit * dx[a]) >= getStepCap(m_unknowns[a]) * (1 - 1e-12));
             // The failed trial nearest q where a neutral axis ran into a wall:
             // its residual reversed and grew (ML past its play, into the
             // eminence's side). Empty: none.
@@ -409,6 +425,8 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
                             wallR = rt;
                             wallE = et;
                         }
+                    // (A full step into a wall still halves: the wall's nearest trial is the next iterate.)
+                    if (exact && neutralCapped && halvings == 0 && wall.empty()) break;
                 }
             }
             if (improved) break;
@@ -606,10 +624,11 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameTime
         const int k = m_settings.seatAxis;
         if (exact && k >= 0) {
             m_system.realize(s, SimTK::Stage::Dynamics);
-            const double q = m_unknowns[k].mobod.getOneQ(s, 0);
-            if (m_contact.getContactReport(s).total.numInContact == 0)
+            if (m_contact.getContactReport(s).total.numInContact == 0) {
+                const double q = m_unknowns[k].mobod.getOneQ(s, 0);
                 balanceAxis(s, k, calcResidualScales(s), std::min(m_settings.seatBelow, q - bounds.lo[k]),
                             std::min(m_settings.seatAbove, bounds.hi[k] - q));
+            }
         }
         return solve(s, bounds);
     };

@@ -8,9 +8,10 @@
 // Solver: Levenberg-Marquardt on the stiffness K = -dr/dq, each step the
 // least-norm solution in units of the residual scales and of 1 mm or 0.02 rad
 // (a neutral axis gets no step), halved up to three times before the damping
-// grows. K is exact (calcStiffness): the contact's part from its analytic
-// stiffness, the rest from kinematics, fresh at every iteration for about one
-// contact evaluation. (The round-1 solver, kept for comparison as
+// grows (at once where a neutral axis's step, capped, failed: the damping
+// shortens that step first, the halvings every axis's alike). K is exact
+// (calcStiffness): the contact's part from its analytic stiffness, the rest
+// from kinematics, fresh at every iteration for about one contact evaluation. (The round-1 solver, kept for comparison as
 // EquilibriumJacobian::Differences, reused a Broyden-updated K across frames
 // and fell back to forward, then central differences.) Far from equilibrium
 // (residual above 10 % of the force scale) a step is accepted only if it
