@@ -371,18 +371,25 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // can hold for a fraction of the step only, near contact kinks).
             double limit = calcStepLimit(m_unknowns, dx);
             // Whether a neutral axis's long step (to its cap: ML across its
-            // play) is what shortens the step. If that step fails, halving
-            // it would shorten every axis's step alike, though it is the
-            // neutral one that fails (into a wall, or where the flat's kinks
-            // reverse its small residual); a stiffer damping shortens that
-            // one first (its damping is the floor's). So after a failed full
-            // step the damping grows without the halvings: on flat-on-flat
-            // 5-12 % fewer evaluations a simulation (none on the default
-            // AMTI, +5 % on the default ISO with in-vivo-like loads).
+            // play, on a residual of 1e-4 to 1e-3 of the force scale) is what
+            // shortens the step. Scaled down with it, the other axes' Newton
+            // steps shrink to a fraction (1-50 %), and if the step fails the
+            // halvings shorten every axis's alike, though it is the neutral
+            // one that fails (into a wall, or where the flat's kinks reverse
+            // its residual). A stiffer damping shortens the neutral step first
+            // (its damping is the floor's) and leaves the others' about whole.
+            // So the damping grows, with no evaluation, before a step cut to
+            // under half is tried (up to 1e-2), and at once after such a
+            // full step failed. Flat-on-flat: 8-17 % fewer evaluations a
+            // simulation on both stations; the default -1 to +3 %.
             bool neutralCapped = false;
             for (int a = 0; a < n; ++a)
                 neutralCapped = neutralCapped ||
                                 (neutral[a] && std::abs(limit * dx[a]) >= getStepCap(m_unknowns[a]) * (1 - 1e-12));
+            if (exact && neutralCapped && limit < 0.5 && mu < 1e-2) {
+                mu = std::max(10 * mu, 1e-3);
+                continue;
+            }
             // The failed trial nearest q where a neutral axis ran into a wall:
             // its residual reversed and grew (ML past its play, into the
             // eminence's side). Empty: none.
@@ -425,7 +432,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
                             wallR = rt;
                             wallE = et;
                         }
-                    // (A full step into a wall still halves: the wall's nearest trial is the next iterate.)
+                    // (A full step into a wall still halves: its nearest trial is the next iterate.)
                     if (exact && neutralCapped && halvings == 0 && wall.empty()) break;
                 }
             }

@@ -8,10 +8,13 @@
 // Solver: Levenberg-Marquardt on the stiffness K = -dr/dq, each step the
 // least-norm solution in units of the residual scales and of 1 mm or 0.02 rad
 // (a neutral axis gets no step), halved up to three times before the damping
-// grows (at once where a neutral axis's step, capped, failed: the damping
-// shortens that step first, the halvings every axis's alike). K is exact
+// grows. Where a neutral axis's step runs to its cap and so cuts the whole
+// step short, the damping grows instead: before a step cut to under half is
+// tried, and at once after such a step failed (the damping shortens that
+// axis's step first, the halvings every axis's alike). K is exact
 // (calcStiffness): the contact's part from its analytic stiffness, the rest
-// from kinematics, fresh at every iteration for about one contact evaluation. (The round-1 solver, kept for comparison as
+// from kinematics, fresh at every iteration for about one contact evaluation.
+// (The round-1 solver, kept for comparison as
 // EquilibriumJacobian::Differences, reused a Broyden-updated K across frames
 // and fell back to forward, then central differences.) Far from equilibrium
 // (residual above 10 % of the force scale) a step is accepted only if it
