@@ -380,8 +380,8 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // (its damping is the floor's) and leaves the others' about whole.
             // So the damping grows, with no evaluation, before a step cut to
             // under half is tried (up to 1e-2), and at once after such a
-            // full step failed. Flat-on-flat: 8-17 % fewer evaluations a
-            // simulation on both stations; the default -1 to +3 %.
+            // full step failed. Flat-on-flat: 10-16 % fewer evaluations a
+            // simulation on both stations; the default -2 to +3 %.
             bool neutralCapped = false;
             for (int a = 0; a < n; ++a)
                 neutralCapped = neutralCapped ||
