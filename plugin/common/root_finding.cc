@@ -1,9 +1,11 @@
 #include "common/root_finding.h"
 
 #include <boost/math/tools/roots.hpp>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace kneewear {
@@ -77,6 +79,14 @@ std::optional<RootBracket> findFirstCrossing(const std::function<double(double)>
         return f(a) < 0 ? RootBracket{a, b} : RootBracket{below, a};
     }
     return std::nullopt;
+}
+
+double calcSecantStep(double g0, double g1, double lo, double hi) {
+    if (!(lo <= hi))
+        throw std::invalid_argument("calcSecantStep: the range [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                    "] is empty; expected lo <= hi");
+    if (!(g1 > g0)) return hi;
+    return std::clamp(g0 / (g0 - g1), lo, hi);
 }
 
 }  // namespace kneewear

@@ -1,6 +1,6 @@
 // One-dimensional bracketing root finder used across kneewear: static
 // equilibrium of a free axis, the variable evolution step, the
-// cylinder-on-plate closed form. A wrapper over Boost.Math's TOMS 748
+// cylinder-on-plate closed form; and the secant step of a line search. A wrapper over Boost.Math's TOMS 748
 // (Alefeld, Potra & Shi 1995) that states its errors in kneewear's terms.
 #pragma once
 
@@ -41,5 +41,14 @@ struct RootBracket {
 std::optional<RootBracket> findFirstCrossing(const std::function<double(double)>& f, double lo, double hi,
                                              const std::string& what, const RootOptions& options = {},
                                              int numSamples = 48);
+
+/// The secant root, within [lo, hi], of a function's slope along a line
+/// search: with slope g0 at s = 0 and g1 at s = 1 (the failed trial), the
+/// s where the slope interpolated linearly between them vanishes,
+///     s = g0 / (g0 - g1),
+/// the least point of the quadratic that matches both slopes. Returns hi
+/// where g1 <= g0 (no positive curvature: the quadratic has no least point).
+/// Requires lo <= hi; throws std::invalid_argument otherwise.
+double calcSecantStep(double g0, double g1, double lo, double hi);
 
 }  // namespace kneewear

@@ -395,12 +395,19 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             // eminence's side). Empty: none.
             std::vector<double> wall, wallR;
             double wallE = 0;
-            for (int halvings = 0; halvings < 4 && !improved; ++halvings, limit *= 0.5) {
+            double shrink = 0.5;  // the next trial's fraction of this one
+            for (int halvings = 0; halvings < 4 && !improved; ++halvings, limit *= shrink) {
                 std::vector<double> trial(n);
                 for (int a = 0; a < n; ++a) trial[a] = std::clamp(q[a] + limit * dx[a], lo[a], hi[a]);
                 // Every axis that would move is at its bound: shorter or
-                // more damped steps cannot move either.
-                blocked = exact && trial == q;
+                // more damped steps cannot move either. Nor, within the stall
+                // tolerance, can a step of a billionth of each axis's scale
+                // (Newton's step on ML in its play, whose residual the flat's
+                // kinks hold).
+                const double negligible = merit(r) < stalled ? 1e-9 : 0.0;
+                blocked = exact;
+                for (int a = 0; a < n; ++a)
+                    blocked = blocked && std::abs(trial[a] - q[a]) <= negligible * getStepScale(m_unknowns[a]);
                 if (blocked) break;
                 setQ(trial);
                 const double et = energy();
@@ -434,6 +441,26 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
                         }
                     // (A full step into a wall still halves: its nearest trial is the next iterate.)
                     if (exact && neutralCapped && halvings == 0 && wall.empty()) break;
+                    // Within the stall tolerance a failed full step ends the solve
+                    // (below): its halvings land on the same kinks.
+                    if (exact && merit(r) < stalled && halvings == 0) break;
+                    // Far out, the next trial is where V's slope along the step
+                    // (-r . dq), interpolated between q and this trial, vanishes,
+                    // within [1/4, 1/2] of this one: a step into a stiffening
+                    // contact (a flat condyle coming down on its edge, its
+                    // residual 10-100x the tangent's prediction) needed three
+                    // halvings to come back within reach of the root.
+                    // Flat-on-flat: 5-10 % fewer evaluations a simulation
+                    // (with the stall rules above); [0.1, 0.5] cost the
+                    // J-curve and the low-conformity insert 4 %.
+                    if (exact && mustLowerEnergy()) {
+                        double slopeAtQ = 0, slopeAtTrial = 0;  // dV/ds, s the trial's fraction (J)
+                        for (int a = 0; a < n; ++a) {
+                            slopeAtQ -= r[a] * (trial[a] - q[a]);
+                            slopeAtTrial -= rt[a] * (trial[a] - q[a]);
+                        }
+                        shrink = calcSecantStep(slopeAtQ, slopeAtTrial, 0.25, 0.5);
+                    }
                 }
             }
             if (improved) break;

@@ -7,9 +7,12 @@
 //
 // Solver: Levenberg-Marquardt on the stiffness K = -dr/dq, each step the
 // least-norm solution in units of the residual scales and of 1 mm or 0.02 rad
-// (a neutral axis gets no step), halved up to three times before the damping
-// grows. Where a neutral axis's step runs to its cap and so cuts the whole
-// step short, the damping grows instead: before a step cut to under half is
+// (a neutral axis, about without stiffness, gets the damping floor's step),
+// shortened up to three times before the damping grows: halved, or far out
+// (below) to where V's slope along the step, interpolated between the start
+// and the failed trial, vanishes (within 1/4 to 1/2 of the trial). Where a
+// neutral axis's step runs to its cap and so cuts the whole step short, the
+// damping grows instead: before a step cut to under half is
 // tried, and at once after such a step failed (the damping shortens that
 // axis's step first, the halvings every axis's alike). K is exact
 // (calcStiffness): the contact's part from its analytic stiffness, the rest
@@ -30,6 +33,8 @@
 // every force residual is below 1e-4 of the force scale and every moment
 // below that times the moment arm (a weighted norm); a solve that stalls (no step lowers the
 // residual: the kinks of a worn or flat surface) is accepted within 1e-3.
+// Within that, a failed full step, or one that moves no axis by more than a
+// billionth of its scale, ends the solve: shorter steps land on the same kinks.
 // A neutral axis (no stiffness: flat-on-flat ML in its play) whose
 // equilibrium is at a wall: where its step overshoots into the wall (its
 // residual reversed and grew) and every halving fails, that trial is the
