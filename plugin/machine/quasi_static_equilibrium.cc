@@ -120,16 +120,10 @@ std::vector<double> QuasiStaticEquilibrium::calcFrozenContactResiduals(const Sim
     return r;
 }
 
-SimTK::Matrix QuasiStaticEquilibrium::calcStiffness(const SimTK::State& s) const {
-    const int n = static_cast<int>(m_unknowns.size());
-    m_system.realize(s, SimTK::Stage::Dynamics);
-    const ContactReport& report = m_contact.getContactReport(s);
-    const SimTK::Mat66 K_G = calcContactStiffnessInG(report);
+std::vector<SimTK::Vec6> QuasiStaticEquilibrium::calcRelativeMotions(const SimTK::State& s) const {
     const SimTK::MobilizedBody& A = m_contact.getRigidBody();
     const SimTK::MobilizedBody& B = m_contact.getLayerBody();
-
-    // Xi_k: A's motion relative to B per unit u_k (= q_k, 1-dof axes), in G
-    // about G's origin: [w_A - w_B; (v_A - w_A x p_GA) - (v_B - w_B x p_GB)].
+    // [w_A - w_B; (v_A - w_A x p_GA) - (v_B - w_B x p_GB)]
     std::vector<SimTK::Vec6> xi;
     for (const EquilibriumAxis& a : m_unknowns) {
         SimTK::Vector u(s.getNU(), 0.0);
@@ -143,11 +137,18 @@ SimTK::Matrix QuasiStaticEquilibrium::calcStiffness(const SimTK::State& s) const
                               SimTK::cross(V_B[0], B.getBodyOriginLocation(s));
         xi.emplace_back(w[0], w[1], w[2], v[0], v[1], v[2]);
     }
-    // The contact's wrench on B, about B's origin, in B: frozen below.
+    return xi;
+}
+
+SimTK::SpatialVec QuasiStaticEquilibrium::calcContactWrenchOnBInB(const SimTK::State& s) const {
+    const ContactReport& report = m_contact.getContactReport(s);
+    const SimTK::MobilizedBody& B = m_contact.getLayerBody();
     const SimTK::Rotation& R_GB = B.getBodyRotation(s);
     const SimTK::Vec3& F_G = report.total.forceOnLayerInG;
-    const SimTK::SpatialVec W_B(~R_GB * (report.total.momentOnLayerInG - SimTK::cross(B.getBodyOriginLocation(s), F_G)),
-                                ~R_GB * F_G);
+    return {~R_GB * (report.total.momentOnLayerInG - SimTK::cross(B.getBodyOriginLocation(s), F_G)), ~R_GB * F_G};
+}
+
+SimTK::State& QuasiStaticEquilibrium::updFrozenState(const SimTK::State& s) const {
     if (!m_hasFrozenState) {
         m_frozenState = s;
         m_contact.disable(m_frozenState);
@@ -157,6 +158,17 @@ SimTK::Matrix QuasiStaticEquilibrium::calcStiffness(const SimTK::State& s) const
     f.updTime() = s.getTime();
     f.updQ() = s.getQ();
     f.updU() = s.getU();
+    return f;
+}
+
+SimTK::Matrix QuasiStaticEquilibrium::calcStiffness(const SimTK::State& s) const {
+    const int n = static_cast<int>(m_unknowns.size());
+    m_system.realize(s, SimTK::Stage::Dynamics);
+    const SimTK::Mat66 K_G = calcContactStiffnessInG(m_contact.getContactReport(s));
+    const std::vector<SimTK::Vec6> xi = calcRelativeMotions(s);
+    // The contact's wrench on B, frozen below.
+    const SimTK::SpatialVec W_B = calcContactWrenchOnBInB(s);
+    SimTK::State& f = updFrozenState(s);
 
     SimTK::Matrix K(n, n);
     for (int j = 0; j < n; ++j) {
@@ -173,6 +185,49 @@ SimTK::Matrix QuasiStaticEquilibrium::calcStiffness(const SimTK::State& s) const
         for (int k = 0; k < n; ++k) K(k, j) = ~xi[k] * dW - (plus[k] - minus[k]) / (2 * h);
     }
     return K;
+}
+
+std::vector<double> QuasiStaticEquilibrium::calcTangentPrediction(const SimTK::State& e, double t) const {
+    const int n = static_cast<int>(m_unknowns.size());
+    const SimTK::Matrix K = calcStiffness(e);
+    const SimTK::Mat66 K_G = calcContactStiffnessInG(m_contact.getContactReport(e));
+    const std::vector<SimTK::Vec6> xi = calcRelativeMotions(e);
+    const SimTK::SpatialVec W_B = calcContactWrenchOnBInB(e);
+    const SimTK::MobilizedBody& A = m_contact.getRigidBody();
+    const SimTK::MobilizedBody& B = m_contact.getLayerBody();
+    SimTK::State& f = updFrozenState(e);
+    const std::vector<double> before = calcFrozenContactResiduals(W_B);
+    f.updTime() = t;
+    m_system.realize(f, SimTK::Stage::Time);
+    m_system.prescribe(f);
+    const std::vector<double> after = calcFrozenContactResiduals(W_B);
+    // A body's small displacement from e to f as a twist about G's origin:
+    // [theta; d - theta x p], theta its rotation vector, d its origin's move.
+    const auto twist = [&](const SimTK::MobilizedBody& b) {
+        const SimTK::Vec4 aa = (b.getBodyRotation(f) * ~b.getBodyRotation(e)).convertRotationToAngleAxis();
+        const SimTK::Vec3 theta = aa[0] * SimTK::Vec3(aa[1], aa[2], aa[3]);
+        const SimTK::Vec3 d = b.getBodyOriginLocation(f) - b.getBodyOriginLocation(e);
+        const SimTK::Vec3 v = d - SimTK::cross(theta, b.getBodyOriginLocation(e));
+        return SimTK::Vec6(theta[0], theta[1], theta[2], v[0], v[1], v[2]);
+    };
+    const SimTK::Vec6 dW = K_G * (twist(A) - twist(B));
+    const std::vector<double> scale = calcResidualScales(e);
+    std::vector<double> dr(n);
+    Eigen::VectorXd length(n);
+    for (int k = 0; k < n; ++k) {
+        dr[k] = after[k] - before[k] - ~xi[k] * dW;
+        length[k] = getStepScale(m_unknowns[k]);
+    }
+    Eigen::MatrixXd Ascaled;
+    Eigen::VectorXd rhs;
+    calcScaledSystem(K, dr, scale, length, Ascaled, rhs);
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(Ascaled.rows(), Ascaled.cols());
+    solver.setThreshold(1e-7);
+    solver.compute(Ascaled);
+    const Eigen::VectorXd dq = length.cwiseProduct(solver.solve(rhs));
+    std::vector<double> q(n);
+    for (int k = 0; k < n; ++k) q[k] = m_unknowns[k].mobod.getOneQ(e, 0) + (dq.allFinite() ? dq[k] : 0.0);
+    return q;
 }
 
 bool QuasiStaticEquilibrium::balanceAxis(SimTK::State& s, int k, const std::vector<double>& scale, double below,
@@ -723,13 +778,22 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     std::vector<SimTK::State> frames;
     frames.reserve(numFrames);
     SimTK::State s = start;
-    // Each frame (from the second on) starts from an extrapolation of the
-    // frames before, per axis of the degree (0, 1 or 2) that would have
-    // predicted the last frame best: a smooth axis gets the quadratic, an
-    // axis that jumps about in its play (ML on flat condyles) the last value.
-    std::vector<double> guess(m_unknowns.size());
+    // Each frame (from the second on) starts from the prediction, per axis,
+    // that would have predicted the last frame best: an extrapolation of the
+    // frames before of degree 0, 1 or 2 (a smooth axis gets the quadratic,
+    // an axis that jumps about in its play, ML on flat condyles, the last
+    // value), or the tangent from the last frame (calcTangentPrediction: the
+    // change of the motions and loads through the exact stiffness; taken at
+    // the second frame, with nothing to test it on). The tangent: 3-20 %
+    // fewer contact evaluations a simulation on both stations. (The
+    // differences solver keeps round 1's extrapolations.)
+    const bool exact = m_settings.jacobian == EquilibriumJacobian::Exact;
+    std::vector<double> guess(m_unknowns.size()), tangent, lastTangent;
     frames.push_back(s);
     for (int i = 1; i <= numFrames; ++i) {
+        const double t = start.getTime() + i * dt;
+        lastTangent = std::move(tangent);  // made for frame i - 1 (none for the first)
+        if (exact) tangent = calcTangentPrediction(s, t);
         for (size_t k = 0; k < m_unknowns.size() && i >= 2; ++k) {
             auto q = [&](int j) { return m_unknowns[k].mobod.getOneQ(frames[i - j], 0); };
             // Extrapolation of degree d to frame i - back from the d + 1 frames before it.
@@ -737,7 +801,7 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
                 const double q1 = q(back + 1), q2 = d > 0 ? q(back + 2) : 0, q3 = d > 1 ? q(back + 3) : 0;
                 return d == 0 ? q1 : d == 1 ? 2 * q1 - q2 : 3 * q1 - 3 * q2 + q3;
             };
-            int degree = 1;  // the second frame: the secant, with nothing to test it on
+            int degree = 1;  // the secant (the differences solver's second frame)
             double best = SimTK::Infinity;
             for (int d = 0; i >= 3 && d <= std::min(2, i - 2); ++d) {
                 const double error = std::abs(q(1) - extrapolate(d, 1));
@@ -746,9 +810,9 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
                     degree = d;
                 }
             }
-            guess[k] = extrapolate(degree, 0);
+            guess[k] = !lastTangent.empty() && std::abs(q(1) - lastTangent[k]) < best ? tangent[k]
+                                                                                      : extrapolate(degree, 0);
         }
-        const double t = start.getTime() + i * dt;
         advance(s, t, t, dt, 0, i >= 2 ? &guess : nullptr);
         if (i < numFrames) frames.push_back(s);
     }

@@ -136,6 +136,16 @@ public:
     /// contact disabled: kinematics only, no ray cast.
     SimTK::Matrix calcStiffness(const SimTK::State& s) const;
 
+    /// The unknowns' q (m or rad) at time t, to first order from the
+    /// equilibrium e (r = 0 there): K dq = dr, the least-norm dq in the
+    /// residual scales' units, with dr the residuals' change as the
+    /// prescribed axes and the applied loads move on to t, the unknowns held:
+    /// the contact's part -Xi_k . K_G delta (delta: the femoral body's
+    /// displacement relative to the insert's), the rest from the residuals
+    /// with the contact's wrench frozen. Kinematics only: no ray cast.
+    /// Error O((t - t_e)^2) on a smooth path; blind to contact kinks between.
+    std::vector<double> calcTangentPrediction(const SimTK::State& e, double t) const;
+
     /// Static analysis from the system's default state at time 0 (the
     /// default q as the first guess). Throws std::runtime_error naming the
     /// time, residuals and contact when there is no equilibrium.
@@ -220,6 +230,13 @@ private:
     /// `wrenchOnBInB` (moment about B's origin; force; in B) fixed on the
     /// layer body B, and its opposite on A: kinematics only.
     std::vector<double> calcFrozenContactResiduals(const SimTK::SpatialVec& wrenchOnBInB) const;
+    /// Xi_k for each unknown k at s (calcStiffness): the femoral body's
+    /// motion relative to the insert's per unit u_k, in G about G's origin.
+    std::vector<SimTK::Vec6> calcRelativeMotions(const SimTK::State& s) const;
+    /// The contact's wrench on the insert body at s, about its origin, in its frame.
+    SimTK::SpatialVec calcContactWrenchOnBInB(const SimTK::State& s) const;
+    /// m_frozenState (made on first use) at s's time, q and u.
+    SimTK::State& updFrozenState(const SimTK::State& s) const;
     /// The error when no equilibrium is found from s: the residuals, the
     /// axis that runs away (the softest mode of K), each condyle's load.
     [[noreturn]] void throwNoEquilibrium(const SimTK::State& s) const;

@@ -275,6 +275,52 @@ TEST(QuasiStaticEquilibrium, ANeutralAxisReachesTheWallBeyondItsPlay) {
     EXPECT_LT(evaluationsPerFrame, 6);
 }
 
+// The tangent from the static pose (t = 0) on to t = h, the load rising at
+// dF/dt = 2 pi 400 N/s: its step is the closed form's d delta = (dF/dt) h /
+// (dF/d delta) (faceting: 3 %), and its error against the equilibrium the
+// solver reaches at h, relative to the move, falls as h does (O(h^2) on a
+// smooth path, delta ~ F^(1/2) for a sphere; the discrete contact's kinks,
+// elements entering it, add to that): 3.9, 3.0 and 2.2 % at h = 40, 20 and
+// 10 ms. A start held at the last pose is 100 % off at any h.
+TEST(QuasiStaticEquilibrium, TheTangentPredictionConvergesAsTheTimeStepFalls) {
+    LoadedSphere rig;
+    const SimTK::State start = rig.equilibrium->findStaticPose();
+    const double q0 = rig.slider.getOneQ(start, 0);
+    const double K = calcConfinedModulus(FoundationMaterial::linearUhmwpe().youngsModulus,
+                                         FoundationMaterial::linearUhmwpe().poissonsRatio);
+    const double delta = calcClosedFormIndentation(kMeanLoad), e = 1e-9;
+    const double dFdDelta = (calcSphereOnLayerForce(K, kThickness, kRadius, delta + e) -
+                             calcSphereOnLayerForce(K, kThickness, kRadius, delta - e)) / (2 * e);
+    std::vector<double> relativeErrors;
+    for (int n : {25, 50, 100}) {
+        const double h = 1.0 / n;
+        const double predicted = rig.equilibrium->calcTangentPrediction(start, h)[0];
+        const double closedForm = -2 * SimTK::Pi * kSwing * h / dFdDelta;  // q is minus the indentation
+        EXPECT_NEAR((predicted - q0) / closedForm, 1, 0.03) << "h = " << h << " s";
+        const double reached = rig.slider.getOneQ(rig.equilibrium->simulateCycle(start, n, 1.0)[1], 0);
+        relativeErrors.push_back(std::abs(predicted - reached) / std::abs(reached - q0));
+        EXPECT_LT(relativeErrors.back(), 0.05) << "h = " << h << " s";
+    }
+    EXPECT_LT(relativeErrors[1], 0.85 * relativeErrors[0]);
+    EXPECT_LT(relativeErrors[2], 0.85 * relativeErrors[1]);
+}
+
+// A prescribed motion: the layer sinking at its fastest (t = 0.25 s) under a
+// constant load. The sphere's tangent step is the layer's own, to first
+// order (the contact's K_G delta: the layer's displacement relative to the
+// sphere; the indentation's load unchanged), and the layer's motion has no
+// second-order term there: within 0.1 % of it.
+TEST(QuasiStaticEquilibrium, TheTangentPredictionFollowsAPrescribedMotion) {
+    SphereOnASinkingLayer rig;
+    const SimTK::State e = rig.equilibrium->simulateCycle(rig.equilibrium->findStaticPose(), 4, 1.0)[1];
+    ASSERT_NEAR(e.getTime(), 0.25, 1e-12);
+    for (double h : {0.02, 0.01}) {
+        const double layerMove = calcLayerHeight(0.25 + h) - calcLayerHeight(0.25);
+        const double sphereMove = rig.equilibrium->calcTangentPrediction(e, 0.25 + h)[0] - rig.sphere.getOneQ(e, 0);
+        EXPECT_NEAR(sphereMove / layerMove, 1, 1e-3) << "h = " << h << " s";
+    }
+}
+
 // A frame that starts with nothing in contact gives Newton no stiffness
 // along the load, so no step: the seat axis moves alone to its balance
 // first (a 1-D search along the load), and Newton finishes. Each frame at
