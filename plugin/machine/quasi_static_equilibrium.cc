@@ -188,8 +188,12 @@ SimTK::Matrix QuasiStaticEquilibrium::calcStiffness(const SimTK::State& s) const
 }
 
 std::vector<double> QuasiStaticEquilibrium::calcTangentPrediction(const SimTK::State& e, double t) const {
+    return calcTangentPrediction(e, t, calcStiffness(e));
+}
+
+std::vector<double> QuasiStaticEquilibrium::calcTangentPrediction(const SimTK::State& e, double t,
+                                                                  const SimTK::Matrix& K) const {
     const int n = static_cast<int>(m_unknowns.size());
-    const SimTK::Matrix K = calcStiffness(e);
     const SimTK::Mat66 K_G = calcContactStiffnessInG(m_contact.getContactReport(e));
     const std::vector<SimTK::Vec6> xi = calcRelativeMotions(e);
     const SimTK::SpatialVec W_B = calcContactWrenchOnBInB(e);
@@ -355,6 +359,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             if (exact) {
                 J = calcStiffness(s);
                 J *= -1;
+                m_jacobianTime = s.getTime();
                 return;
             }
             J.resize(n, n);
@@ -793,7 +798,13 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     for (int i = 1; i <= numFrames; ++i) {
         const double t = start.getTime() + i * dt;
         lastTangent = std::move(tangent);  // made for frame i - 1 (none for the first)
-        if (exact) tangent = calcTangentPrediction(s, t);
+        // K of the last iteration at this frame's time (within a Newton step
+        // of s) where there is one: a fresh one costs 2n kinematic
+        // realizations, 4 % of the default prediction's wall time.
+        if (exact && m_jacobian.nrow() == static_cast<int>(m_unknowns.size()) && m_jacobianTime == s.getTime())
+            tangent = calcTangentPrediction(s, t, -m_jacobian);
+        else if (exact)
+            tangent = calcTangentPrediction(s, t);
         for (size_t k = 0; k < m_unknowns.size() && i >= 2; ++k) {
             auto q = [&](int j) { return m_unknowns[k].mobod.getOneQ(frames[i - j], 0); };
             // Extrapolation of degree d to frame i - back from the d + 1 frames before it.

@@ -235,6 +235,8 @@ private:
     std::vector<SimTK::Vec6> calcRelativeMotions(const SimTK::State& s) const;
     /// The contact's wrench on the insert body at s, about its origin, in its frame.
     SimTK::SpatialVec calcContactWrenchOnBInB(const SimTK::State& s) const;
+    /// calcTangentPrediction with K given (the solve's last, near e).
+    std::vector<double> calcTangentPrediction(const SimTK::State& e, double t, const SimTK::Matrix& K) const;
     /// m_frozenState (made on first use) at s's time, q and u.
     SimTK::State& updFrozenState(const SimTK::State& s) const;
     /// The error when no equilibrium is found from s: the residuals, the
@@ -248,6 +250,7 @@ private:
     // The last Jacobian (empty: none), reused across iterations and frames
     // of one cycle; cleared when a cycle starts.
     mutable SimTK::Matrix m_jacobian;
+    mutable double m_jacobianTime = SimTK::NaN;  // exact: the time of the state m_jacobian is -K at
     // A copy of a state with the contact disabled, for calcStiffness's
     // kinematic differences; made on first use.
     mutable SimTK::State m_frozenState;
