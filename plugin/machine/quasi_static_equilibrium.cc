@@ -789,9 +789,11 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     // an axis that jumps about in its play, ML on flat condyles, the last
     // value), or the tangent from the last frame (calcTangentPrediction: the
     // change of the motions and loads through the exact stiffness; taken at
-    // the second frame, with nothing to test it on). The tangent: 3-20 %
-    // fewer contact evaluations a simulation on both stations. (The
-    // differences solver keeps round 1's extrapolations.)
+    // the second frame, with nothing to test it on). The tangent: 15 % fewer
+    // contact evaluations a simulation with in-vivo-like kinematics on the
+    // AMTI station, 1-10 % fewer on most other runs measured, 4 % more on
+    // low conformity with ISO in-vivo-like loads. (The differences solver
+    // keeps round 1's extrapolations.)
     const bool exact = m_settings.jacobian == EquilibriumJacobian::Exact;
     std::vector<double> guess(m_unknowns.size()), tangent, lastTangent;
     frames.push_back(s);
