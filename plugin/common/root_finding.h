@@ -1,7 +1,8 @@
 // One-dimensional bracketing root finder used across kneewear: static
 // equilibrium of a free axis, the variable evolution step, the
-// cylinder-on-plate closed form; and the secant step of a line search. A wrapper over Boost.Math's TOMS 748
+// cylinder-on-plate closed form. A wrapper over Boost.Math's TOMS 748
 // (Alefeld, Potra & Shi 1995) that states its errors in kneewear's terms.
+// And the secant step of a line search (calcSecantStep).
 #pragma once
 
 #include <functional>

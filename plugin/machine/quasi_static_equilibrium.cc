@@ -73,6 +73,15 @@ void calcScaledSystem(const SimTK::Matrix& K, const std::vector<double>& r, cons
     }
 }
 
+// The least-norm solution of A x = rhs (a direction without stiffness gets
+// none), back in m or rad: dx = L x.
+Eigen::VectorXd solveLeastNorm(const Eigen::MatrixXd& A, const Eigen::VectorXd& rhs, const Eigen::VectorXd& length) {
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(A.rows(), A.cols());
+    solver.setThreshold(1e-7);
+    solver.compute(A);
+    return length.cwiseProduct(solver.solve(rhs));
+}
+
 // The most an axis may move in one iteration (m or rad).
 double getStepCap(const EquilibriumAxis& a) { return a.rotational ? 0.02 : 5e-4; }
 
@@ -225,10 +234,7 @@ std::vector<double> QuasiStaticEquilibrium::calcTangentPrediction(const SimTK::S
     Eigen::MatrixXd Ascaled;
     Eigen::VectorXd rhs;
     calcScaledSystem(K, dr, scale, length, Ascaled, rhs);
-    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(Ascaled.rows(), Ascaled.cols());
-    solver.setThreshold(1e-7);
-    solver.compute(Ascaled);
-    const Eigen::VectorXd dq = length.cwiseProduct(solver.solve(rhs));
+    const Eigen::VectorXd dq = solveLeastNorm(Ascaled, rhs, length);
     std::vector<double> q(n);
     for (int k = 0; k < n; ++k) q[k] = m_unknowns[k].mobod.getOneQ(e, 0) + (dq.allFinite() ? dq[k] : 0.0);
     return q;
@@ -405,10 +411,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
                 numNeutral += neutral[a];
                 A(a, a) += mu * std::max(std::abs(A(a, a)), floor);
             }
-            Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(A.rows(), A.cols());
-            solver.setThreshold(1e-7);
-            solver.compute(A);
-            const Eigen::VectorXd dx = length.cwiseProduct(solver.solve(rhs));
+            const Eigen::VectorXd dx = solveLeastNorm(A, rhs, length);
             if (!dx.allFinite() || dx.norm() == 0) {
                 mu *= 10;
                 continue;
@@ -456,6 +459,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
             std::vector<double> wall, wallR;
             double wallE = 0;
             double shrink = 0.5;  // the next trial's fraction of this one
+            const bool withinStall = exact && merit(r) < stalled;  // r is q's throughout the line search
             for (int halvings = 0; halvings < 4 && !improved; ++halvings, limit *= shrink) {
                 std::vector<double> trial(n);
                 for (int a = 0; a < n; ++a) trial[a] = std::clamp(q[a] + limit * dx[a], lo[a], hi[a]);
@@ -464,7 +468,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
                 // tolerance, can a step of a billionth of each axis's scale
                 // (Newton's step on ML in its play, whose residual the flat's
                 // kinks hold).
-                const double negligible = merit(r) < stalled ? 1e-9 : 0.0;
+                const double negligible = withinStall ? 1e-9 : 0.0;
                 blocked = exact;
                 for (int a = 0; a < n; ++a)
                     blocked = blocked && std::abs(trial[a] - q[a]) <= negligible * getStepScale(m_unknowns[a]);
@@ -503,7 +507,7 @@ QuasiStaticEquilibrium::Outcome QuasiStaticEquilibrium::solve(SimTK::State& s, c
                     if (exact && neutralCapped && halvings == 0 && wall.empty()) break;
                     // Within the stall tolerance a failed full step ends the solve
                     // (below): its halvings land on the same kinks.
-                    if (exact && merit(r) < stalled && halvings == 0) break;
+                    if (withinStall && halvings == 0) break;
                     // Far out, the next trial is where V's slope along the step
                     // (-r . dq), interpolated between q and this trial, vanishes,
                     // within [1/4, 1/2] of this one: a step into a stiffening
