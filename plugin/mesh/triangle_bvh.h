@@ -20,8 +20,9 @@ struct Aabb {
     }
 };
 
-/// Median-split tree over boxes, leaves of up to 4 items, nodes in pre-order:
-/// an inner node's left child is the next node, its right child `first`.
+/// Median-split tree over boxes, leaves of up to `maxLeafSize` items, nodes in
+/// pre-order: an inner node's left child is the next node, its right child
+/// `first`.
 class AabbTree {
 public:
     struct Node {
@@ -31,13 +32,13 @@ public:
         double spread = 0;  ///< largest half-width of the box around the items' centres (m)
     };
     /// `pad` (m) widens every node so round-off never excludes a true contact.
-    AabbTree(const std::vector<Aabb>& items, double pad);
+    AabbTree(const std::vector<Aabb>& items, double pad, int maxLeafSize);
     const std::vector<Node>& getNodes() const { return m_nodes; }
     /// Item indices, grouped by leaf.
     const std::vector<int>& getOrder() const { return m_order; }
 
 private:
-    int build(int begin, int end, const std::vector<Aabb>& items, double pad);
+    int build(int begin, int end, const std::vector<Aabb>& items, double pad, int maxLeafSize);
     std::vector<Node> m_nodes;
     std::vector<int> m_order;
 };
@@ -135,13 +136,13 @@ inline double TriangleBvh::enterBox(const Aabb& box, const SimTK::Vec3& origin, 
             if (origin[k] < lo || origin[k] > hi) return std::numeric_limits<double>::infinity();
             continue;
         }
-        double a = (lo - origin[k]) * invDir[k], b = (hi - origin[k]) * invDir[k];
-        if (a > b) std::swap(a, b);
-        t0 = std::max(t0, a);
-        t1 = std::min(t1, b);
-        if (t0 > t1) return std::numeric_limits<double>::infinity();
+        // No early exit: a miss shows after any slab as after the last, and
+        // the branch per slab was the gathers' most mispredicted one.
+        const double a = (lo - origin[k]) * invDir[k], b = (hi - origin[k]) * invDir[k];
+        t0 = std::max(t0, std::min(a, b));
+        t1 = std::min(t1, std::max(a, b));
     }
-    return t0;
+    return t0 > t1 ? std::numeric_limits<double>::infinity() : t0;
 }
 
 }  // namespace kneewear
