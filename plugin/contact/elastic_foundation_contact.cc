@@ -46,6 +46,13 @@ constexpr int kNumLayerSubtrees = 64;
 // slower, at 108 faster).
 constexpr int kMinElementsInReachForThreads = 64;
 
+// Rays per leaf of the layer tree. A gather's cost is mostly the dual
+// traversal's pair visits, not the ray tests in the leaves: with leaves of 4
+// rays and 4 triangles a flat-on-flat cycle took 0.30 s, with 12 and 12
+// 0.23 s, the default's 0.097 and 0.093 s (`kneewear bench cycle`, least of
+// five; 8, 16, 24 and 32 were no better).
+constexpr int kMaxSegmentsPerLeaf = 12;
+
 // How far (m) A may move relative to B, at any point of a layer subtree's
 // ray segments, before the subtree is searched afresh. Within it, each ray
 // tests only its candidate triangles: a Newton step within a frame moves
@@ -169,7 +176,8 @@ public:
           m_layer(std::move(layer)),
           m_params(withDefaultRegions(std::move(params), m_layer)),
           m_bvh(m_rigid),
-          m_layerTree(calcValidSegmentBoxes(), 1e-9 * std::max(m_layer.calcExtent(), 1e-3)),
+          m_layerTree(calcValidSegmentBoxes(), 1e-9 * std::max(m_layer.calcExtent(), 1e-3),
+                      kMaxSegmentsPerLeaf),
           m_layerSubtrees(findLayerSubtrees(m_layerTree, kNumLayerSubtrees)),
           m_numThreads(m_params.numThreads > 0 ? m_params.numThreads
                                                : ForkJoinPool::getNumProcessors()) {}

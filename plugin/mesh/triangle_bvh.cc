@@ -9,6 +9,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// Triangles per leaf: see kMaxSegmentsPerLeaf in the contact element, whose
+// gathers this tree serves (12 against 4: a flat-on-flat cycle 23 % faster).
+constexpr int kMaxTrianglesPerLeaf = 12;
+
 std::vector<Aabb> calcTriangleBoxes(const SurfaceMesh& mesh) {
     std::vector<Aabb> boxes;
     boxes.reserve(mesh.getNumElements());
@@ -26,17 +30,17 @@ std::vector<Aabb> calcTriangleBoxes(const SurfaceMesh& mesh) {
 
 }  // namespace
 
-AabbTree::AabbTree(const std::vector<Aabb>& items, double pad) {
+AabbTree::AabbTree(const std::vector<Aabb>& items, double pad, int maxLeafSize) {
     const int n = static_cast<int>(items.size());
     m_order.resize(n);
     for (int i = 0; i < n; ++i) m_order[i] = i;
     if (n > 0) {
         m_nodes.reserve(n / 2 + 2);
-        build(0, n, items, pad);
+        build(0, n, items, pad, maxLeafSize);
     }
 }
 
-int AabbTree::build(int begin, int end, const std::vector<Aabb>& items, double pad) {
+int AabbTree::build(int begin, int end, const std::vector<Aabb>& items, double pad, int maxLeafSize) {
     const int index = static_cast<int>(m_nodes.size());
     m_nodes.emplace_back();
     SimTK::Vec3 lo(kInf), hi(-kInf), clo(kInf), chi(-kInf);
@@ -51,7 +55,7 @@ int AabbTree::build(int begin, int end, const std::vector<Aabb>& items, double p
     }
     m_nodes[index].box = Aabb::fromCorners(lo - SimTK::Vec3(pad), hi + SimTK::Vec3(pad));
     m_nodes[index].spread = 0.5 * SimTK::max(chi - clo);
-    if (end - begin <= 4) {
+    if (end - begin <= maxLeafSize) {
         m_nodes[index].first = begin;
         m_nodes[index].count = end - begin;
         return index;
@@ -62,8 +66,8 @@ int AabbTree::build(int begin, int end, const std::vector<Aabb>& items, double p
     const int mid = (begin + end) / 2;
     std::nth_element(m_order.begin() + begin, m_order.begin() + mid, m_order.begin() + end,
                      [&](int a, int b) { return items[a].centre[axis] < items[b].centre[axis]; });
-    build(begin, mid, items, pad);  // left child = index + 1
-    const int right = build(mid, end, items, pad);
+    build(begin, mid, items, pad, maxLeafSize);  // left child = index + 1
+    const int right = build(mid, end, items, pad, maxLeafSize);
     m_nodes[index].first = right;
     m_nodes[index].count = 0;
     return index;
@@ -83,7 +87,7 @@ double calcMaxDisplacement(const SimTK::Transform& X_0, const SimTK::Transform& 
 }
 
 TriangleBvh::TriangleBvh(const SurfaceMesh& mesh)
-    : m_boxes(calcTriangleBoxes(mesh)), m_tree(m_boxes, 1e-9 * std::max(mesh.calcExtent(), 1e-3)) {
+    : m_boxes(calcTriangleBoxes(mesh)), m_tree(m_boxes, 1e-9 * std::max(mesh.calcExtent(), 1e-3), kMaxTrianglesPerLeaf) {
     m_tri.reserve(mesh.getNumElements());
     for (int i = 0; i < mesh.getNumElements(); ++i) {
         const auto& t = mesh.triangles[i];
