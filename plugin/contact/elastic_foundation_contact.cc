@@ -179,6 +179,7 @@ public:
           m_layerTree(calcValidSegmentBoxes(), 1e-9 * std::max(m_layer.calcExtent(), 1e-3),
                       kMaxSegmentsPerLeaf),
           m_layerSubtrees(findLayerSubtrees(m_layerTree, kNumLayerSubtrees)),
+          m_candidateBoxes(calcCandidateBoxes()),
           m_numThreads(m_params.numThreads > 0 ? m_params.numThreads
                                                : ForkJoinPool::getNumProcessors()) {}
 
@@ -310,6 +311,14 @@ private:
         }
         return boxes;
     }
+    std::vector<Aabb> calcCandidateBoxes() const {
+        std::vector<Aabb> boxes;
+        for (int tri : m_bvh.getTree().getOrder()) {
+            boxes.push_back(m_bvh.getTriangleBox(tri));
+            boxes.back().half += SimTK::Vec3(kCandidateMargin);
+        }
+        return boxes;
+    }
     double getRayStart(int e) const { return -(m_params.thickness[e] + m_params.reach); }
 
     std::unique_ptr<SearchScratch> makeSearchScratch(int numWorkers) const {
@@ -335,6 +344,9 @@ private:
     TriangleBvh m_bvh;
     AabbTree m_layerTree;  // over element ray segments, in B
     std::vector<int> m_layerSubtrees;  // work units of the threads
+    // The rigid triangles' boxes widened by kCandidateMargin, in A, in the
+    // order of the rigid tree's leaves: a gather reads them in sequence.
+    std::vector<Aabb> m_candidateBoxes;
     int m_numThreads;
     // The search scratch and threads, for one evaluation at a time; started on
     // first use. An evaluation that finds them busy (a second state realized
@@ -460,10 +472,10 @@ void ElasticFoundationContact::Impl::gatherCandidates(int subtree, const Relativ
                     SimTK::Infinity)
                     continue;
                 for (int j = R.first; j < R.first + R.count; ++j) {
-                    const int tri = rigidOrder[j];
-                    if (TriangleBvh::enterBox(widen(m_bvh.getTriangleBox(tri)), ray.origin, ray.dir, ray.invDir,
-                                              tMin, m_params.reach) == SimTK::Infinity)
+                    if (TriangleBvh::enterBox(m_candidateBoxes[j], ray.origin, ray.dir, ray.invDir, tMin,
+                                              m_params.reach) == SimTK::Infinity)
                         continue;
+                    const int tri = rigidOrder[j];
                     ray.candidates.push_back(tri);
                     double t;
                     if (m_bvh.intersectTriangle(tri, ray.origin, ray.dir, tMin, ray.best.t,
