@@ -793,7 +793,8 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     // an axis that jumps about in its play, ML on flat condyles, the last
     // value), or the tangent from the last frame (calcTangentPrediction: the
     // change of the motions and loads through the exact stiffness; taken at
-    // the second frame, with nothing to test it on). The tangent: 15 % fewer
+    // the second frame, with nothing to test it on, and not made for the
+    // first, which starts from the given pose). The tangent: 15 % fewer
     // contact evaluations a simulation with in-vivo-like kinematics on the
     // AMTI station, 1-10 % fewer on most other runs measured, 4 % more on
     // low conformity with ISO in-vivo-like loads. (The differences solver
@@ -803,13 +804,14 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     frames.push_back(s);
     for (int i = 1; i <= numFrames; ++i) {
         const double t = start.getTime() + i * dt;
-        lastTangent = std::move(tangent);  // made for frame i - 1 (none for the first)
+        lastTangent = std::move(tangent);  // made for frame i - 1 (none for the first two)
         // K of the last iteration at this frame's time (within a Newton step
         // of s) where there is one: a fresh one costs 2n kinematic
         // realizations, 4 % of the default prediction's wall time.
-        if (exact && m_jacobian.nrow() == static_cast<int>(m_unknowns.size()) && m_jacobianTime == s.getTime())
+        if (exact && i >= 2 && m_jacobian.nrow() == static_cast<int>(m_unknowns.size()) &&
+            m_jacobianTime == s.getTime())
             tangent = calcTangentPrediction(s, t, -m_jacobian);
-        else if (exact)
+        else if (exact && i >= 2)
             tangent = calcTangentPrediction(s, t);
         for (size_t k = 0; k < m_unknowns.size() && i >= 2; ++k) {
             auto q = [&](int j) { return m_unknowns[k].mobod.getOneQ(frames[i - j], 0); };
@@ -827,8 +829,8 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
                     degree = d;
                 }
             }
-            guess[k] = !lastTangent.empty() && std::abs(q(1) - lastTangent[k]) < best ? tangent[k]
-                                                                                      : extrapolate(degree, 0);
+            const bool takeTangent = exact && (i == 2 || std::abs(q(1) - lastTangent[k]) < best);
+            guess[k] = takeTangent ? tangent[k] : extrapolate(degree, 0);
         }
         advance(s, t, t, dt, 0, i >= 2 ? &guess : nullptr);
         if (i < numFrames) frames.push_back(s);
