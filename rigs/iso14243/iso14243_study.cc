@@ -31,11 +31,11 @@ Iso14243StationSpec makeIso14243StationSpec(const Study& study, std::vector<std:
     // component's centre (w: its width), as cited by the standard's users;
     // an explicit offset in mm replaces it.
     const double offsetFraction = station.number("axial_force_medial_offset_percent_of_width", 7, -50, 50) / 100;
-    const std::optional<double> offsetMm =
-        study.station.is_object() && study.station.contains("axial_force_medial_offset_mm")
-            ? std::optional<double>(station.number("axial_force_medial_offset_mm", 0, -50, 50))
-            : std::nullopt;
-    if (offsetMm && study.station.contains("axial_force_medial_offset_percent_of_width"))
+    // A flag and a value, not a std::optional: GCC 12 warns (falsely) that
+    // the optional's value may be used uninitialized.
+    const bool offsetInMm = study.station.is_object() && study.station.contains("axial_force_medial_offset_mm");
+    const double offsetMm = offsetInMm ? station.number("axial_force_medial_offset_mm", 0, -50, 50) : 0;
+    if (offsetInMm && study.station.contains("axial_force_medial_offset_percent_of_width"))
         throw InputError(study.source,
                          "fields 'station.axial_force_medial_offset_mm' and "
                          "'station.axial_force_medial_offset_percent_of_width' are both given",
@@ -45,7 +45,7 @@ Iso14243StationSpec makeIso14243StationSpec(const Study& study, std::vector<std:
     const Waveforms w = readStudyWaveforms(study, getIso14243Inputs(), warnings);
     checkCompressive(w, "axial");
     static_cast<KneeImplant&>(spec) = loadKneeImplant(study, warnings);
-    spec.axialForceMedialOffset = offsetMm ? *offsetMm * 1e-3 : offsetFraction * spec.calcInsertWidth();
+    spec.axialForceMedialOffset = offsetInMm ? offsetMm * 1e-3 : offsetFraction * spec.calcInsertWidth();
     spec.flexion = w.get("flexion");
     spec.axialForce = w.get("axial");
     spec.apForce = w.get("ap_force");
