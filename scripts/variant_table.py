@@ -13,10 +13,15 @@ and fine inserts have other element counts).
 
     /usr/bin/python3 scripts/variant_table.py --kneewear build/bin/kneewear \
         --out /tmp/variants [--quick] [--variants flat-on-flat,coarse] [--threads 1] \
-        [--settings 12fr 0.25Mcfixed]
+        [--settings 12fr 0.25Mcfixed] [--repeat 3]
 
---quick runs only the default settings (50 frames, 0.5 % variable). Each
-run's folder stays in --out. Commands are argument lists, never shell
+--quick runs only the default settings (50 frames, 0.5 % variable).
+--repeat N runs each study N times and reports the least wall time (the
+results are the same each time; the VM's steal is not); a variant's runs
+then alternate with the default implant's at the same station, waveforms
+and settings, and its ratio columns are against those, so that a slow
+minute of the machine does not land on one side only. Each run's folder
+stays in --out. Commands are argument lists, never shell
 strings.
 """
 import argparse
@@ -73,8 +78,11 @@ def main():
     parser.add_argument("--rigs", default=",".join(RIGS))
     parser.add_argument("--waveforms", default=",".join(WAVEFORMS))
     parser.add_argument("--threads", type=int, default=0, help="per run (0: one per processor)")
+    parser.add_argument("--repeat", type=int, default=1, help="runs per study; the least wall time is reported")
     parser.add_argument("--settings", nargs="+", help="only these settings, by folder tag: " + " ".join(tag(l) for l, _ in SETTINGS))
     a = parser.parse_args()
+    if a.repeat < 1:
+        parser.error(f"--repeat: {a.repeat}; expected a whole number of runs, 1 or more")
     os.makedirs(a.out, exist_ok=True)
     settings = SETTINGS[:1] if a.quick else SETTINGS
     if a.settings:
@@ -88,20 +96,37 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     failures = 0
     defaults = {}  # (rig, waveforms, label) -> the default variant's (s/simulation, wall s)
-    for variant in a.variants.split(","):
+
+    def make_implant(variant):
         meshes = os.path.join(a.out, "meshes", variant)
         subprocess.run([a.kneewear, "mesh", "implant", "--variant", variant, "--out", meshes], check=True,
                        capture_output=True)
-        implant = [f"implant.femoral={meshes}/femoral_component.stl", f"implant.insert={meshes}/insert_articular.stl",
-                   f"implant.backing={meshes}/insert_backing.stl"]
+        return [f"implant.femoral={meshes}/femoral_component.stl", f"implant.insert={meshes}/insert_articular.stl",
+                f"implant.backing={meshes}/insert_backing.stl"]
+
+    paired = a.repeat > 1
+    default_implant = make_implant("default") if paired else None
+    for variant in a.variants.split(","):
+        implant = make_implant(variant)
         for rig in a.rigs.split(","):
             study = os.path.join(SOURCE, "rigs", rig, "default.toml")
             for waveforms in a.waveforms.split(","):
                 wave = [f"waveforms.file={os.path.join(SOURCE, 'rigs', rig, waveforms)}"]
                 for label, overrides in settings:
                     name = "_".join([variant, rig, waveforms.split("_")[0], tag(label)])
-                    summary, seconds, error = run(a.kneewear, study, os.path.join(a.out, name),
-                                                  implant + wave + overrides, a.threads)
+                    attempts, paired_defaults = [], []
+                    for _ in range(a.repeat):
+                        if paired and variant != "default":
+                            paired_defaults.append(run(a.kneewear, study, os.path.join(a.out, name + "_paired_default"),
+                                                       default_implant + wave + overrides, a.threads))
+                        attempts.append(run(a.kneewear, study, os.path.join(a.out, name), implant + wave + overrides,
+                                            a.threads))
+                    summary, _, error = attempts[-1]
+                    seconds = min(seconds for _, seconds, _ in attempts)
+                    if paired_defaults and paired_defaults[-1][0].get("complete"):
+                        default_seconds = min(seconds for _, seconds, _ in paired_defaults)
+                        defaults[(rig, waveforms, label)] = (
+                            default_seconds / paired_defaults[-1][0]["simulations"], default_seconds)
                     complete = bool(summary.get("complete")) and not error
                     failures += not complete
                     sims = summary.get("simulations", 0)
