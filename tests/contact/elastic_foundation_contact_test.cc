@@ -255,10 +255,8 @@ double calcStiffnessError(FreeBodiesRig& rig, const SimTK::Transform& X_GB, cons
     // The wrench at motion xi, and the elements in contact with their triangles.
     auto evaluate = [&](const SimTK::Vec6& xi, std::vector<std::pair<int, int>>* active = nullptr) {
         const SimTK::Vec3 theta(xi[0], xi[1], xi[2]), eps(xi[3], xi[4], xi[5]);
-        // The angle-axis form even at theta = 0 (the identity exactly): GCC
-        // 12 falsely warns of array bounds in Simbody's default Rotation().
-        const SimTK::UnitVec3 axis = theta.norm() > 0 ? SimTK::UnitVec3(theta) : SimTK::UnitVec3(SimTK::ZAxis);
-        const SimTK::Rotation R(theta.norm(), axis);
+        const SimTK::Rotation R = theta.norm() > 0 ? SimTK::Rotation(theta.norm(), SimTK::UnitVec3(theta))
+                                                   : SimTK::Rotation();
         rig.rigid.setQToFitTransform(s, SimTK::Transform(R * X_GA.R(), R * X_GA.p() + eps));
         rig.system.realize(s, SimTK::Stage::Velocity);
         const ContactReport& r = rig.contact->getContactReport(s);
