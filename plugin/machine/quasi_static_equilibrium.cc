@@ -808,11 +808,10 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
         // K of the last iteration at this frame's time (within a Newton step
         // of s) where there is one: a fresh one costs 2n kinematic
         // realizations, 4 % of the default prediction's wall time.
-        if (exact && i >= 2 && m_jacobian.nrow() == static_cast<int>(m_unknowns.size()) &&
-            m_jacobianTime == s.getTime())
-            tangent = calcTangentPrediction(s, t, -m_jacobian);
-        else if (exact && i >= 2)
-            tangent = calcTangentPrediction(s, t);
+        if (exact && i >= 2)
+            tangent = m_jacobian.nrow() == static_cast<int>(m_unknowns.size()) && m_jacobianTime == s.getTime()
+                          ? calcTangentPrediction(s, t, -m_jacobian)
+                          : calcTangentPrediction(s, t);
         for (size_t k = 0; k < m_unknowns.size() && i >= 2; ++k) {
             auto q = [&](int j) { return m_unknowns[k].mobod.getOneQ(frames[i - j], 0); };
             // Extrapolation of degree d to frame i - back from the d + 1 frames before it.
