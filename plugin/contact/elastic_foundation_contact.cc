@@ -126,6 +126,7 @@ struct SearchScratch {
     std::vector<int> subtreeOrder;  // the order the workers take the subtrees in
     std::atomic<int> nextSubtree{0};
     int lastNumInReach = 0;       // elements found by the previous search
+    std::vector<std::pair<int, const ElementContact*>> byElement;  // the workers' entries by element
 
     SearchScratch(int numElements, int numRigidNodes, int numWorkers)
         : rays(numElements), workers(numWorkers) {
@@ -311,13 +312,13 @@ private:
         }
         return boxes;
     }
-    std::vector<Aabb> calcCandidateBoxes() const {
+    BoxCorners calcCandidateBoxes() const {
         std::vector<Aabb> boxes;
         for (int tri : m_bvh.getTree().getOrder()) {
             boxes.push_back(m_bvh.getTriangleBox(tri));
             boxes.back().half += SimTK::Vec3(kCandidateMargin);
         }
-        return boxes;
+        return BoxCorners(boxes);
     }
     double getRayStart(int e) const { return -(m_params.thickness[e] + m_params.reach); }
 
@@ -346,7 +347,7 @@ private:
     std::vector<int> m_layerSubtrees;  // work units of the threads
     // The rigid triangles' boxes widened by kCandidateMargin, in A, in the
     // order of the rigid tree's leaves: a gather reads them in sequence.
-    std::vector<Aabb> m_candidateBoxes;
+    BoxCorners m_candidateBoxes;
     int m_numThreads;
     // The search scratch and threads, for one evaluation at a time; started on
     // first use. An evaluation that finds them busy (a second state realized
@@ -471,10 +472,11 @@ void ElasticFoundationContact::Impl::gatherCandidates(int subtree, const Relativ
                 if (TriangleBvh::enterBox(leafBox, ray.origin, ray.dir, ray.invDir, tMin, m_params.reach) ==
                     SimTK::Infinity)
                     continue;
+                double slack[TriangleBvh::kMaxTrianglesPerLeaf];
+                m_candidateBoxes.findRayOverlaps(R.first, R.count, ray.origin, ray.dir, ray.invDir, tMin,
+                                                 m_params.reach, slack);
                 for (int j = R.first; j < R.first + R.count; ++j) {
-                    if (TriangleBvh::enterBox(m_candidateBoxes[j], ray.origin, ray.dir, ray.invDir, tMin,
-                                              m_params.reach) == SimTK::Infinity)
-                        continue;
+                    if (!(slack[j - R.first] >= 0)) continue;
                     const int tri = rigidOrder[j];
                     ray.candidates.push_back(tri);
                     double t;
@@ -558,8 +560,15 @@ void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& 
     };
     if (!own && m_pool && ws.lastNumInReach >= kMinElementsInReachForThreads) m_pool->run(search);
     else search(0);
-    for (SearchScratch::Worker& w : ws.workers)
-        found.insert(found.end(), w.found.begin(), w.found.end());
+    // Which worker found an element depends on timing; the report's order
+    // must not. Sorted as (element, entry) keys, then copied once: sorting the
+    // entries themselves (170 bytes each) was 4 % of a flat-on-flat run.
+    ws.byElement.clear();
+    for (const SearchScratch::Worker& w : ws.workers)
+        for (const ElementContact& c : w.found) ws.byElement.emplace_back(c.element, &c);
+    std::sort(ws.byElement.begin(), ws.byElement.end());  // elements are unique: a total order
+    found.reserve(ws.byElement.size());
+    for (const auto& [e, c] : ws.byElement) found.push_back(*c);
     ws.lastNumInReach = static_cast<int>(found.size());
     // Which worker takes which subtree depends on timing, so give each room
     // for all of a search like this one: then a warm search never allocates.
@@ -573,9 +582,6 @@ void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& 
         w.touched.reserve(touched);
         w.found.reserve(found.size());  // over all subtrees
     }
-    // Which worker found an element depends on timing; the report's order must not.
-    std::sort(found.begin(), found.end(),
-              [](const ElementContact& a, const ElementContact& b) { return a.element < b.element; });
 }
 
 void ElasticFoundationContact::Impl::findContactsBruteForce(const RelativePose& k,

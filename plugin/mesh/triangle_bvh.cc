@@ -9,10 +9,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Triangles per leaf: see kMaxSegmentsPerLeaf in the contact element, whose
-// gathers this tree serves (12 against 4: a flat-on-flat cycle 23 % faster).
-constexpr int kMaxTrianglesPerLeaf = 12;
-
 std::vector<Aabb> calcTriangleBoxes(const SurfaceMesh& mesh) {
     std::vector<Aabb> boxes;
     boxes.reserve(mesh.getNumElements());
@@ -29,6 +25,49 @@ std::vector<Aabb> calcTriangleBoxes(const SurfaceMesh& mesh) {
 }
 
 }  // namespace
+
+BoxCorners::BoxCorners(const std::vector<Aabb>& boxes) {
+    for (int k = 0; k < 3; ++k) {
+        m_lo[k].reserve(boxes.size());
+        m_hi[k].reserve(boxes.size());
+        for (const Aabb& b : boxes) {  // as enterBox forms them, so the answers are its own
+            m_lo[k].push_back(b.centre[k] - b.half[k]);
+            m_hi[k].push_back(b.centre[k] + b.half[k]);
+        }
+    }
+}
+
+void BoxCorners::findRayOverlaps(int first, int count, const SimTK::Vec3& origin, const SimTK::Vec3& dir,
+                                 const SimTK::Vec3& invDir, double tMin, double tMax, double* slack) const {
+    // A zero (or subnormal: 1/dir infinite) component is enterBox's special
+    // case (inside the slab or not, and (lo - o) inf is NaN on its face);
+    // the contact's rays meet it on axis-aligned test meshes only.
+    if (!(std::abs(invDir[0]) < kInf && std::abs(invDir[1]) < kInf && std::abs(invDir[2]) < kInf)) {
+        for (int i = 0; i < count; ++i) {
+            const int j = first + i;
+            const SimTK::Vec3 lo(m_lo[0][j], m_lo[1][j], m_lo[2][j]), hi(m_hi[0][j], m_hi[1][j], m_hi[2][j]);
+            slack[i] = TriangleBvh::enterCorners(lo, hi, origin, dir, invDir, tMin, tMax) < kInf ? 0 : -1;
+        }
+        return;
+    }
+    const double *lo0 = &m_lo[0][first], *lo1 = &m_lo[1][first], *lo2 = &m_lo[2][first];
+    const double *hi0 = &m_hi[0][first], *hi1 = &m_hi[1][first], *hi2 = &m_hi[2][first];
+    const double o0 = origin[0], o1 = origin[1], o2 = origin[2];
+    const double i0 = invDir[0], i1 = invDir[1], i2 = invDir[2];
+    // enterBox's arithmetic: finite factors, so no NaN or inf, and !(t0 > t1)
+    // is t1 - t0 >= 0.
+    // std::min and max by value (they return references, which keep GCC from vectorizing).
+    const auto min = [](double a, double b) { return b < a ? b : a; };
+    const auto max = [](double a, double b) { return a < b ? b : a; };
+    for (int i = 0; i < count; ++i) {
+        const double a0 = (lo0[i] - o0) * i0, b0 = (hi0[i] - o0) * i0;
+        const double a1 = (lo1[i] - o1) * i1, b1 = (hi1[i] - o1) * i1;
+        const double a2 = (lo2[i] - o2) * i2, b2 = (hi2[i] - o2) * i2;
+        const double t0 = max(max(max(tMin, min(a0, b0)), min(a1, b1)), min(a2, b2));
+        const double t1 = min(min(min(tMax, max(a0, b0)), max(a1, b1)), max(a2, b2));
+        slack[i] = t1 - t0;
+    }
+}
 
 AabbTree::AabbTree(const std::vector<Aabb>& items, double pad, int maxLeafSize) {
     const int n = static_cast<int>(items.size());

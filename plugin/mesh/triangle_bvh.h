@@ -48,6 +48,27 @@ private:
 /// attained at a corner (the displacement is affine in p, its norm convex).
 double calcMaxDisplacement(const SimTK::Transform& X_0, const SimTK::Transform& X_1, const Aabb& box);
 
+/// Boxes stored as corner arrays (structure of arrays, m), for one ray
+/// against a run of consecutive boxes at a time: the slab tests of the run
+/// vectorize, where a loop of TriangleBvh::enterBox calls branches per box
+/// (the candidate tests of the contact's gathers, 88 % of them misses).
+class BoxCorners {
+public:
+    BoxCorners() = default;
+    explicit BoxCorners(const std::vector<Aabb>& boxes);
+    int size() const { return static_cast<int>(m_lo[0].size()); }
+    /// For i < count, slack[i] >= 0 exactly where the ray origin + t dir, t in
+    /// [tMin, tMax], meets box first + i (closed): the answers of enterBox(box,
+    /// ...) < inf. (A double, not a bool: SSE2 vectorizes a comparison of
+    /// doubles only into a double's mask.) `invDir` is 1/dir per component
+    /// (inf where dir is 0).
+    void findRayOverlaps(int first, int count, const SimTK::Vec3& origin, const SimTK::Vec3& dir,
+                         const SimTK::Vec3& invDir, double tMin, double tMax, double* slack) const;
+
+private:
+    std::vector<double> m_lo[3], m_hi[3];
+};
+
 /// Which triangles a ray may hit.
 enum class RayFacing {
     Any,       ///< every triangle
@@ -65,6 +86,11 @@ struct RayHit {
 /// Queries are const and thread-safe.
 class TriangleBvh {
 public:
+    /// Triangles per leaf: see kMaxSegmentsPerLeaf in the contact element,
+    /// whose gathers this tree serves (12 against 4: a flat-on-flat cycle 23 %
+    /// faster).
+    static constexpr int kMaxTrianglesPerLeaf = 12;
+
     explicit TriangleBvh(const SurfaceMesh& mesh);
 
     /// Finds the hit with the smallest t in [tMin, tMax] along origin + t dir
@@ -89,7 +115,12 @@ public:
     /// Entry parameter of the ray into `box` clipped to [tMin, tMax], or +inf
     /// if it misses. `invDir` is 1/dir per component (inf where dir is 0).
     static double enterBox(const Aabb& box, const SimTK::Vec3& origin, const SimTK::Vec3& dir,
-                           const SimTK::Vec3& invDir, double tMin, double tMax);
+                           const SimTK::Vec3& invDir, double tMin, double tMax) {
+        return enterCorners(box.centre - box.half, box.centre + box.half, origin, dir, invDir, tMin, tMax);
+    }
+    /// enterBox for the box of corners lo and hi.
+    static double enterCorners(const SimTK::Vec3& lo, const SimTK::Vec3& hi, const SimTK::Vec3& origin,
+                               const SimTK::Vec3& dir, const SimTK::Vec3& invDir, double tMin, double tMax);
 
     const AabbTree& getTree() const { return m_tree; }
     int getNumTriangles() const { return static_cast<int>(m_tri.size()); }
@@ -127,18 +158,18 @@ inline bool TriangleBvh::intersectTriangle(int tri, const SimTK::Vec3& origin, c
     return true;
 }
 
-inline double TriangleBvh::enterBox(const Aabb& box, const SimTK::Vec3& origin, const SimTK::Vec3& dir,
-                                    const SimTK::Vec3& invDir, double tMin, double tMax) {
+inline double TriangleBvh::enterCorners(const SimTK::Vec3& lo, const SimTK::Vec3& hi, const SimTK::Vec3& origin,
+                                        const SimTK::Vec3& dir, const SimTK::Vec3& invDir, double tMin,
+                                        double tMax) {
     double t0 = tMin, t1 = tMax;
     for (int k = 0; k < 3; ++k) {
-        const double lo = box.centre[k] - box.half[k], hi = box.centre[k] + box.half[k];
         if (dir[k] == 0) {  // parallel to this slab: inside or out
-            if (origin[k] < lo || origin[k] > hi) return std::numeric_limits<double>::infinity();
+            if (origin[k] < lo[k] || origin[k] > hi[k]) return std::numeric_limits<double>::infinity();
             continue;
         }
         // No early exit: a miss shows after any slab as after the last, and
         // the branch per slab was the gathers' most mispredicted one.
-        const double a = (lo - origin[k]) * invDir[k], b = (hi - origin[k]) * invDir[k];
+        const double a = (lo[k] - origin[k]) * invDir[k], b = (hi[k] - origin[k]) * invDir[k];
         t0 = std::max(t0, std::min(a, b));
         t1 = std::min(t1, std::max(a, b));
     }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "mesh/mesh_generators.h"
 
@@ -97,6 +98,63 @@ TEST(TriangleBvh, MaxDisplacementBoundsEveryPointAndIsAttained) {
     const SimTK::Transform Y(X.R(), X.p() + SimTK::Vec3(3e-5, -4e-5, 0));
     EXPECT_NEAR(calcMaxDisplacement(X, Y, box), 5e-5, 1e-15);  // X.p + dp rounds at 0.1 m
     EXPECT_EQ(calcMaxDisplacement(X, X, box), 0);
+}
+
+TEST(BoxCorners, RayOverlapsAreEnterBoxsAnswers) {
+    // Against enterBox, box by box, in runs of 1 to 12 (the vectorized loop and
+    // its remainders): random rays, rays with zero direction components (the
+    // scalar path), rays along a face and through an edge (t0 == t1), and flat
+    // boxes.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<Aabb> boxes;
+    for (int i = 0; i < 60; ++i) {
+        SimTK::Vec3 half(std::abs(u(rng)), std::abs(u(rng)), std::abs(u(rng)));
+        if (i % 10 == 0) half[i % 3] = 0;
+        boxes.push_back({SimTK::Vec3(u(rng), u(rng), u(rng)), 0.5 * half});
+    }
+    boxes.push_back({SimTK::Vec3(0), SimTK::Vec3(0.5)});  // box 60: the unit cube
+    const BoxCorners corners(boxes);
+    ASSERT_EQ(corners.size(), 61);
+    auto inverse = [](const SimTK::Vec3& d) {
+        SimTK::Vec3 inv;
+        for (int k = 0; k < 3; ++k) inv[k] = d[k] != 0 ? 1 / d[k] : SimTK::Infinity;
+        return inv;
+    };
+    std::vector<std::pair<SimTK::Vec3, SimTK::Vec3>> rays;  // origin, direction
+    for (int i = 0; i < 200; ++i) {
+        SimTK::Vec3 d(u(rng), u(rng), u(rng));
+        if (i % 4 == 0) d[i % 3] = 0;
+        if (i % 16 == 0) d[(i + 1) % 3] = 0;
+        rays.emplace_back(SimTK::Vec3(u(rng), u(rng), u(rng)), d.normalize());
+    }
+    rays.emplace_back(SimTK::Vec3(0.5, 0.2, -2), SimTK::Vec3(0, 0, 1));                       // on the x = 0.5 face
+    rays.emplace_back(SimTK::Vec3(1.5, 0, -0.5), SimTK::Vec3(-1, 0, 1).normalize());          // through an edge only
+    rays.emplace_back(SimTK::Vec3(0.2, 0.1, -2), SimTK::Vec3(1e-3, 2e-3, 1).normalize());     // steep, inside
+    int numHits = 0, numMisses = 0;
+    for (const auto& [o, d] : rays) {
+        const SimTK::Vec3 inv = inverse(d);
+        for (int first = 0, count = 1; first < corners.size(); first += count, count = count % 12 + 1) {
+            count = std::min(count, corners.size() - first);
+            double slack[12];
+            corners.findRayOverlaps(first, count, o, d, inv, -1.2, 1.7, slack);
+            for (int i = 0; i < count; ++i) {
+                const bool expected = TriangleBvh::enterBox(boxes[first + i], o, d, inv, -1.2, 1.7) < SimTK::Infinity;
+                EXPECT_EQ(slack[i] >= 0, expected) << "box " << first + i << " ray " << o << " " << d;
+                (expected ? numHits : numMisses)++;
+            }
+        }
+    }
+    EXPECT_GT(numHits, 500);  // both answers well represented
+    EXPECT_GT(numMisses, 1000);
+    // The unit cube: the face ray and the edge ray meet it, a parallel ray off it does not.
+    double slack[1];
+    for (const auto& [o, d, meets] : {std::tuple{SimTK::Vec3(0.5, 0.2, -2), SimTK::Vec3(0, 0, 1), true},
+                                      std::tuple{SimTK::Vec3(1.5, 0, -0.5), SimTK::Vec3(-1, 0, 1).normalize(), true},
+                                      std::tuple{SimTK::Vec3(0.5 + 1e-12, 0.2, -2), SimTK::Vec3(0, 0, 1), false}}) {
+        corners.findRayOverlaps(60, 1, o, d, inverse(d), -10, 10, slack);
+        EXPECT_EQ(slack[0] >= 0, meets) << o << " " << d;
+    }
 }
 
 }  // namespace kneewear
