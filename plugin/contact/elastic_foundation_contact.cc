@@ -75,6 +75,9 @@ struct SubtreeCandidates {
 // states at every frame, the lists change at about one evaluation in three.
 struct SearchCache {
     std::vector<std::shared_ptr<const SubtreeCandidates>> subtrees;  // null: none gathered yet
+    // Each subtree's lists of the gather before: a line search that halves a
+    // failed step back towards where it started finds them valid again.
+    std::vector<std::shared_ptr<const SubtreeCandidates>> older;
 };
 
 // Poses and velocities of A and B in G, and of B in A, at one state.
@@ -192,7 +195,7 @@ public:
         // a copy of a state shares its lists only until either gathers.
         m_searchCacheIndex = s.allocateCacheEntry(
             m_forces, SimTK::Stage::Topology, SimTK::Stage::Infinity,
-            new SimTK::Value<SearchCache>(SearchCache{{m_layerSubtrees.size(), nullptr}}));
+            new SimTK::Value<SearchCache>(SearchCache{{m_layerSubtrees.size(), nullptr}, {m_layerSubtrees.size(), nullptr}}));
     }
 
     const ContactReport& getReport(const SimTK::State& s) const {
@@ -361,11 +364,15 @@ private:
 
 void ElasticFoundationContact::Impl::searchSubtree(int subtree, const RelativePose& k, SearchScratch& ws,
                                                    SearchScratch::Worker& w, SearchCache& cache) const {
-    const SubtreeCandidates* c = cache.subtrees[subtree].get();
     const Aabb& segments_B = m_layerTree.getNodes()[m_layerSubtrees[subtree]].box;
-    if (c && calcMaxDisplacement(c->X_AB, k.X_AB, segments_B) <= kCandidateMargin) {
+    const auto isValid = [&](const std::shared_ptr<const SubtreeCandidates>& c) {
+        return c && calcMaxDisplacement(c->X_AB, k.X_AB, segments_B) <= kCandidateMargin;
+    };
+    std::shared_ptr<const SubtreeCandidates>&current = cache.subtrees[subtree], &older = cache.older[subtree];
+    if (!isValid(current)) std::swap(current, older);  // the older lists, or the buffer to gather into
+    if (isValid(current)) {
         ++m_numSubtreeReuses;
-        testCandidates(*c, k, w);
+        testCandidates(*current, k, w);
     } else {
         ++m_numSubtreeSearches;
         gatherCandidates(subtree, k, ws, w, cache);

@@ -81,6 +81,14 @@ ElasticFoundationParameters makeParams(const SurfaceMesh& layer, double h,
     return p;
 }
 
+// The default implant's insert: nonlinear UHMWPE, as thick as to its backing.
+ElasticFoundationParameters makeImplantParams(const ImplantMeshes& implant) {
+    ElasticFoundationParameters p;
+    p.material = FoundationMaterial::nonlinearUhmwpe();
+    p.thickness = calcThicknessToBacking(implant.insertSurface, implant.insertBacking);
+    return p;
+}
+
 const double kK = calcConfinedModulus(463e6, 0.46);
 
 // The fast path's report must equal the reference search's to the bit.
@@ -328,9 +336,7 @@ TEST(ElasticFoundationContact, StiffnessMatchesCentralDifferencesOnTheImplant) {
     // a quarter of each element's deflection.
     const ImplantMeshes implant = makeCruciateRetainingImplant(CruciateRetainingImplantSpec{});
     const double H = CruciateRetainingImplantSpec{}.calcFlexionAxisHeight();
-    ElasticFoundationParameters p;
-    p.material = FoundationMaterial::nonlinearUhmwpe();
-    p.thickness = calcThicknessToBacking(implant.insertSurface, implant.insertBacking);
+    ElasticFoundationParameters p = makeImplantParams(implant);
     auto damage = std::make_shared<DamageField>(implant.insertSurface.getNumElements());
     p.damage = damage;
     FreeBodiesRig rig(implant.femoral, implant.insertSurface, p, true);
@@ -406,9 +412,7 @@ TEST(ElasticFoundationContact, ReusedCandidatesEqualTheUncachedSearchOnTheImplan
     const ImplantMeshes implant = makeCruciateRetainingImplant(CruciateRetainingImplantSpec{});
     const double H = CruciateRetainingImplantSpec{}.calcFlexionAxisHeight();
     for (int threads : {1, 2}) {
-        ElasticFoundationParameters p;
-        p.material = FoundationMaterial::nonlinearUhmwpe();
-        p.thickness = calcThicknessToBacking(implant.insertSurface, implant.insertBacking);
+        ElasticFoundationParameters p = makeImplantParams(implant);
         p.numThreads = threads;
         FreeBodiesRig rig(implant.femoral, implant.insertSurface, p);
         std::mt19937 rng(5);
@@ -435,6 +439,34 @@ TEST(ElasticFoundationContact, ReusedCandidatesEqualTheUncachedSearchOnTheImplan
         EXPECT_GT(rig.contact->getNumSubtreeSearches(), 12);
         EXPECT_GT(rig.contact->getNumSubtreeReuses(), rig.contact->getNumSubtreeSearches());
     }
+}
+
+TEST(ElasticFoundationContact, AStepBackFindsTheListsBeforeValid) {
+    // A line search that halves a failed step back towards its start: the
+    // start's lists (kept beside the failed trial's) serve again without a
+    // search afresh, and so do the trial's after it; a pose away from both
+    // searches afresh. Every report equals the uncached search.
+    const ImplantMeshes implant = makeCruciateRetainingImplant(CruciateRetainingImplantSpec{});
+    const double H = CruciateRetainingImplantSpec{}.calcFlexionAxisHeight();
+    ElasticFoundationParameters p = makeImplantParams(implant);
+    p.numThreads = 1;
+    FreeBodiesRig rig(implant.femoral, implant.insertSurface, p);
+    SimTK::State s = rig.system.getDefaultState();
+    auto searchAt = [&](double ml, const std::string& what) {  // ml: m along the insert's x
+        rig.rigid.setQToFitTransform(s, SimTK::Transform(SimTK::Rotation(-0.2, SimTK::YAxis),
+                                                         SimTK::Vec3(ml, 0, H - 1.5e-4)));
+        rig.system.realize(s, SimTK::Stage::Velocity);
+        const long before = rig.contact->getNumSubtreeSearches();
+        const ContactReport& cached = rig.contact->getContactReport(s);
+        expectSameReport(cached, rig.contact->calcContactReportUncached(s), what);
+        EXPECT_GT(cached.total.numInContact, 100) << what;
+        return rig.contact->getNumSubtreeSearches() - before;
+    };
+    EXPECT_GT(searchAt(0, "start"), 0);
+    EXPECT_GT(searchAt(3e-4, "the failed trial, 0.3 mm on"), 0);
+    EXPECT_EQ(searchAt(1e-5, "back to 10 um from the start"), 0);
+    EXPECT_EQ(searchAt(3.1e-4, "10 um from the trial"), 0);
+    EXPECT_GT(searchAt(1.5e-4, "halfway, 0.15 mm from both"), 0);
 }
 
 TEST(ElasticFoundationContact, CopiesOfAStateShareCandidatesAndSearchConcurrently) {
