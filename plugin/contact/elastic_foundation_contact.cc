@@ -36,9 +36,13 @@ const ElementContact* ContactReport::findElement(int element) const {
 
 namespace {
 
-// Layer subtrees the threads share out: enough for an even split whichever
-// part of the insert is in contact.
-constexpr int kNumLayerSubtrees = 64;
+// Layer subtrees the threads share out, each a traversal from the rigid
+// tree's root. 16 split the work evenly enough (largest first) and cost less
+// than 64: one evaluation at the peak-load frame on two threads, flat-on-flat
+// 149 -> 119 us, the default 62 -> 59 us; a cycle 3-5 % faster on one and two
+// threads (`kneewear bench cycle`, least of four; 8, 32, 128 and 256 were no
+// better).
+constexpr int kNumLayerSubtrees = 16;
 
 // Below this many elements in reach (at the previous evaluation) one thread
 // is faster: the hand-off and the second cache outweigh the split work
