@@ -37,12 +37,16 @@ const ElementContact* ContactReport::findElement(int element) const {
 namespace {
 
 // Layer subtrees the threads share out, each a traversal from the rigid
-// tree's root. 16 split the work evenly enough (largest first) and cost less
-// than 64: one evaluation at the peak-load frame on two threads, flat-on-flat
-// 149 -> 119 us, the default 62 -> 59 us; a cycle 3-5 % faster on one and two
-// threads (`kneewear bench cycle`, least of four; 8, 32, 128 and 256 were no
-// better).
-constexpr int kNumLayerSubtrees = 16;
+// tree's root: about one per 800 elements, and at least four per thread so
+// that largest-first spreads the contact evenly. Against 64 for every mesh
+// (`kneewear bench cycle`, least of four, one/two threads): a flat-on-flat
+// cycle 0.211/0.136 -> 0.204/0.128 s (16 subtrees; one evaluation at the
+// peak-load frame on two threads 149 -> 119 us), the coarse insert's
+// 0.075/0.045 -> 0.044/0.029 s (8), the fine one's the same (75); 200, 400
+// and 1600 elements a subtree were no better.
+int calcNumLayerSubtrees(int numElements, int numThreads) {
+    return std::max(numElements / 800, 4 * numThreads);
+}
 
 // Below this many elements in reach (at the previous evaluation) one thread
 // is faster: the hand-off and the second cache outweigh the split work
@@ -186,10 +190,10 @@ public:
           m_bvh(m_rigid),
           m_layerTree(calcValidSegmentBoxes(), 1e-9 * std::max(m_layer.calcExtent(), 1e-3),
                       kMaxSegmentsPerLeaf),
-          m_layerSubtrees(findLayerSubtrees(m_layerTree, kNumLayerSubtrees)),
-          m_candidateBoxes(calcCandidateBoxes()),
-          m_numThreads(m_params.numThreads > 0 ? m_params.numThreads
-                                               : ForkJoinPool::getNumProcessors()) {}
+          m_numThreads(m_params.numThreads > 0 ? m_params.numThreads : ForkJoinPool::getNumProcessors()),
+          m_layerSubtrees(
+              findLayerSubtrees(m_layerTree, calcNumLayerSubtrees(m_layer.getNumElements(), m_numThreads))),
+          m_candidateBoxes(calcCandidateBoxes()) {}
 
     void realizeTopology(SimTK::State& s) const override {
         m_reportIndex =
@@ -351,11 +355,11 @@ private:
     ElasticFoundationParameters m_params;
     TriangleBvh m_bvh;
     AabbTree m_layerTree;  // over element ray segments, in B
+    int m_numThreads;
     std::vector<int> m_layerSubtrees;  // work units of the threads
     // The rigid triangles' boxes widened by kCandidateMargin, in A, in the
     // order of the rigid tree's leaves: a gather reads them in sequence.
     BoxCorners m_candidateBoxes;
-    int m_numThreads;
     // The search scratch and threads, for one evaluation at a time; started on
     // first use. An evaluation that finds them busy (a second state realized
     // concurrently) searches alone with its own scratch, to the same result.
