@@ -577,7 +577,7 @@ void ElasticFoundationContact::Impl::findContactsBroadPhase(const RelativePose& 
     else search(0);
     // Which worker found an element depends on timing; the report's order
     // must not. Sorted as (element, entry) keys, then copied once: sorting the
-    // entries themselves (170 bytes each) was 4 % of a flat-on-flat run.
+    // entries themselves (160 bytes each) was 4 % of a flat-on-flat run.
     ws.byElement.clear();
     for (const SearchScratch::Worker& w : ws.workers)
         for (const ElementContact& c : w.found) ws.byElement.emplace_back(c.element, &c);
