@@ -132,6 +132,9 @@ DriverResult DamageDriver::run(bool resume,
         result.probes = std::move(c.probes);
         result.earlierWallSeconds = c.wallSeconds;
         result.resumeChanges = std::move(c.resumeChanges);
+        m_rig.setLastCyclePoses(std::move(c.lastCycle));
+    } else {
+        m_rig.setLastCyclePoses({});  // a run starts afresh, whatever this rig ran before
     }
     result.finalState = field.getState();
 
@@ -208,7 +211,8 @@ DriverResult DamageDriver::run(bool resume,
                 result.earlierWallSeconds +
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - m_settings.startTime).count();
             writeCheckpoint(checkpointPath,
-                            {m_settings.fingerprint, wall, field.getState(), result.steps, result.probes, result.resumeChanges});
+                            {m_settings.fingerprint, wall, field.getState(), result.steps, result.probes, result.resumeChanges,
+                             m_rig.getLastCyclePoses()});
         }
         if (wornThrough)
             throw WearThroughError(step.simulation, field.getState().cycles,

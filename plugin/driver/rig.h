@@ -21,6 +21,16 @@ struct FrameOutput {
     double value = 0;
 };
 
+/// A quasi-static rig's unknown axes (those its solver finds) in equilibrium
+/// at each frame of a cycle and one period on (m or rad):
+/// q[i * numUnknowns + k] is axis k at frame i, i = 0..numFrames. The next
+/// simulation's cycle starts from them.
+struct CyclePoses {
+    int numFrames = 0;
+    int numUnknowns = 0;
+    std::vector<double> q;
+};
+
 class Rig {
 public:
     virtual ~Rig() = default;
@@ -41,8 +51,19 @@ public:
 
     /// Forward analysis over exactly one cycle from `start`: the states
     /// realized to Velocity at t_i = t_start + i T / n, i = 0..n-1. (A copy
-    /// of a State must be realized again before its cache is read.)
+    /// of a State must be realized again before its cache is read.) A rig
+    /// may start its solves from its last cycle's poses (getLastCyclePoses),
+    /// and then depends on earlier calls only through them.
     virtual std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames) = 0;
+
+    /// The poses the last simulateCycle ended at, which the next one starts
+    /// from (empty: the rig keeps none). The driver checkpoints them and, on
+    /// resume, gives them back (setLastCyclePoses) so that a resumed run
+    /// repeats an uninterrupted one to the bit.
+    virtual CyclePoses getLastCyclePoses() const { return {}; }
+    /// Sets what the next simulateCycle starts from; poses that do not fit
+    /// the rig's cycle (another frame count) leave it to its own start.
+    virtual void setLastCyclePoses(CyclePoses poses) { (void)poses; }
 
     /// What the rig reports at a frame besides the contact (kinematics,
     /// applied loads), in SI or the unit its name states; the same names in

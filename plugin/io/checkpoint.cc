@@ -16,7 +16,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kVersion = 3;
+constexpr int kVersion = 4;
 
 json toJson(const std::vector<DamageMeasures>& measures) {
     json a = json::array();
@@ -132,7 +132,11 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
                 {"pressure_cycle_sum_Pa_cycles", c.state.pressureCycleSum}}},
               {"steps", steps},
               {"probes", probes},
-              {"resume_changes", json::parse(c.resumeChanges)}};
+              {"resume_changes", json::parse(c.resumeChanges)},
+              {"last_cycle",
+               {{"frames", c.lastCycle.numFrames},
+                {"unknowns", c.lastCycle.numUnknowns},
+                {"q_m_or_rad", c.lastCycle.q}}}};
     j["checksum"] = calcFnv1aHex(j.dump());
 
     const std::string tmp = path + ".tmp";
@@ -173,8 +177,8 @@ Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape)
     if (!j.is_object() || j.value("format", json()) != "kneewear-checkpoint")
         throw InputError(path, "is not a kneewear checkpoint (field 'format')", "Run without --resume to start anew");
     const json version = j.value("version", json());
-    if (version != kVersion && version != 2)
-        throw InputError(path, "field 'version' = " + version.dump() + "; this kneewear reads versions 2 and " +
+    if (version != kVersion && version != 3 && version != 2)
+        throw InputError(path, "field 'version' = " + version.dump() + "; this kneewear reads versions 2 to " +
                                    std::to_string(kVersion),
                          "Run without --resume to start anew");
     const json& stored = r.at(j, "checksum", "");
@@ -231,7 +235,7 @@ Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape)
         c.probes.push_back({r.number(probes[i], "cycles", f, 0, c.state.cycles),
                             r.measures(probes[i], f, shape.measuresPerRecord)});
     }
-    if (version == kVersion) {
+    if (version != 2) {
         const json& changes = r.at(j, "resume_changes", "");
         if (!changes.is_array()) r.fail("resume_changes", "must be an array");
         for (size_t i = 0; i < changes.size(); ++i) {
@@ -240,6 +244,13 @@ Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape)
             if (!r.at(changes[i], "changed", f).is_object()) r.fail(f + ".changed", "must be an object");
         }
         c.resumeChanges = changes.dump();
+    }
+    if (version == kVersion) {
+        const json& last = r.at(j, "last_cycle", "");
+        const int frames = static_cast<int>(r.integer(last, "frames", "last_cycle", 0, 1 << 20));
+        const int unknowns = static_cast<int>(r.integer(last, "unknowns", "last_cycle", 0, 1 << 10));
+        const size_t size = frames > 0 ? static_cast<size_t>(frames + 1) * unknowns : 0;
+        c.lastCycle = {frames, unknowns, r.numbers(last, "q_m_or_rad", "last_cycle", size, lowest)};
     }
     return c;
 }

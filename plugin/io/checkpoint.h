@@ -3,7 +3,7 @@
 //
 // Format (JSON, one object; doubles printed by nlohmann::json's shortest
 // round-trip form, so they read back exactly):
-//   format        "kneewear-checkpoint"      version   3 (2 is read too)
+//   format        "kneewear-checkpoint"      version   4 (2 and 3 are read too)
 //   fingerprint   string identifying the run (the study as run and a hash
 //                 of every input file's contents)
 //   elements      number of layer elements
@@ -14,6 +14,9 @@
 //   probes[]      { cycles, measures[] }
 //   resume_changes[] { from_simulation, changed { field: { was, now } } }:
 //                 the resumes that changed a numerical setting (version 3)
+//   last_cycle    { frames, unknowns, q_m_or_rad[] }: the rig's last cycle's
+//                 poses (Rig::getLastCyclePoses; frames 0: none), the next
+//                 simulation's start (version 4)
 //   measures[]    { wear_volume_m3, damage_volume_m3, wear_depth_m,
 //                   damage_depth_m, wear_area_m2, damage_area_m2 } per region, then total
 //   checksum      FNV-1a 64-bit of the object's dump without this field (hex)
@@ -42,6 +45,7 @@ struct Checkpoint {
     /// JSON array of the resumes that changed a numerical setting, oldest
     /// first: { "from_simulation": k, "changed": { field: { "was", "now" } } }.
     std::string resumeChanges = "[]";
+    CyclePoses lastCycle;  ///< the rig's (Rig::getLastCyclePoses)
 };
 
 /// What the resuming run expects of a checkpoint.

@@ -778,7 +778,8 @@ void QuasiStaticEquilibrium::advance(SimTK::State& s, double t, double frameTime
 }
 
 std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::State& start, int numFrames,
-                                                                double period) const {
+                                                                double period, const CyclePoses* last,
+                                                                CyclePoses* poses) const {
     if (numFrames < 1 || !(period > 0))
         throw std::invalid_argument("QuasiStaticEquilibrium::simulateCycle: " + std::to_string(numFrames) +
                                     " frames over " + std::to_string(period) + " s; expected >= 1 and > 0 s");
@@ -799,11 +800,32 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     // AMTI station, 1-10 % fewer on most other runs measured, 4 % more on
     // low conformity with ISO in-vivo-like loads. (The differences solver
     // keeps round 1's extrapolations.)
+    // Given the cycle before, every frame (the first too) starts from its
+    // pose there plus the offset the frame before has from its own: the
+    // surface has worn little since, so a neutral axis (ML in its play)
+    // lands where it did, which no extrapolation within the cycle foresees.
+    // Against the extrapolations and the tangent, 5 Mc runs: 18-24 % fewer
+    // contact evaluations a simulation on the default implant, 24-29 % on
+    // flat-on-flat (both stations; the first simulation has no cycle
+    // before). Taking it per axis only where it would have predicted the
+    // last frame better saved less (flat-on-flat AMTI 261 against 252 a
+    // simulation).
+    const int nu = static_cast<int>(m_unknowns.size());
+    const bool fromLast = last && last->numFrames == numFrames && last->numUnknowns == nu &&
+                          last->q.size() == static_cast<size_t>((numFrames + 1) * nu);
+    const auto lastAt = [&](int i, int k) { return last->q[i * nu + k]; };
     const bool exact = m_settings.jacobian == EquilibriumJacobian::Exact;
     std::vector<double> guess(m_unknowns.size()), tangent, lastTangent;
     frames.push_back(s);
     for (int i = 1; i <= numFrames; ++i) {
         const double t = start.getTime() + i * dt;
+        if (fromLast) {
+            for (int k = 0; k < nu; ++k)
+                guess[k] = lastAt(i, k) + (m_unknowns[k].mobod.getOneQ(frames[i - 1], 0) - lastAt(i - 1, k));
+            advance(s, t, t, dt, 0, &guess);
+            if (i < numFrames) frames.push_back(s);
+            continue;
+        }
         lastTangent = std::move(tangent);  // made for frame i - 1 (none for the first two)
         // K of the last iteration at this frame's time (within a Newton step
         // of s) where there is one: a fresh one costs 2n kinematic
@@ -837,6 +859,13 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     // s is now the pose one period on: q_{-1} = q_{n-1} + (q_0 - q_n) keeps
     // the central difference periodic even if the cycle drifts.
     const int n = numFrames;
+    if (poses) {
+        poses->numFrames = n;
+        poses->numUnknowns = nu;
+        poses->q.resize((n + 1) * nu);
+        for (int i = 0; i <= n; ++i)
+            for (int k = 0; k < nu; ++k) poses->q[i * nu + k] = m_unknowns[k].mobod.getOneQ(i < n ? frames[i] : s, 0);
+    }
     for (const EquilibriumAxis& a : m_unknowns) {
         std::vector<double> q(n + 1);
         for (int i = 0; i < n; ++i) q[i] = a.mobod.getOneQ(frames[i], 0);

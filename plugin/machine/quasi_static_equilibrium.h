@@ -43,7 +43,10 @@
 // solve at most).
 // Within a cycle each frame starts from an extrapolation of the frames
 // before (per axis constant, linear or quadratic: whichever would have
-// predicted the last frame best), inside a trust region per axis centred on
+// predicted the last frame best, or the tangent), or, given the poses of the
+// cycle before (CyclePoses: the last simulation's, on a surface that has
+// worn a little since), from that cycle's pose at this frame shifted by how
+// far the last frame lies from its own, inside a trust region per axis centred on
 // the last frame (its maximum speed times the time between frames). A start
 // with nothing in contact (the femur clear of the insert: a J-curve's
 // shorter posterior radius coming round between frames far apart) gives
@@ -74,6 +77,7 @@
 
 #include "common/simbody.h"
 #include "contact/elastic_foundation_contact.h"
+#include "driver/rig.h"
 
 namespace kneewear {
 
@@ -153,7 +157,11 @@ public:
 
     /// Quasi-static frames at t_i = t_start + i T / n, i = 0..n-1, from the
     /// equilibrium `start`, realized to Velocity (see the header comment).
-    std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames, double period) const;
+    /// `last`: the poses of the cycle before (the same frames and unknowns,
+    /// else unused), from which each frame starts; `poses` (if given)
+    /// receives this cycle's, the next one's `last` (it may be `last`).
+    std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames, double period,
+                                            const CyclePoses* last = nullptr, CyclePoses* poses = nullptr) const;
 
 private:
     // Where a solve may move each unknown: within maxSpeed frameStep of the

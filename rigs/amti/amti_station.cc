@@ -124,7 +124,7 @@ std::vector<SimTK::State> AmtiStation::simulateCycle(const SimTK::State& start, 
     const double T = getCycleDuration();
     std::vector<SimTK::State> frames;
     frames.reserve(numFrames);
-    if (!m_spec.dynamic) return m.equilibrium->simulateCycle(start, numFrames, T);
+    if (!m_spec.dynamic) return m.equilibrium->simulateCycle(start, numFrames, T, &m_lastCycle, &m_lastCycle);
     SimTK::RungeKuttaMersonIntegrator integrator(m.system);
     integrator.setAccuracy(m_spec.integratorAccuracy);
     SimTK::TimeStepper stepper(m.system, integrator);

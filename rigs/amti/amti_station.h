@@ -78,6 +78,8 @@ public:
     double getCycleDuration() const override { return m_spec.flexion.getPeriod(); }
     SimTK::State findStaticPose() override;
     std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames) override;
+    CyclePoses getLastCyclePoses() const override { return m_lastCycle; }
+    void setLastCyclePoses(CyclePoses poses) override { m_lastCycle = std::move(poses); }
     /// Kinematics (knee_kinematics.h) and axial_load_N.
     std::vector<FrameOutput> calcFrameOutputs(const SimTK::State& s) const override;
 
@@ -94,6 +96,7 @@ private:
 
     AmtiStationSpec m_spec;
     std::shared_ptr<DamageField> m_damage;
+    CyclePoses m_lastCycle;  // the quasi-static solver's last cycle, the next one's start
     std::unique_ptr<Model> m_model;
 };
 

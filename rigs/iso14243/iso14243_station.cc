@@ -89,7 +89,7 @@ const QuasiStaticEquilibrium& Iso14243Station::getEquilibrium() const { return *
 SimTK::State Iso14243Station::findStaticPose() { return m_model->equilibrium->findStaticPose(); }
 
 std::vector<SimTK::State> Iso14243Station::simulateCycle(const SimTK::State& start, int numFrames) {
-    return m_model->equilibrium->simulateCycle(start, numFrames, getCycleDuration());
+    return m_model->equilibrium->simulateCycle(start, numFrames, getCycleDuration(), &m_lastCycle, &m_lastCycle);
 }
 
 std::vector<double> Iso14243Station::calcResiduals(const SimTK::State& s) const {

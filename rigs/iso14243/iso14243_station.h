@@ -67,6 +67,8 @@ public:
     double getCycleDuration() const override { return m_spec.flexion.getPeriod(); }
     SimTK::State findStaticPose() override;
     std::vector<SimTK::State> simulateCycle(const SimTK::State& start, int numFrames) override;
+    CyclePoses getLastCyclePoses() const override { return m_lastCycle; }
+    void setLastCyclePoses(CyclePoses poses) override { m_lastCycle = std::move(poses); }
     /// Kinematics (knee_kinematics.h), the applied loads axial_load_N,
     /// ap_force_N, ie_torque_Nm, the restraint springs' ap_restraint_N,
     /// ie_restraint_Nm, and the ap and ie actuator positions ap_axis_mm,
@@ -83,6 +85,7 @@ private:
     struct Model;
     Iso14243StationSpec m_spec;
     std::shared_ptr<DamageField> m_damage;
+    CyclePoses m_lastCycle;  // the quasi-static solver's last cycle, the next one's start
     std::unique_ptr<Model> m_model;
 };
 

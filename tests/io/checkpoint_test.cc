@@ -34,6 +34,7 @@ Checkpoint makeCheckpoint() {
     c.state.simulations = 1;
     c.steps.push_back({1, 0, 2.5e5, {{1.0 / 3, 2, 3, 4, 5, 6}, {1, 2, 3, 4, 5, 6}}});
     c.probes.push_back({1e5, {{0.1, 0.2, 0.3, 0.4, 0.5, 0.6}, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}}});
+    c.lastCycle = {2, 2, {1e-4 / 3, -0.1, 0, std::nextafter(0.02, 1.0), -7e-5, 0.3}};  // two frames and one period on, two axes
     return c;
 }
 
@@ -68,6 +69,21 @@ TEST(Checkpoint, RoundTripsEveryBit) {
     EXPECT_EQ(r.steps[0].measures[0].wearVolume, 1.0 / 3);
     ASSERT_EQ(r.probes.size(), 1u);
     EXPECT_EQ(r.probes[0].measures[0].damageArea, 0.6);
+    EXPECT_EQ(r.lastCycle.numFrames, 2);
+    EXPECT_EQ(r.lastCycle.numUnknowns, 2);
+    EXPECT_EQ(r.lastCycle.q, c.lastCycle.q);  // exact: a resumed cycle starts where the uninterrupted one did
+}
+
+// A version-3 checkpoint (no last cycle) resumes with none: its next cycle
+// starts from its own extrapolations.
+TEST(Checkpoint, VersionThreeReadsWithoutTheLastCycle) {
+    const Checkpoint r = readCheckpoint(writeForged("v3", [](json& j) {
+                                            j["version"] = 3;
+                                            j.erase("last_cycle");
+                                        }), kShape);
+    EXPECT_EQ(r.lastCycle.numFrames, 0);
+    EXPECT_TRUE(r.lastCycle.q.empty());
+    EXPECT_EQ(r.state.simulations, 1);
 }
 
 TEST(Checkpoint, CorruptionAndMissingFilesAreClearErrors) {
@@ -114,7 +130,13 @@ TEST(Checkpoint, ForgedFieldsAreCheckedBeforeUse) {
     expectInputError([] { readCheckpoint(writeForged("regions", [](json& j) { j["steps"][0]["measures"].erase(1); }), kShape); },
                      {"regions.checkpoint.json", "field 'steps[0].measures'", "2 regions"});
     expectInputError([] { readCheckpoint(writeForged("v1", [](json& j) { j["version"] = 1; }), kShape); },
-                     {"v1.checkpoint.json", "field 'version' = 1", "reads versions 2 and 3"});
+                     {"v1.checkpoint.json", "field 'version' = 1", "reads versions 2 to 4"});
+    expectInputError([] { readCheckpoint(writeForged("poses", [](json& j) { j["last_cycle"]["frames"] = 50; }), kShape); },
+                     {"poses.checkpoint.json", "field 'last_cycle.q_m_or_rad'", "has 6 entries; expected 102"});
+    expectInputError([] { readCheckpoint(writeForged("posesnan", [](json& j) { j["last_cycle"]["q_m_or_rad"][4] = "x"; }), kShape); },
+                     {"posesnan.checkpoint.json", "field 'last_cycle.q_m_or_rad[4]'"});
+    expectInputError([] { readCheckpoint(writeForged("manyaxes", [](json& j) { j["last_cycle"]["unknowns"] = 1 << 30; }), kShape); },
+                     {"manyaxes.checkpoint.json", "field 'last_cycle.unknowns'"});
     expectInputError([] { readCheckpoint(writeForged("number", [](json& j) { j["steps"][0]["simulation"] = 2; }), kShape); },
                      {"number.checkpoint.json", "field 'steps[0].simulation'"});
 }

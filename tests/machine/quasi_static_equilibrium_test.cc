@@ -146,13 +146,14 @@ double calcSideLoad(double t) { return kSideLoad * std::sin(2 * SimTK::Pi * t); 
 struct SphereInAPlay : SphereRig {
     SimTK::MobilizedBody::Slider x, z;
 
-    SphereInAPlay() {
+    /// wall (N/m): the restraint's stiffness beyond the play.
+    explicit SphereInAPlay(double wall = kWall) {
         x = SimTK::MobilizedBody::Slider(  // along ground x
             matter.updGround(), SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1))));
         z = makeVerticalSlider(x);
         WaveformMobilityForce(forces, z, 0, sampleCycle([](double t) { return -calcLoad(t); }));
         WaveformMobilityForce(forces, x, 0, sampleCycle(calcSideLoad));
-        RestraintSpring(forces, x, {kWall, kPlay});
+        RestraintSpring(forces, x, {wall, kPlay});
         EquilibriumAxis side_{x, "x", false, 0.05, [](const SimTK::State& s) { return calcSideLoad(s.getTime()); }};
         EquilibriumAxis down_{z, "z", false, 0.05, [](const SimTK::State& s) { return -calcLoad(s.getTime()); }};
         EquilibriumSettings settings;
@@ -273,6 +274,56 @@ TEST(QuasiStaticEquilibrium, ANeutralAxisReachesTheWallBeyondItsPlay) {
     }
     EXPECT_EQ(walled, n - 2);  // all but t = 0 and 0.5 s, where the side load vanishes
     EXPECT_LT(evaluationsPerFrame, 6);
+}
+
+// From the cycle before (the last simulation's poses), each frame starts
+// at that cycle's pose there, shifted by the last frame's offset from its
+// own: on an unchanged rig that is the equilibrium itself (the same poses,
+// for about an evaluation a frame); with walls 2 % stiffer (the analogue of
+// a little wear between simulations) it is close, and the frames reach
+// that rig's own equilibria in fewer evaluations than its extrapolations,
+// which do not foresee the side slider's jumps across its play.
+TEST(QuasiStaticEquilibrium, ACycleStartsFromTheCycleBefore) {
+    const int n = 20;
+    SphereInAPlay rig;
+    const SimTK::State start = rig.equilibrium->findStaticPose();
+    CyclePoses poses;
+    long before = rig.contact->getNumEvaluations();
+    const std::vector<SimTK::State> first = rig.equilibrium->simulateCycle(start, n, 1.0, nullptr, &poses);
+    const long fresh = rig.contact->getNumEvaluations() - before;
+    ASSERT_EQ(poses.numFrames, n);
+    ASSERT_EQ(poses.numUnknowns, 2);
+    ASSERT_EQ(poses.q.size(), size_t((n + 1) * 2));
+    EXPECT_EQ(poses.q[5 * 2 + 0], rig.x.getOneQ(first[5], 0));  // frame-major
+    before = rig.contact->getNumEvaluations();
+    CyclePoses again;
+    const std::vector<SimTK::State> second = rig.equilibrium->simulateCycle(start, n, 1.0, &poses, &again);
+    const long warm = rig.contact->getNumEvaluations() - before;
+    for (int i = 0; i < n; ++i) {
+        EXPECT_NEAR(rig.x.getOneQ(second[i], 0), rig.x.getOneQ(first[i], 0), 1e-12) << "frame " << i;
+        EXPECT_NEAR(rig.z.getOneQ(second[i], 0), rig.z.getOneQ(first[i], 0), 1e-12) << "frame " << i;
+    }
+    EXPECT_LE(warm, n);  // a converged start: one evaluation a frame (64 without)
+    EXPECT_LT(warm, fresh / 2);
+    // Poses of another frame count are not this cycle's start: the extrapolations run.
+    const CyclePoses other{n / 2, 2, std::vector<double>((n / 2 + 1) * 2, 0.0)};
+    before = rig.contact->getNumEvaluations();
+    rig.equilibrium->simulateCycle(start, n, 1.0, &other);
+    EXPECT_EQ(rig.contact->getNumEvaluations() - before, fresh);
+
+    SphereInAPlay stiffer(1.02 * kWall);
+    const CountedCycle own = simulateCounting(stiffer, n);
+    const SimTK::State stifferStart = stiffer.equilibrium->findStaticPose();
+    before = stiffer.contact->getNumEvaluations();
+    const std::vector<SimTK::State> fromSofter = stiffer.equilibrium->simulateCycle(stifferStart, n, 1.0, &poses);
+    const double evaluationsPerFrame = double(stiffer.contact->getNumEvaluations() - before) / n;
+    for (int i = 0; i < n; ++i) {
+        const double t = fromSofter[i].getTime();
+        EXPECT_NEAR(stiffer.equilibrium->calcResiduals(fromSofter[i])[1] / calcLoad(t), 0, 1e-3) << "t = " << t;
+        // Within a stalled solve's tolerance of the wall (1 um, as above), in the play or at a wall alike.
+        EXPECT_NEAR(stiffer.x.getOneQ(fromSofter[i], 0), stiffer.x.getOneQ(own.frames[i], 0), 1.5e-6) << "t = " << t;
+    }
+    EXPECT_LT(evaluationsPerFrame, 0.75 * own.evaluationsPerFrame);
 }
 
 // The tangent from the static pose (t = 0) on to t = h, the load rising at
