@@ -858,18 +858,15 @@ std::vector<SimTK::State> QuasiStaticEquilibrium::simulateCycle(const SimTK::Sta
     }
     // s is now the pose one period on: q_{-1} = q_{n-1} + (q_0 - q_n) keeps
     // the central difference periodic even if the cycle drifts.
+    // The same positions are this cycle's poses, the next one's start.
     const int n = numFrames;
-    if (poses) {
-        poses->numFrames = n;
-        poses->numUnknowns = nu;
-        poses->q.resize((n + 1) * nu);
-        for (int i = 0; i <= n; ++i)
-            for (int k = 0; k < nu; ++k) poses->q[i * nu + k] = m_unknowns[k].mobod.getOneQ(i < n ? frames[i] : s, 0);
-    }
-    for (const EquilibriumAxis& a : m_unknowns) {
+    if (poses) *poses = {n, nu, std::vector<double>((n + 1) * nu)};
+    for (int k = 0; k < nu; ++k) {
+        const EquilibriumAxis& a = m_unknowns[k];
         std::vector<double> q(n + 1);
         for (int i = 0; i < n; ++i) q[i] = a.mobod.getOneQ(frames[i], 0);
         q[n] = a.mobod.getOneQ(s, 0);
+        for (int i = 0; poses && i <= n; ++i) poses->q[i * nu + k] = q[i];
         for (int i = 0; i < n; ++i) {
             const double prev = i > 0 ? q[i - 1] : q[n - 1] + (q[0] - q[n]);
             a.mobod.setOneU(frames[i], 0, (q[i + 1] - prev) / (2 * dt));
