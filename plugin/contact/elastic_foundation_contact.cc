@@ -69,9 +69,11 @@ constexpr double kCandidateMargin = 5e-5;
 
 // What a layer subtree's last search afresh leaves for the next evaluations:
 // each ray's candidates, every rigid triangle that could meet its segment
-// while A moves by at most kCandidateMargin relative to B from X_AB.
+// while A moves by at most kCandidateMargin relative to B from X_AB. The
+// segments end past the worn surface, so the lists hold for one damage field.
 struct SubtreeCandidates {
     SimTK::Transform X_AB;
+    std::uint64_t damageRevision = 0;
     std::vector<int> slots;      // rays with candidates, as slots of the layer tree's order
     std::vector<int> begin;      // slots[j]'s triangles are triangles[begin[j] .. begin[j + 1])
     std::vector<int> triangles;
@@ -332,6 +334,13 @@ private:
         return BoxCorners(boxes);
     }
     double getRayStart(int e) const { return -(m_params.thickness[e] + m_params.reach); }
+    // Past the worn surface, not the unworn one: an element carries load only
+    // where d > delta_e, so the rays of a wear scar stop short of the femur
+    // gliding over it (flat-on-flat AMTI in-vivo-like: 280 of the 1150
+    // elements in reach an evaluation were such, with no force).
+    double getRayEnd(int e) const {
+        return m_params.reach - (m_params.damage ? std::max(0.0, m_params.damage->getDamageDepths()[e]) : 0.0);
+    }
 
     std::unique_ptr<SearchScratch> makeSearchScratch(int numWorkers) const {
         return std::make_unique<SearchScratch>(
@@ -374,7 +383,8 @@ void ElasticFoundationContact::Impl::searchSubtree(int subtree, const RelativePo
                                                    SearchScratch::Worker& w, SearchCache& cache) const {
     const Aabb& segments_B = m_layerTree.getNodes()[m_layerSubtrees[subtree]].box;
     const auto isValid = [&](const std::shared_ptr<const SubtreeCandidates>& c) {
-        return c && calcMaxDisplacement(c->X_AB, k.X_AB, segments_B) <= kCandidateMargin;
+        return c && c->damageRevision == getDamageRevision() &&
+               calcMaxDisplacement(c->X_AB, k.X_AB, segments_B) <= kCandidateMargin;
     };
     std::shared_ptr<const SubtreeCandidates>&current = cache.subtrees[subtree], &older = cache.older[subtree];
     if (!isValid(current)) std::swap(current, older);  // the older lists, or the buffer to gather into
@@ -399,7 +409,7 @@ void ElasticFoundationContact::Impl::testCandidates(const SubtreeCandidates& c, 
         const SimTK::Vec3 dir = k.X_AB.R() * SimTK::Vec3(m_layer.normals[e]);
         const double tMin = getRayStart(e);
         RayHit best;
-        best.t = m_params.reach;
+        best.t = getRayEnd(e);
         for (int i = c.begin[j]; i < c.begin[j + 1]; ++i) {
             const int tri = c.triangles[i];
             double t;
@@ -464,7 +474,7 @@ void ElasticFoundationContact::Impl::gatherCandidates(int subtree, const Relativ
         for (int i = 0; i < 3; ++i)
             ray.invDir[i] = ray.dir[i] != 0 ? 1 / ray.dir[i] : SimTK::Infinity;
         ray.best = RayHit{};
-        ray.best.t = m_params.reach;
+        ray.best.t = getRayEnd(e);
         ray.candidates.clear();
         return ray;
     };
@@ -483,13 +493,13 @@ void ElasticFoundationContact::Impl::gatherCandidates(int subtree, const Relativ
             for (int i = L.first; i < L.first + L.count; ++i) {
                 const int e = layerOrder[i];
                 SearchScratch::Ray& ray = touch(i, e);
-                const double tMin = getRayStart(e);
-                if (TriangleBvh::enterBox(leafBox, ray.origin, ray.dir, ray.invDir, tMin, m_params.reach) ==
+                const double tMin = getRayStart(e), tMax = getRayEnd(e);
+                if (TriangleBvh::enterBox(leafBox, ray.origin, ray.dir, ray.invDir, tMin, tMax) ==
                     SimTK::Infinity)
                     continue;
                 double slack[TriangleBvh::kMaxTrianglesPerLeaf];
                 m_candidateBoxes.findRayOverlaps(R.first, R.count, ray.origin, ray.dir, ray.invDir, tMin,
-                                                 m_params.reach, slack);
+                                                 tMax, slack);
                 for (int j = R.first; j < R.first + R.count; ++j) {
                     if (!(slack[j - R.first] >= 0)) continue;
                     const int tri = rigidOrder[j];
@@ -523,6 +533,7 @@ void ElasticFoundationContact::Impl::gatherCandidates(int subtree, const Relativ
                                                  : std::make_shared<SubtreeCandidates>();
     SubtreeCandidates& c = *own;
     c.X_AB = k.X_AB;
+    c.damageRevision = getDamageRevision();
     c.slots.clear();
     c.triangles.clear();
     c.begin.assign(1, 0);
@@ -605,7 +616,7 @@ void ElasticFoundationContact::Impl::findContactsBruteForce(const RelativePose& 
         RayHit hit;
         if (m_bvh.findFirstHit(k.X_AB * m_layer.centroids[e],
                                k.X_AB.R() * SimTK::Vec3(m_layer.normals[e]), getRayStart(e),
-                               m_params.reach, RayFacing::Opposing, -1, &hit))
+                               getRayEnd(e), RayFacing::Opposing, -1, &hit))
             found.push_back(calcElementContact(e, hit, k));
     }
 }

@@ -5,7 +5,8 @@
 // For layer element e (centroid p_BC, original unit normal n_B, area A_e,
 // thickness h_e, damage depth delta_e from a DamageField it only reads):
 //   - cast a ray from p_BC along n_B, find the first rigid triangle facing it
-//     with t in [-(h_e + reach), reach]; the deflection is d = -t;
+//     with t in [-(h_e + reach), reach - max(0, delta_e)] (the segment ends
+//     `reach` past the worn surface); the deflection is d = -t;
 //   - pressure p = law((d - delta) / (h - delta))  (method.md E1-E3);
 //   - optional damping p <- p (1 + c_d ddot), ddot = -(v_rel . n) (approach rate);
 //   - slip v_t: the relative velocity of the rigid surface point at Q with
@@ -45,7 +46,7 @@ struct ContactRegions {
 struct ElasticFoundationParameters {
     FoundationMaterial material;          ///< pressure law E1-E3
     std::vector<double> thickness;        ///< undeformed layer thickness h_e (m), one per element
-    double reach = 1e-4;                  ///< ray search beyond the surfaces (m), > 0: gaps up to this are reported
+    double reach = 1e-5;                  ///< ray search beyond the worn surface (m), > 0: gaps up to this are reported
     double dampingCoefficient = 0;        ///< c_d (s/m); p scales by (1 + c_d ddot); 0 = off
     double frictionCoefficient = 0;       ///< mu (-); 0 = off
     double frictionTransitionSpeed = 1e-3;///< v_s (m/s) of the tanh regularisation, > 0
@@ -83,7 +84,7 @@ struct ElementContact {
 };
 
 /// Contact outputs at one state. Only elements whose ray meets the rigid
-/// surface within [-(h + reach), reach] are listed (ascending element
+/// surface within [-(h + reach), reach - max(0, delta)] are listed (ascending element
 /// index); every other element has no rigid surface in reach, zero pressure
 /// and zero slip. Storage and cost follow the contact, not the mesh.
 struct ContactReport {

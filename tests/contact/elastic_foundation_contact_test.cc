@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "indenter/sphere_indenter.h"
 #include "mesh/implant_geometry.h"
@@ -157,7 +158,69 @@ TEST(ElasticFoundationContact, DamageOffsetFollowsE2AndCommitsRefresh) {
         EXPECT_NEAR(c.pressure, expected, 1e-9 * kK * d / h) << c.element;
         zero += c.pressure == 0;
     }
-    EXPECT_EQ(zero, layer.getNumElements() - 34);  // delta_e < d for e <= 33
+    EXPECT_EQ(r.total.numInContact, 34);  // delta_e < d for e <= 33
+    EXPECT_EQ(zero, static_cast<int>(r.proximity.size()) - 34);
+}
+
+TEST(ElasticFoundationContact, AWornElementIsListedWithinReachOfItsWornSurface) {
+    // A rigid plane d = 50 um into the unworn surface, element e worn by
+    // delta_e = 1.5 e um, reach 12 um: a ray ends reach past its worn
+    // surface, so e is listed iff d - delta_e > -reach (e <= 41), in contact
+    // iff delta_e < d (e <= 33); the uncached search agrees to the bit.
+    const double h = 0.006, d = 5e-5, reach = 1.2e-5;
+    const SurfaceMesh layer = makeRectangleMesh(0.01, 0.01, 5, 5);
+    auto damage = std::make_shared<DamageField>(layer.getNumElements());
+    DamageState worn(layer.getNumElements());
+    for (int e = 0; e < layer.getNumElements(); ++e) worn.wearDepth[e] = 1.5e-6 * e;
+    damage->commit(worn);
+    ElasticFoundationParameters p = makeParams(layer, h);
+    p.damage = damage;
+    p.reach = reach;
+    FreeBodiesRig rig(makeFlipped(makeRectangleMesh(0.02, 0.02, 2, 2)), layer, p);
+    const SimTK::State s = rig.makeState(SimTK::Transform(SimTK::Vec3(0, 0, -d)));
+    const ContactReport& r = rig.contact->getContactReport(s);
+    ASSERT_EQ(r.proximity.size(), 42u);
+    for (int e = 0; e < 42; ++e) {
+        const ElementContact& c = r.proximity[e];
+        EXPECT_EQ(c.element, e);
+        EXPECT_NEAR(c.deflection, d, 1e-18);
+        EXPECT_EQ(c.isInContact(), e <= 33) << e;
+    }
+    EXPECT_EQ(r.total.numInContact, 34);
+    expectSameReport(r, rig.contact->calcContactReportUncached(s), "worn plate");
+}
+
+TEST(ElasticFoundationContact, CandidatesGatheredBeforeTheDamageChangedAreGatheredAfresh) {
+    // Worn segments are shorter: lists gathered on a worn insert lack the
+    // triangles an unworn one's rays reach. At one pose, through a wear of
+    // 0.1 mm and back to none, every report equals the uncached search and
+    // each change of the damage gathers afresh.
+    const ImplantMeshes implant = makeCruciateRetainingImplant(CruciateRetainingImplantSpec{});
+    const double H = CruciateRetainingImplantSpec{}.calcFlexionAxisHeight();
+    auto damage = std::make_shared<DamageField>(implant.insertSurface.getNumElements());
+    ElasticFoundationParameters p = makeImplantParams(implant);
+    p.numThreads = 1;
+    p.damage = damage;
+    FreeBodiesRig rig(implant.femoral, implant.insertSurface, p);
+    SimTK::State s = rig.system.getDefaultState();
+    rig.rigid.setQToFitTransform(s, SimTK::Transform(SimTK::Rotation(-0.2, SimTK::YAxis),
+                                                     SimTK::Vec3(0, 0, H - 1.5e-4)));
+    rig.system.realize(s, SimTK::Stage::Velocity);
+    DamageState state(implant.insertSurface.getNumElements());
+    int inContact = -1;
+    for (double depth : {0.0, 1e-4, 0.0}) {
+        std::fill(state.wearDepth.begin(), state.wearDepth.end(), depth);
+        damage->commit(state);
+        const long before = rig.contact->getNumSubtreeSearches();
+        const ContactReport& cached = rig.contact->getContactReport(s);
+        EXPECT_GT(rig.contact->getNumSubtreeSearches(), before) << depth;
+        expectSameReport(cached, rig.contact->calcContactReportUncached(s), "wear " + std::to_string(depth));
+        if (depth > 0) {
+            EXPECT_LT(cached.total.numInContact, inContact);
+        }
+        inContact = cached.total.numInContact;
+        EXPECT_GT(inContact, 20) << depth;
+    }
 }
 
 TEST(ElasticFoundationContact, SphereMatchesClosedFormUnderRefinement) {
@@ -408,12 +471,21 @@ TEST(ElasticFoundationContact, ReusedCandidatesEqualTheUncachedSearchOnTheImplan
     // The femur rolls over the insert as a solver moves it: flexion steps of
     // 0.3 deg (about 0.15 mm at the condyles, more than the candidates'
     // 0.05 mm margin), each followed by Newton-sized nudges of 1 to 40 um and
-    // 0.01 to 0.5 mrad, some within the margin, some beyond it.
+    // 0.01 to 0.5 mrad, some within the margin, some beyond it. On the
+    // unworn insert (one thread and two) and on one worn by 0 to 0.1 mm, a
+    // different depth on neighbouring elements (the rays end past it).
     const ImplantMeshes implant = makeCruciateRetainingImplant(CruciateRetainingImplantSpec{});
     const double H = CruciateRetainingImplantSpec{}.calcFlexionAxisHeight();
-    for (int threads : {1, 2}) {
+    for (const auto& [threads, worn] : {std::pair{1, false}, std::pair{2, false}, std::pair{1, true}}) {
         ElasticFoundationParameters p = makeImplantParams(implant);
         p.numThreads = threads;
+        if (worn) {
+            DamageState worn(implant.insertSurface.getNumElements());
+            for (int e = 0; e < worn.getNumElements(); ++e) worn.wearDepth[e] = 5e-5 * (e % 3);
+            auto damage = std::make_shared<DamageField>(worn.getNumElements());
+            damage->commit(worn);
+            p.damage = damage;
+        }
         FreeBodiesRig rig(implant.femoral, implant.insertSurface, p);
         std::mt19937 rng(5);
         std::uniform_real_distribution<double> u(-1, 1);
@@ -434,7 +506,7 @@ TEST(ElasticFoundationContact, ReusedCandidatesEqualTheUncachedSearchOnTheImplan
                 inContact += cached.total.numInContact;
             }
         }
-        EXPECT_GT(inContact, 12 * 6 * 100);
+        EXPECT_GT(inContact, 12 * 6 * (worn ? 50 : 100));
         // Both paths ran, and most subtrees were reused.
         EXPECT_GT(rig.contact->getNumSubtreeSearches(), 12);
         EXPECT_GT(rig.contact->getNumSubtreeReuses(), rig.contact->getNumSubtreeSearches());
