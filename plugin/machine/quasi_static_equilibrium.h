@@ -47,7 +47,9 @@
 // cycle before (CyclePoses: the last simulation's, on a surface that has
 // worn a little since), from that cycle's pose at this frame shifted by how
 // far the last frame lies from its own, inside a trust region per axis centred on
-// the last frame (its maximum speed times the time between frames). A start
+// the last frame (its maximum speed times the time between frames; for a
+// start from the cycle before, widened to span as much around that start,
+// which the equilibrium reached then). A start
 // with nothing in contact (the femur clear of the insert: a J-curve's
 // shorter posterior radius coming round between frames far apart) gives
 // Newton no stiffness along the load: the seat axis first moves alone to
@@ -194,8 +196,11 @@ private:
     /// frames, kept when the step is halved (the trust region stays one
     /// frame's: a halved step may still follow a jump of the equilibrium,
     /// e.g. IE snapping across its free zone when the torque reverses).
+    /// `guessWasReached`: the guess is the cycle before's pose (shifted), an
+    /// equilibrium reached then; the trust region also spans one frame's
+    /// region around it (not the halved steps' regions).
     void advance(SimTK::State& s, double t, double frameTime, double frameStep, int depth,
-                 const std::vector<double>* guess = nullptr) const;
+                 const std::vector<double>* guess = nullptr, bool guessWasReached = false) const;
     /// The last fallback, at the deepest halving, where Newton and the
     /// relaxation stall with the stiffness negative along a mode (a worn
     /// low-conformity insert that the in-vivo IE torque turns towards its

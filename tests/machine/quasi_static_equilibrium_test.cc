@@ -234,6 +234,32 @@ TEST(QuasiStaticEquilibrium, AFrameBeyondItsTrustRegionIsReachedByHalvingTheStep
     EXPECT_LT(simulateCycleLike(held, n, free, reference), 20);
 }
 
+// The same frames, given the cycle before: its pose at a frame is an
+// equilibrium the halvings reached, so the trust region spans one frame's
+// around it too, and the frame starts there instead of being halved again
+// every simulation (low conformity with the ISO in-vivo-like loads at 12
+// frames: 800 -> 98 contact evaluations a simulation).
+TEST(QuasiStaticEquilibrium, AFrameTheCycleBeforeReachedBeyondItsTrustRegionIsNotHalvedAgain) {
+    const int n = 20;
+    LoadedSphere free;
+    const std::vector<SimTK::State> reference = free.equilibrium->simulateCycle(free.equilibrium->findStaticPose(), n, 1.0);
+    double fastest = 0;  // m/s
+    for (const SimTK::State& s : reference) fastest = std::max(fastest, std::abs(free.slider.getOneU(s, 0)));
+    LoadedSphere held(fastest / 3);
+    const SimTK::State start = held.equilibrium->findStaticPose();
+    CyclePoses poses;
+    long before = held.contact->getNumEvaluations();
+    held.equilibrium->simulateCycle(start, n, 1.0, nullptr, &poses);
+    const long halved = held.contact->getNumEvaluations() - before;
+    before = held.contact->getNumEvaluations();
+    const std::vector<SimTK::State> second = held.equilibrium->simulateCycle(start, n, 1.0, &poses);
+    const long warm = held.contact->getNumEvaluations() - before;
+    for (int i = 0; i < n; ++i)
+        EXPECT_NEAR(held.slider.getOneQ(second[i], 0), free.slider.getOneQ(reference[i], 0), 2e-7) << "frame " << i;
+    EXPECT_GT(halved, 4 * n);  // the first cycle halved its frames
+    EXPECT_LT(warm, 2 * n);    // about one evaluation a frame (22; 190 when the region is the last frame's only)
+}
+
 // Far from equilibrium a step must lower V, unless no step does even at a
 // damping of 0.1: then the residual decides. Here V misses the load (for the
 // solver it is a non-conservative force), so V falls only as the sphere
