@@ -132,6 +132,13 @@ double simulateCycleLike(LoadedSphere& rig, int n, const LoadedSphere& reference
     return evaluationsPerFrame;
 }
 
+// The slider's fastest rate over `frames` (m/s).
+double calcFastestRate(const LoadedSphere& rig, const std::vector<SimTK::State>& frames) {
+    double fastest = 0;
+    for (const SimTK::State& s : frames) fastest = std::max(fastest, std::abs(rig.slider.getOneU(s, 0)));
+    return fastest;
+}
+
 // The sphere of LoadedSphere on a lateral slider x as well, free (the flat
 // layer gives it no stiffness) within a play of +-kPlay, and walled in
 // beyond it by a restraint of kWall: flat-on-flat condyles' ML between the
@@ -226,9 +233,7 @@ TEST(QuasiStaticEquilibrium, AFrameBeyondItsTrustRegionIsReachedByHalvingTheStep
     const int n = 20;
     LoadedSphere free;
     const std::vector<SimTK::State> reference = free.equilibrium->simulateCycle(free.equilibrium->findStaticPose(), n, 1.0);
-    double fastest = 0;  // m/s
-    for (const SimTK::State& s : reference) fastest = std::max(fastest, std::abs(free.slider.getOneU(s, 0)));
-    LoadedSphere held(fastest / 3);
+    LoadedSphere held(calcFastestRate(free, reference) / 3);
     // Each frame at most 3x as far as its region: two halvings, each half
     // a solve of a few iterations.
     EXPECT_LT(simulateCycleLike(held, n, free, reference), 20);
@@ -243,9 +248,7 @@ TEST(QuasiStaticEquilibrium, AFrameTheCycleBeforeReachedBeyondItsTrustRegionIsNo
     const int n = 20;
     LoadedSphere free;
     const std::vector<SimTK::State> reference = free.equilibrium->simulateCycle(free.equilibrium->findStaticPose(), n, 1.0);
-    double fastest = 0;  // m/s
-    for (const SimTK::State& s : reference) fastest = std::max(fastest, std::abs(free.slider.getOneU(s, 0)));
-    LoadedSphere held(fastest / 3);
+    LoadedSphere held(calcFastestRate(free, reference) / 3);
     const SimTK::State start = held.equilibrium->findStaticPose();
     CyclePoses poses;
     long before = held.contact->getNumEvaluations();
