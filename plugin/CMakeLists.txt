@@ -4,6 +4,7 @@ add_library(kneewear
   common/fnv1a.cc
   common/subprocess.cc
   common/installation.cc
+  common/message_text.cc
   units/units.cc
   mesh/surface_mesh.cc
   mesh/ply_header.cc

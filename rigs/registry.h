@@ -53,9 +53,17 @@ std::unique_ptr<Rig> makeRig(const Study& study, std::vector<std::string>* warni
 
 /// Loads the rig plug-in at `path` (dlopen) and calls its registration: the
 /// rigs it adds are then found by name like the built-in ones. Returns their
-/// names. InputError naming the path if the library cannot be loaded, has no
+/// names. Loading is the caller's decision: a plug-in is arbitrary code that
+/// runs with the user's rights (its constructors run inside dlopen, before
+/// any check of it), so only a user's own command line may call this
+/// (--plugin, or loadStudyPlugins with consent). InputError naming the path
+/// if it is not a regular file, if it or its folder is writable by group or
+/// others (anyone could change what runs), if it cannot be loaded, has no
 /// KNEEWEAR_RIG_PLUGIN entry points, was built against another kneewear
-/// version, or registers no rig. Loading the same path twice is a no-op.
+/// version, throws from its registration (any type) or registers no rig.
+/// A plug-in that ends the process while it loads (exit() in a constructor)
+/// ends it with exit status 2 and a message naming the file. Loading the
+/// same path twice is a no-op.
 std::vector<std::string> loadRigPlugin(const std::string& path);
 
 /// Where a plug-in named `name` is: a name with a '/' is a path (relative to
@@ -63,6 +71,22 @@ std::vector<std::string> loadRigPlugin(const std::string& path);
 /// folder of $KNEEWEAR_PLUGIN_PATH (':'-separated), then in `folder`.
 /// InputError listing where it looked if it is nowhere.
 std::string findRigPlugin(const std::string& name, const std::string& folder);
+
+/// Whether `path` lies in a folder the user listed in $KNEEWEAR_PLUGIN_PATH
+/// (so its loading is the user's decision, whoever names it).
+bool isOnPluginPath(const std::string& path);
+
+/// A study's `plugins` (from its file, a sweep's `set` or --set): found
+/// relative to the study's folder, then loaded only if `allowed` (the user
+/// gave --allow-plugins) or each lies in a $KNEEWEAR_PLUGIN_PATH folder.
+/// Every entry is checked before any is loaded: without consent,
+/// InputError naming the study, the field, the library and how to allow it.
+void loadStudyPlugins(const Study& study, bool allowed);
+
+/// The InputError loadStudyPlugins throws without consent, if `study`
+/// names a plug-in that needs it; for callers that check before they start
+/// work (a sweep, before its variants). Nothing is loaded.
+void checkStudyPluginConsent(const Study& study, bool allowed);
 
 }  // namespace kneewear
 

@@ -87,17 +87,22 @@ kneewear_add_test(restraint_spring_test machine/restraint_spring_test.cc)
 kneewear_add_test(quasi_static_equilibrium_test machine/quasi_static_equilibrium_test.cc)
 kneewear_add_test(pseudo_transient_test machine/pseudo_transient_test.cc)
 target_link_libraries(pseudo_transient_test PRIVATE Eigen3::Eigen)  # the kernel's interface (an internal header)
-# Plug-ins the registry must refuse: built for another version, registering nothing.
-add_library(test_plugin_other_version MODULE rigs/plugins/bad_plugins.cc)
-target_compile_definitions(test_plugin_other_version PRIVATE KNEEWEAR_TEST_OTHER_VERSION)
-add_library(test_plugin_registers_nothing MODULE rigs/plugins/bad_plugins.cc)
-target_compile_definitions(test_plugin_registers_nothing PRIVATE KNEEWEAR_TEST_REGISTERS_NOTHING
-  KNEEWEAR_TEST_THIS_VERSION="${PROJECT_VERSION}")
+# Plug-ins the registry must refuse: built for another version, registering
+# nothing, a NULL version, a registration that throws an int, exit() in a
+# constructor (tests/rigs/plugins/bad_plugins.cc).
+set(bad_plugins other_version registers_nothing null_version throws_int exits)
+foreach(kind ${bad_plugins})
+  add_library(test_plugin_${kind} MODULE rigs/plugins/bad_plugins.cc)
+  string(TOUPPER ${kind} define)
+  target_compile_definitions(test_plugin_${kind} PRIVATE KNEEWEAR_TEST_${define}
+    KNEEWEAR_TEST_THIS_VERSION="${PROJECT_VERSION}")
+endforeach()
 kneewear_add_test(registry_test rigs/registry_test.cc)
-add_dependencies(registry_test test_plugin_other_version test_plugin_registers_nothing)
-target_compile_definitions(registry_test PRIVATE
-  KNEEWEAR_TEST_PLUGIN_OTHER_VERSION="$<TARGET_FILE:test_plugin_other_version>"
-  KNEEWEAR_TEST_PLUGIN_REGISTERS_NOTHING="$<TARGET_FILE:test_plugin_registers_nothing>")
+foreach(kind ${bad_plugins})
+  add_dependencies(registry_test test_plugin_${kind})
+  string(TOUPPER ${kind} define)
+  target_compile_definitions(registry_test PRIVATE KNEEWEAR_TEST_PLUGIN_${define}="$<TARGET_FILE:test_plugin_${kind}>")
+endforeach()
 kneewear_add_test(iso14243_station_test rigs/iso14243/iso14243_station_test.cc slow)
 kneewear_add_test(study_inputs_test io/study_inputs_test.cc)
 kneewear_add_test(osim_import_test io/osim_import_test.cc)
@@ -119,6 +124,10 @@ add_test(NAME kneewear_run_output_folder_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_folder.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/output_folder)
 set_tests_properties(kneewear_run_output_folder_errors PROPERTIES LABELS unit TIMEOUT 300)
+add_test(NAME kneewear_plugin_consent
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_consent.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/plugin_consent $<TARGET_FILE_DIR:test_plugin_registers_nothing>)
+set_tests_properties(kneewear_plugin_consent PROPERTIES LABELS unit TIMEOUT 300)
 add_test(NAME kneewear_check
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/check)

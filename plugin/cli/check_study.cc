@@ -12,12 +12,10 @@
 namespace kneewear::cli {
 
 int runCheck(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
-             bool json, bool skipFigure, const std::vector<std::string>& plugins, std::ostream& out) {
-    namespace fs = std::filesystem;
+             bool json, bool skipFigure, const PluginOptions& plugins, std::ostream& out) {
     const auto start = std::chrono::steady_clock::now();
     const Study study = readStudy(studyPath, overrides);
-    loadRigPlugins(study.plugins, fs::absolute(studyPath).parent_path().string());
-    loadRigPlugins(plugins, fs::current_path().string());
+    loadPluginsOf(study, plugins);
     std::vector<std::string> warnings;
     const std::unique_ptr<Rig> rig = makeRig(study, &warnings);
     const StudyCheck check = checkStudy(study, *rig, warnings, outDir, skipFigure, start);

@@ -11,6 +11,15 @@
 
 namespace kneewear::cli {
 
+/// The rig plug-ins a command may load, as its user said on the command
+/// line: the libraries of `--plugin` (always loaded), and whether the
+/// study's own `plugins` list may load (`--allow-plugins`; rigs/registry.h
+/// loadStudyPlugins).
+struct PluginOptions {
+    std::vector<std::string> paths;
+    bool allowStudyPlugins = false;
+};
+
 /// Sphere-indenter contact demo: static equilibrium under a load, printed
 /// against the closed form.
 int runContactDemo(double loadNewtons, int layerCells, std::ostream& out);
@@ -37,7 +46,7 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
 /// `threads`: per contact evaluation, 0 for one per processor (Study::threads).
 /// `overrides`: `--set SECTION.FIELD=VALUE` (readStudy).
 int runStudy(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
-             const StudyRunOptions& options, int threads, const std::vector<std::string>& plugins, std::ostream& out);
+             const StudyRunOptions& options, int threads, const PluginOptions& plugins, std::ostream& out);
 
 /// `kneewear calibrate wear`: fits a cross-shear wear law's constants to the
 /// pin-on-plate tests of a calibration file, prints the fit and writes the
@@ -48,7 +57,7 @@ int runWearCalibration(const std::string& calibrationPath, const std::string& ou
 /// reports it (run/study_check.h) into `outDir`, as text or JSON on `out`.
 /// No static pose ends in std::runtime_error (exit 1) after the report.
 int runCheck(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
-             bool json, bool skipFigure, const std::vector<std::string>& plugins, std::ostream& out);
+             bool json, bool skipFigure, const PluginOptions& plugins, std::ostream& out);
 
 /// `kneewear import osim`: writes the study of an OpenSim JAM knee model
 /// (io/osim/osim_import.h); without options.waveforms, the rig's example
@@ -63,6 +72,7 @@ struct SweepOptions {
     bool dryRun = false;       ///< --slurm: write the files, print sbatch's arguments, submit nothing
     bool retryFailed = false;  ///< run failed variants again (done ones are always skipped)
     bool skipFigures = false;  ///< no figures of results.csv
+    bool allowPlugins = false; ///< --allow-plugins: the variants may load their study's plug-ins
 };
 
 /// `kneewear sweep SWEEP --out DIR`: runs (or submits) the variants still to
@@ -80,6 +90,10 @@ int runSweepTask(const std::string& dir, int submission, int task, std::ostream&
 /// Loads rig plug-ins (paths or file names, rigs/registry.h findRigPlugin)
 /// relative to `folder`.
 void loadRigPlugins(const std::vector<std::string>& names, const std::string& folder);
+
+/// A study and the plug-ins it may load: `plugins.paths` (relative to the
+/// working directory), then the study's own `plugins` if the user allowed them.
+void loadPluginsOf(const Study& study, const PluginOptions& plugins);
 
 /// Lists the registered rigs (after loading `plugins`), one line each, with
 /// their example studies.

@@ -11,6 +11,11 @@ void loadRigPlugins(const std::vector<std::string>& names, const std::string& fo
     for (const std::string& name : names) loadRigPlugin(findRigPlugin(name, folder));
 }
 
+void loadPluginsOf(const Study& study, const PluginOptions& plugins) {
+    loadRigPlugins(plugins.paths, std::filesystem::current_path().string());
+    loadStudyPlugins(study, plugins.allowStudyPlugins);
+}
+
 int runListRigs(const std::vector<std::string>& plugins, std::ostream& out) {
     loadRigPlugins(plugins, std::filesystem::current_path().string());
     size_t width = 0;

@@ -19,6 +19,10 @@ namespace {
 
 constexpr int kExitFailure = 1, kExitBadInput = 2;
 
+constexpr const char* kAllowPluginsHelp =
+    "Let the study's `plugins` (or --set's, or a sweep's) load: a plug-in is arbitrary code that runs with your "
+    "rights, so a study you were sent cannot load one without this";
+
 // A number > 0 and at most `max`, with a message in the option's terms
 // (CLI11's PositiveNumber prints DBL_MAX with all its digits).
 CLI::Validator positiveUpTo(double max) {
@@ -50,7 +54,7 @@ int main(int argc, char** argv) {
     std::string study = kneewear::getDataDirectory() + "/rigs/amti/default.toml", runOut = "kneewear-out";
     kneewear::StudyRunOptions runOptions;
     int runThreads = 0;
-    std::vector<std::string> runPlugins;
+    kneewear::cli::PluginOptions runPlugins;
     std::vector<std::string> runOverrides;
     run->add_option("study", study, "Study file (.toml or .json)");
     run->add_option("--set", runOverrides,
@@ -61,8 +65,9 @@ int main(int argc, char** argv) {
     run->add_flag("--overwrite", runOptions.overwrite,
                   "Remove an earlier run's result files from the folder first (without it such a folder is refused)");
     run->add_flag("--no-figures", runOptions.skipFigures, "Write no PNG figures (scripts/plot_knee.py can make them later)");
-    run->add_option("--plugin", runPlugins,
+    run->add_option("--plugin", runPlugins.paths,
                     "Rig plug-in to load (a shared library; a bare name is searched on KNEEWEAR_PLUGIN_PATH); repeatable");
+    run->add_flag("--allow-plugins", runPlugins.allowStudyPlugins, kAllowPluginsHelp);
     run->add_option("--threads", runThreads,
                     "Threads per contact evaluation (0: one per processor); results do not depend on it")
         ->check(CLI::Range(0, 256));
@@ -75,14 +80,15 @@ int main(int argc, char** argv) {
         "check", "Loads and places a study's implant, solves its static pose and reports it, in seconds (no cycles)");
     std::string checkStudy = kneewear::getDataDirectory() + "/rigs/amti/default.toml", checkOut = "kneewear-check";
     bool checkJson = false, checkNoFigure = false;
-    std::vector<std::string> checkPlugins;
+    kneewear::cli::PluginOptions checkPlugins;
     std::vector<std::string> checkOverrides;
     check->add_option("study", checkStudy, "Study file (.toml or .json)");
     check->add_option("--set", checkOverrides, "SECTION.FIELD=VALUE, as for run; repeatable")->allow_extra_args(false);
     check->add_option("--out", checkOut, "Folder for check.json, the element files and check.png (created)");
     check->add_flag("--json", checkJson, "Print the report as JSON");
     check->add_flag("--no-figures", checkNoFigure, "Draw no check.png");
-    check->add_option("--plugin", checkPlugins, "Rig plug-in to load first; repeatable");
+    check->add_option("--plugin", checkPlugins.paths, "Rig plug-in to load first; repeatable");
+    check->add_flag("--allow-plugins", checkPlugins.allowStudyPlugins, kAllowPluginsHelp);
 
     CLI::App* import = app.add_subcommand("import", "Writes a study from another tool's model");
     import->require_subcommand(1);
@@ -186,6 +192,7 @@ int main(int argc, char** argv) {
     sweep->add_flag("--dry-run", sweepOptions.dryRun, "With --slurm: write the batch files, submit nothing");
     sweep->add_flag("--retry-failed", sweepOptions.retryFailed, "Run failed variants again");
     sweep->add_flag("--no-figures", sweepOptions.skipFigures, "No figures of results.csv");
+    sweep->add_flag("--allow-plugins", sweepOptions.allowPlugins, kAllowPluginsHelp);
     CLI::App* sweepStatus = sweep->add_subcommand("status", "Counts a sweep folder's variants by state");
     sweepStatus->add_option("dir", sweepDir, "Sweep folder")->required();
     CLI::App* sweepCollect = sweep->add_subcommand("collect", "Writes results.csv and figures of a sweep folder");

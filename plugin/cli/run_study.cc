@@ -11,12 +11,10 @@
 namespace kneewear::cli {
 
 int runStudy(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
-             const StudyRunOptions& options, int threads, const std::vector<std::string>& plugins, std::ostream& out) {
-    namespace fs = std::filesystem;
+             const StudyRunOptions& options, int threads, const PluginOptions& plugins, std::ostream& out) {
     Study study = readStudy(studyPath, overrides);
     study.threads = threads;
-    loadRigPlugins(study.plugins, fs::absolute(studyPath).parent_path().string());
-    loadRigPlugins(plugins, fs::current_path().string());
+    loadPluginsOf(study, plugins);
     std::vector<std::string> warnings;
     const std::unique_ptr<Rig> rig = makeRig(study, &warnings);
     for (const std::string& w : warnings) std::cerr << "kneewear: warning: " << w << '\n';

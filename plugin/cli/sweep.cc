@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cli/commands.h"
+#include "registry.h"
 #include "run/figures.h"
 #include "sweep/sweep_runner.h"
 
@@ -27,15 +28,29 @@ std::string collect(const SweepFolder& folder, bool skipFigures, std::ostream& o
     return {};
 }
 
+// Refuses, before any variant starts, a sweep whose study (or a variant's
+// `set` of `plugins`) names a plug-in the user did not allow.
+void checkPluginConsent(const SweepSpec& spec, bool allowed) {
+    checkStudyPluginConsent(readStudy(spec.study, spec.overrides), allowed);
+    for (const SweepVariant& v : makeSweepVariants(spec))
+        for (const std::string& o : v.overrides)
+            if (o.rfind("plugins", 0) == 0) {
+                checkStudyPluginConsent(readStudy(spec.study, v.overrides), allowed);
+                break;
+            }
+}
+
 }  // namespace
 
 int runSweep(const std::string& sweepPath, const std::string& outDir, const SweepOptions& options, std::ostream& out) {
-    const SweepFolder folder(outDir, readSweep(sweepPath));
+    const SweepSpec spec = readSweep(sweepPath);
+    checkPluginConsent(spec, options.allowPlugins);
+    const SweepFolder folder(outDir, spec);
     const std::vector<SweepVariant> todo = folder.findVariantsToRun(options.retryFailed);
     out << "kneewear sweep: " << folder.getVariants().size() << " variants in " << folder.getDirectory() << ", "
         << todo.size() << " to run\n";
     if (options.slurm) {
-        const SlurmSubmission sub = prepareSlurmSubmission(folder, todo, getOwnExecutable(), options.dryRun);
+        const SlurmSubmission sub = prepareSlurmSubmission(folder, todo, getOwnExecutable(), options.dryRun, options.allowPlugins);
         if (sub.tasks == 0) {
             out << "kneewear sweep: nothing to submit\n";
             return 0;
@@ -52,7 +67,7 @@ int runSweep(const std::string& sweepPath, const std::string& outDir, const Swee
             << " follows it, kneewear sweep collect " << folder.getDirectory() << " gathers it\n";
         return 0;
     }
-    const int failed = runSweepLocally(folder, todo, options.jobs, getOwnExecutable());
+    const int failed = runSweepLocally(folder, todo, options.jobs, getOwnExecutable(), options.allowPlugins);
     const std::string figureError = collect(folder, options.skipFigures, out);
     out << describeSweepStatus(folder);
     std::string error = figureError;

@@ -153,7 +153,10 @@ void applyOverride(json& root, const std::string& file, const std::string& overr
         if (!next.is_object()) fail("'" + path[i] + "' is a value, not a table");
         node = &next;
     }
-    (*node)[path.back()] = value;
+    json& target = (*node)[path.back()];
+    // A table merges into the table the file gives (--set 'evolution={interval_Mc=0.05}' keeps its method).
+    if (value.is_object() && target.is_object()) target.merge_patch(value);
+    else target = value;
 }
 
 }  // namespace

@@ -108,7 +108,8 @@ struct Study {
 /// "station.ap.control=load") replace or add fields as if the file said so:
 /// VALUE is read as a TOML value (0.5, true, "text", [1, 2, 3], { ... }),
 /// or as a string when it is not one (a path), then typed and checked with
-/// the file's fields; relative paths resolve against the study's folder.
+/// the file's fields; relative paths resolve against the study's folder. A
+/// table value merges into the table the file gives (its other fields stay).
 Study readStudy(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// The study as run, in the file's units (for summary.json and fingerprints).

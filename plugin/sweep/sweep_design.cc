@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <random>
+#include <set>
+#include <sstream>
 
 #include "common/input_error.h"
 #include "io/study_section.h"
@@ -85,6 +88,14 @@ SweepVariable readVariable(const json& j, const std::string& file, size_t index)
             if (!std::isfinite(d.a) || !(d.b > 0) || (d.kind == SweepDistribution::Kind::LogNormal && !(d.a > 0)))
                 failSweep(file, where, "needs a mean and an sd > 0 (and a mean > 0 for log-normal)",
                           "Give them in the field's units");
+            // Parameters near the ends of the doubles draw 0, infinity or
+            // subnormals (a wear factor of 0 in every variant): refused.
+            for (const double u : {calcUnitInterval(0), 0.5, calcUnitInterval(~std::uint64_t(0))}) {
+                const double x = d.calcQuantile(u);
+                if (!std::isfinite(x) || (d.kind == SweepDistribution::Kind::LogNormal && !std::isnormal(x)))
+                    failSweep(file, where, "draws " + formatTomlNumber(x) + " at probability " + formatTomlNumber(u),
+                              "Its mean and sd are beyond what a double holds: give them in the field's units");
+            }
         }
         v.cases = {{"", {field + "="}}};  // the value is appended per draw
     }
@@ -112,6 +123,52 @@ std::string formatTomlNumber(double x) {
     return s;
 }
 
+namespace {
+
+// The fields a variable sets, over all its cases ("wear.factor_mm3_per_Nm").
+std::set<std::string> findFieldsSet(const SweepVariable& v) {
+    std::set<std::string> fields;
+    for (const SweepCase& c : v.cases)
+        for (const std::string& o : c.overrides) fields.insert(o.substr(0, o.find('=')));
+    return fields;
+}
+
+// Two variables that set one field (or a table and a field inside it) would
+// attribute the effect of the last one applied to both: refused.
+void checkVariablesSetDistinctFields(const SweepSpec& spec) {
+    auto within = [](const std::string& a, const std::string& b) {
+        return a == b || (b.size() > a.size() && b.compare(0, a.size(), a) == 0 && b[a.size()] == '.');
+    };
+    for (size_t i = 0; i < spec.variables.size(); ++i)
+        for (size_t k = i + 1; k < spec.variables.size(); ++k)
+            for (const std::string& a : findFieldsSet(spec.variables[i]))
+                for (const std::string& b : findFieldsSet(spec.variables[k]))
+                    if (within(a, b) || within(b, a))
+                        failSweep(spec.source, "variables[" + std::to_string(k) + "]",
+                                  "sets '" + b + "', which variables[" + std::to_string(i) + "] sets too ('" + a + "')",
+                                  "Each field belongs to one variable (results.csv attributes its effect to it): "
+                                  "merge them into one variable's cases");
+}
+
+// Every design is capped as random ones are (samples <= kMaxSweepVariants):
+// a grid's count is the product of its lists', checked without overflow.
+void checkVariantCount(const SweepSpec& spec) {
+    double count = 1;
+    if (spec.design == SweepSpec::Design::List) count = static_cast<double>(spec.variables[0].cases.size());
+    else if (spec.design == SweepSpec::Design::Grid)
+        for (const SweepVariable& v : spec.variables) count *= static_cast<double>(v.cases.size());
+    else count = spec.samples;
+    if (count > kMaxSweepVariants) {
+        std::ostringstream n;
+        n << std::setprecision(15) << count;
+        failSweep(spec.source, "variables", "make " + n.str() + " variants",
+                  "A sweep holds at most " + std::to_string(kMaxSweepVariants) +
+                      " variants; split it, or use a random design with fewer samples");
+    }
+}
+
+}  // namespace
+
 SweepSpec readSweep(const std::string& path) {
     namespace fs = std::filesystem;
     const json root = readTableFile(path, "sweep", kExample);
@@ -131,7 +188,7 @@ SweepSpec readSweep(const std::string& path) {
                   : design == "monte-carlo" ? SweepSpec::Design::MonteCarlo
                                             : SweepSpec::Design::LatinHypercube;
     const bool random = spec.design == SweepSpec::Design::MonteCarlo || spec.design == SweepSpec::Design::LatinHypercube;
-    spec.samples = top.integer("samples", 0, 0, 100000);
+    spec.samples = top.integer("samples", 0, 0, kMaxSweepVariants);
     if (random != (spec.samples > 0))
         failSweep(path, "samples", "= " + std::to_string(spec.samples) + " with design \"" + design + "\"",
                   random ? "A random design needs samples >= 1" : "Only monte-carlo and latin-hypercube take samples");
@@ -155,6 +212,8 @@ SweepSpec readSweep(const std::string& path) {
                           std::to_string(spec.variables[0].cases.size()),
                       "A list design takes the lists together: give them equal lengths (or use design = \"grid\")");
     }
+    checkVariantCount(spec);
+    checkVariablesSetDistinctFields(spec);
     const json slurm = top.sub("slurm");
     StudySection s(slurm, "slurm", path);
     spec.slurm.partition = s.text("partition", "");

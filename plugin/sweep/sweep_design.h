@@ -24,6 +24,10 @@
 
 namespace kneewear {
 
+/// The most variants a sweep may make, whatever its design (a grid's is the
+/// product of its lists'): more is refused, naming the count.
+constexpr int kMaxSweepVariants = 100000;
+
 /// One draw's law (random designs).
 struct SweepDistribution {
     enum class Kind { Uniform, Normal, LogNormal } kind = Kind::Uniform;

@@ -213,7 +213,8 @@ std::vector<SweepVariant> SweepFolder::findVariantsToRun(bool retryFailed) const
     return out;
 }
 
-VariantStatus SweepFolder::runVariant(const SweepVariant& v, const std::string& kneewear, int threads) const {
+VariantStatus SweepFolder::runVariant(const SweepVariant& v, const std::string& kneewear, int threads,
+                                      bool allowPlugins) const {
     const fs::path dir(m_dir), out = dir / "variants" / v.name, log = dir / "logs" / (v.name + ".log");
     const fs::path marker = dir / "status" / (v.name + ".json");
     fs::remove(marker);
@@ -223,6 +224,7 @@ VariantStatus SweepFolder::runVariant(const SweepVariant& v, const std::string& 
     for (const std::string& o : v.overrides) argv.insert(argv.end(), {"--set", o});
     argv.insert(argv.end(), {"--out", out.string(), "--threads", std::to_string(threads)});
     if (!m_spec.figures) argv.push_back("--no-figures");
+    if (allowPlugins) argv.push_back("--allow-plugins");
     // An unfinished or failed earlier attempt continues from its checkpoint.
     argv.push_back(fs::exists(out / "checkpoint.json") ? "--resume" : "--overwrite");
     const auto start = std::chrono::steady_clock::now();
@@ -247,7 +249,7 @@ VariantStatus SweepFolder::runVariant(const SweepVariant& v, const std::string& 
 }
 
 int runSweepLocally(const SweepFolder& folder, const std::vector<SweepVariant>& variants, int jobs,
-                    const std::string& kneewear) {
+                    const std::string& kneewear, bool allowPlugins) {
     const int processors = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     jobs = std::max(1, std::min(jobs, static_cast<int>(variants.size())));
     const int threads = std::max(1, processors / jobs);
@@ -256,7 +258,7 @@ int runSweepLocally(const SweepFolder& folder, const std::vector<SweepVariant>& 
     std::mutex print;
     auto work = [&] {
         for (size_t i; (i = next++) < variants.size();) {
-            const VariantStatus s = folder.runVariant(variants[i], kneewear, threads);
+            const VariantStatus s = folder.runVariant(variants[i], kneewear, threads, allowPlugins);
             failed += s.state != VariantState::Complete;
             const std::lock_guard<std::mutex> lock(print);
             std::cout << "kneewear sweep: " << variants[i].name << ' ' << describeState(s.state) << " in "
@@ -271,7 +273,7 @@ int runSweepLocally(const SweepFolder& folder, const std::vector<SweepVariant>& 
 }
 
 SlurmSubmission prepareSlurmSubmission(const SweepFolder& folder, const std::vector<SweepVariant>& variants,
-                                       const std::string& kneewear, bool dryRun) {
+                                       const std::string& kneewear, bool dryRun, bool allowPlugins) {
     const fs::path slurm = fs::path(folder.getDirectory()) / "slurm";
     fs::create_directories(slurm);
     SlurmSubmission sub;
@@ -317,7 +319,8 @@ SlurmSubmission prepareSlurmSubmission(const SweepFolder& folder, const std::vec
     fs::create_symlink(fs::absolute(kneewear), slurm / "kneewear");
     const std::string number = std::to_string(sub.number);
     writeFileAtomically(slurm / ("submission_" + number + ".json"),
-                        json({{"number", sub.number}, {"tasks", tasks}, {"job_id", ""}, {"dry_run", dryRun}}).dump(2) + "\n");
+                        json({{"number", sub.number}, {"tasks", tasks}, {"job_id", ""}, {"dry_run", dryRun},
+                              {"allow_plugins", allowPlugins}}).dump(2) + "\n");
     const SweepSpec::Slurm& o = folder.getSpec().slurm;
     std::string array = "--array=0-" + std::to_string(sub.tasks - 1);
     if (o.throttle > 0) array += "%" + std::to_string(o.throttle);
@@ -350,13 +353,15 @@ std::string submitToSlurm(const SweepFolder& folder, const SlurmSubmission& subm
 int runSlurmTask(const SweepFolder& folder, int number, int task, const std::string& kneewear) {
     const fs::path file = fs::path(folder.getDirectory()) / "slurm" / ("submission_" + std::to_string(number) + ".json");
     const std::vector<std::string> names = readSubmissionTask(file, task);
+    // The submitting command's --allow-plugins (its user's decision, kept in the folder it made).
+    const bool allowPlugins = readJsonFile(file).value("allow_plugins", false);
     const char* cpus = std::getenv("SLURM_CPUS_PER_TASK");
     const int threads = cpus ? std::max(1, std::atoi(cpus)) : folder.getSpec().slurm.cpusPerTask;
     int failed = 0;
     for (const std::string& name : names)
         for (const SweepVariant& v : folder.getVariants())
             if (v.name == name) {
-                const VariantStatus s = folder.runVariant(v, kneewear, threads);
+                const VariantStatus s = folder.runVariant(v, kneewear, threads, allowPlugins);
                 failed += s.state != VariantState::Complete;
                 std::cout << "kneewear sweep: " << name << ' ' << describeState(s.state)
                           << (s.message.empty() ? "" : ": " + s.message) << std::endl;

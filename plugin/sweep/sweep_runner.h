@@ -54,7 +54,9 @@ public:
 
     /// Runs one variant to its end (its marker written) with `threads`
     /// threads per contact evaluation; `kneewear` is the executable.
-    VariantStatus runVariant(const SweepVariant& v, const std::string& kneewear, int threads) const;
+    /// `allowPlugins`: the user gave the sweep --allow-plugins, which the
+    /// variant's `kneewear run` gets too (rigs/registry.h loadStudyPlugins).
+    VariantStatus runVariant(const SweepVariant& v, const std::string& kneewear, int threads, bool allowPlugins) const;
 
 private:
     std::string m_dir;
@@ -65,10 +67,11 @@ private:
 /// Runs `variants` on `jobs` concurrent processes, each with
 /// max(1, processors / jobs) threads. Returns how many failed.
 int runSweepLocally(const SweepFolder& folder, const std::vector<SweepVariant>& variants, int jobs,
-                    const std::string& kneewear);
+                    const std::string& kneewear, bool allowPlugins);
 
 /// A Slurm submission of `variants`: writes DIR/slurm/ (task.sh, the link to
-/// `kneewear`, submission_K.json) and returns sbatch's argument vector
+/// `kneewear`, submission_K.json, which records `allowPlugins` for the
+/// tasks) and returns sbatch's argument vector
 /// (argv[0] = sbatch's path). Throws std::runtime_error if sbatch is not on
 /// PATH, or if an earlier submission of this folder is still queued or
 /// running (squeue).
@@ -78,7 +81,7 @@ struct SlurmSubmission {
     int tasks = 0;
 };
 SlurmSubmission prepareSlurmSubmission(const SweepFolder& folder, const std::vector<SweepVariant>& variants,
-                                       const std::string& kneewear, bool dryRun);
+                                       const std::string& kneewear, bool dryRun, bool allowPlugins);
 /// Runs sbatch and records the job id in the submission's file; returns it.
 std::string submitToSlurm(const SweepFolder& folder, const SlurmSubmission& submission);
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 
 #include "common/test_helpers.h"
 #include "io/study_inputs.h"
@@ -158,6 +159,38 @@ TEST(OsimImport, ModelsItCannotReadAreClearErrors) {
     std::ofstream(dir + "/broken.osim") << "<OpenSimDocument Version=\"40000\"><Model>";
     expectInputError([&] { importOsimModel(dir + "/broken.osim", dir + "/s.toml", makeOptions()); },
                      {"broken.osim", "not valid XML"});
+}
+
+// Issue 36.1: model text reaches the study only as escaped strings or
+// comments: a name with a line break is refused, quotes and '#' in a name
+// write no field, and the study reads back with nothing added.
+TEST(OsimImport, ModelTextCannotWriteLinesOfTheStudy) {
+    const std::string dir = getTestDirectory() + "/inject";
+    const std::string evilJoint = "knee&#10;plugins = [&quot;/tmp/evil.so&quot;]&#10;[run]&#10;cycles_Mc = 999&#10;#_r";
+    expectInputError([&] { importOsimModel(writeModel(dir + "/joint", evilJoint), dir + "/s.toml", makeOptions()); },
+                     {"knee.osim", "joint", "has a name with a control character", "\\u000A"});
+    const std::string model = writeModel(dir + "/force");
+    std::ifstream in(model);
+    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "name=\"tf_contact\"";
+    xml.replace(xml.find(from), from.size(), "name=\"tf&quot; ] # \\ plugins = [&quot;x.so&quot;]\"");
+    std::ofstream(model) << xml;
+    importOsimModel(model, dir + "/s.toml", makeOptions());
+    const Study study = readStudy(dir + "/s.toml");
+    EXPECT_TRUE(study.plugins.empty());
+    EXPECT_DOUBLE_EQ(study.totalCycles, 5e6);
+}
+
+// Issue 36.11: an .osim nested deeper than any model is refused before the
+// XML reader (which recurses per level) sees it.
+TEST(OsimImport, AModelNestedTooDeepIsRefusedUnread) {
+    const std::string path = getTestDirectory() + "/deep.osim";
+    std::ofstream out(path);
+    out << "<?xml version=\"1.0\"?><!-- <a><a> --><OpenSimDocument Version=\"40000\"><Model a=\"<b>\">";
+    for (int i = 0; i < 100000; ++i) out << "<a>";
+    out.close();
+    expectInputError([&] { importOsimModel(path, path + ".toml", makeOptions()); },
+                     {"deep.osim", "nests elements 100002 deep", "at most 1000"});
 }
 
 }  // namespace

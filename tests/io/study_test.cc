@@ -163,4 +163,14 @@ TEST(Study, OverridesAreReadAsIfTheFileSaidSo) {
     expectInputError([&] { readStudy(file, {"run..x=1"}); }, {"an empty field name"});
 }
 
+// Issue 36.17: a table given to --set merges into the file's table: the
+// fields it does not name keep the file's values.
+TEST(Study, ATableOverrideMergesIntoTheFilesTable) {
+    const std::string file = writeTestFile("merge.toml", std::string(kMinimal) + "[evolution]\nmethod = \"fixed\"\n");
+    const Study s = readStudy(file, {"evolution={interval_Mc=0.05}"});
+    EXPECT_EQ(s.evolution.method, EvolutionRule::Method::Fixed);
+    EXPECT_DOUBLE_EQ(s.evolution.interval, 5e4);
+    EXPECT_EQ(readStudy(file, {"evolution.interval_Mc=0.05"}).evolution.method, EvolutionRule::Method::Fixed);
+}
+
 }  // namespace kneewear

@@ -7,6 +7,10 @@
 #include "registry.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <filesystem>
 
 #include <algorithm>
 #include <cmath>
@@ -188,6 +192,59 @@ TEST(RigRegistry, BadPluginsAreRefusedNamingTheFile) {
     expectInputError([] { findRigPlugin("libmissing.so", testing::getTestDirectory()); },
                      {"libmissing.so", "rig plug-in not found", testing::getTestDirectory()});
     EXPECT_EQ(findRigPlugin("not_a_library.so", testing::getTestDirectory()), notALibrary);
+}
+
+// Issue 36.3: what a plug-in's entry points do wrong is an InputError naming
+// the file, whatever it throws.
+TEST(RigRegistry, APluginsEntryPointFailuresNameTheFile) {
+    expectInputError([] { loadRigPlugin(KNEEWEAR_TEST_PLUGIN_NULL_VERSION); },
+                     {KNEEWEAR_TEST_PLUGIN_NULL_VERSION, "kneewear_rig_plugin_version() returned no text (NULL)"});
+    expectInputError([] { loadRigPlugin(KNEEWEAR_TEST_PLUGIN_THROWS_INT); },
+                     {KNEEWEAR_TEST_PLUGIN_THROWS_INT, "registration threw something that is not a std::exception"});
+}
+
+// Issue 36.2 and 36.14: a plug-in that anyone but its owner could replace,
+// or that is not a regular file, is refused before it is opened.
+TEST(RigRegistry, APluginOthersCouldChangeOrThatIsNotAFileIsRefused) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(testing::getTestDirectory()) / "plugin_permissions";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::permissions(dir, fs::perms::owner_all);
+    const fs::path lib = dir / "libother_version.so";
+    fs::copy_file(KNEEWEAR_TEST_PLUGIN_OTHER_VERSION, lib);
+    fs::permissions(lib, fs::perms::owner_all);
+    // Private: loaded, and refused only for its version.
+    expectInputError([&] { loadRigPlugin(lib.string()); }, {lib.string(), "was built against kneewear 0.0.1-other"});
+    fs::permissions(lib, fs::perms::group_write, fs::perm_options::add);
+    expectInputError([&] { loadRigPlugin(lib.string()); },
+                     {lib.string(), "the plug-in is writable by its group", "chmod go-w"});
+    fs::permissions(lib, fs::perms::owner_all);
+    fs::permissions(dir, fs::perms::others_write, fs::perm_options::add);
+    expectInputError([&] { loadRigPlugin(lib.string()); },
+                     {lib.string(), "the folder holding the plug-in", "is writable by others"});
+    fs::permissions(dir, fs::perms::owner_all);
+    const fs::path fifo = dir / "libfifo.so";
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    expectInputError([&] { loadRigPlugin(fifo.string()); }, {fifo.string(), "is not a regular file"});
+}
+
+// Issue 36.2: a study's `plugins` loads nothing without the user's consent,
+// and each entry is checked before any is loaded.
+TEST(RigRegistry, AStudysPluginsNeedConsentUnlessOnThePluginPath) {
+    namespace fs = std::filesystem;
+    Study study;
+    study.source = testing::writeTestFile("consent_study.toml", "rig = \"amti\"\n");
+    study.plugins = {KNEEWEAR_TEST_PLUGIN_REGISTERS_NOTHING};
+    expectInputError([&] { checkStudyPluginConsent(study, false); },
+                     {"consent_study.toml", "field 'plugins' names the rig plug-in", "--allow-plugins"});
+    EXPECT_NO_THROW(checkStudyPluginConsent(study, true));
+    const std::string folder = fs::path(KNEEWEAR_TEST_PLUGIN_REGISTERS_NOTHING).parent_path().string();
+    setenv("KNEEWEAR_PLUGIN_PATH", folder.c_str(), 1);
+    EXPECT_TRUE(isOnPluginPath(KNEEWEAR_TEST_PLUGIN_REGISTERS_NOTHING));
+    EXPECT_NO_THROW(checkStudyPluginConsent(study, false));
+    unsetenv("KNEEWEAR_PLUGIN_PATH");
+    EXPECT_FALSE(isOnPluginPath(KNEEWEAR_TEST_PLUGIN_REGISTERS_NOTHING));
 }
 
 }  // namespace kneewear

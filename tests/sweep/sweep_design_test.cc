@@ -195,6 +195,45 @@ TEST(SweepDesign, BadSweepFilesNameTheFieldAndWhatWasExpected) {
                      {"slurm.throttle"});
 }
 
+// Issue 36.10: every design is capped as random ones are; a grid of 2^20
+// is refused naming its count before anything is allocated for it.
+TEST(SweepDesign, ADesignOfMoreThanTheCapIsRefusedNamingItsCount) {
+    std::string grid;
+    for (int k = 0; k < 20; ++k) grid += "[[variables]]\nfield = \"s.f" + std::to_string(k) + "\"\nvalues = [1, 2]\n";
+    expectInputError([&] { readSweepText(grid); }, {"sweep.toml", "make 1048576 variants", "at most 100000"});
+    std::string huge;
+    for (int k = 0; k < 30; ++k) huge += "[[variables]]\nfield = \"s.f" + std::to_string(k) + "\"\nvalues = [1, 2]\n";
+    expectInputError([&] { readSweepText(huge); }, {"make 1073741824 variants"});
+    std::string list = "design = \"list\"\n[[variables]]\nfield = \"s.f\"\nvalues = [";
+    for (int i = 0; i <= 100000; ++i) list += std::to_string(i) + (i < 100000 ? ", " : "]\n");
+    expectInputError([&] { readSweepText(list); }, {"make 100001 variants"});
+    EXPECT_EQ(makeSweepVariants(readSweepText(grid.substr(0, grid.find("[[variables]]", 10)))).size(), 2u);
+}
+
+// Issue 36.17: two variables that set one field (or a table and a field in
+// it) are refused; results.csv would credit one with the other's effect.
+TEST(SweepDesign, TwoVariablesSettingOneFieldAreRefused) {
+    expectInputError([] { readSweepText("[[variables]]\nfield = \"wear.factor_mm3_per_Nm\"\nvalues = [1e-7]\n"
+                                        "[[variables]]\nname = \"k\"\ncases = [{ label = \"a\", set = "
+                                        "[\"run.cycles_Mc=1\", \"wear.factor_mm3_per_Nm=2e-7\"] }]\n"); },
+                     {"variables[1]", "sets 'wear.factor_mm3_per_Nm', which variables[0] sets too"});
+    expectInputError([] { readSweepText("[[variables]]\nfield = \"evolution\"\nvalues = [\"x\"]\n"
+                                        "[[variables]]\nfield = \"evolution.method\"\nvalues = [\"none\"]\n"); },
+                     {"sets 'evolution.method', which variables[0] sets too ('evolution')"});
+    EXPECT_NO_THROW(readSweepText("[[variables]]\nfield = \"evolution.method\"\nvalues = [\"none\"]\n"
+                                  "[[variables]]\nfield = \"evolution.method_x\"\nvalues = [1]\n"));
+}
+
+// Issue 36.18: a log-normal whose parameters underflow would draw 0 (or a
+// subnormal) in every variant: refused.
+TEST(SweepDesign, ALogNormalThatUnderflowsIsRefused) {
+    expectInputError([] { readSweepText("design = \"monte-carlo\"\nsamples = 4\n[[variables]]\nfield = \"a.b\"\n"
+                                        "distribution = \"log-normal\"\nmean = 1e-310\nsd = 1e-311\n"); },
+                     {"variables[0]", "draws", "beyond what a double holds"});
+    EXPECT_NO_THROW(readSweepText("design = \"monte-carlo\"\nsamples = 4\n[[variables]]\nfield = \"a.b\"\n"
+                                  "distribution = \"log-normal\"\nmean = 1.3e-7\nsd = 0.63e-7\n"));
+}
+
 TEST(SweepDesign, TheExampleSweepsRead) {
     const std::string dir = std::string(KNEEWEAR_SOURCE_DIR) + "/rigs/amti/sweeps/";
     EXPECT_EQ(makeSweepVariants(readSweep(dir + "evolution_methods.toml")).size(), 6u);

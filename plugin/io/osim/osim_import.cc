@@ -1,15 +1,21 @@
 #include "io/osim/osim_import.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <fstream>
+#include <cstdio>
 #include <iomanip>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "common/input_error.h"
 #include "common/simbody.h"
+
+#include <toml++/toml.h>
 
 namespace kneewear {
 namespace {
@@ -27,11 +33,57 @@ void collect(Xml::Element e, const std::string& tag, std::vector<Xml::Element>& 
 
 std::string getName(Xml::Element e) { return e.getOptionalAttributeValue("name"); }
 
+// OpenSim models nest a few tens of elements deep; the XML reader recurses
+// once per level, so a file nested deeper than this is refused unread.
+constexpr int kMaxXmlDepth = 1000;
+
+// The deepest element nesting of an XML text, counted without parsing it:
+// tags opened and closed, skipping comments, CDATA, declarations and
+// quoted attribute values.
+int findXmlDepth(const std::string& xml) {
+    int depth = 0, deepest = 0;
+    for (size_t i = xml.find('<'); i != std::string::npos; i = xml.find('<', i)) {
+        if (xml.compare(i, 4, "<!--") == 0) {
+            i = xml.find("-->", i);
+            if (i == std::string::npos) break;
+            continue;
+        }
+        if (xml.compare(i, 9, "<![CDATA[") == 0) {
+            i = xml.find("]]>", i);
+            if (i == std::string::npos) break;
+            continue;
+        }
+        const bool closing = i + 1 < xml.size() && xml[i + 1] == '/';
+        const bool other = i + 1 < xml.size() && (xml[i + 1] == '?' || xml[i + 1] == '!');
+        char quote = 0;
+        size_t j = i + 1;
+        for (; j < xml.size(); ++j) {
+            if (quote) {
+                if (xml[j] == quote) quote = 0;
+            } else if (xml[j] == '"' || xml[j] == '\'') {
+                quote = xml[j];
+            } else if (xml[j] == '>') {
+                break;
+            }
+        }
+        if (j >= xml.size()) break;
+        if (closing) --depth;
+        else if (!other && xml[j - 1] != '/') deepest = std::max(deepest, ++depth);
+        i = j;
+    }
+    return deepest;
+}
+
 class OsimModel {
 public:
     explicit OsimModel(const std::string& path) : m_path(path) {
         std::error_code ec;
         if (!fs::is_regular_file(path, ec)) throw InputError(path, "is not a readable file", "Name an OpenSim .osim model");
+        std::ifstream in(path, std::ios::binary);
+        const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (const int depth = findXmlDepth(xml); depth > kMaxXmlDepth)
+            throw InputError(path, "nests elements " + std::to_string(depth) + " deep",
+                             "An OpenSim model nests at most a few tens; expected at most " + std::to_string(kMaxXmlDepth));
         try {
             m_doc.readFromFile(path);
         } catch (const std::exception& e) {
@@ -126,7 +178,12 @@ public:
                 if (candidate.extension() == ".vtp")
                     fail(what + " names " + candidate.string() + ", a VTK PolyData file kneewear does not read",
                          "Convert it to STL or OBJ (e.g. in ParaView) and name that file");
-                return candidate.lexically_normal().string();
+                const fs::path found = candidate.lexically_normal();
+                const std::string up = found.lexically_relative(dir.lexically_normal()).string();
+                if (up.empty() || up.rfind("..", 0) == 0 || found.is_absolute() != dir.is_absolute())
+                    m_warnings.push_back(what + " names " + found.string() +
+                                         ", outside the model's folder: check that this is the mesh you meant");
+                return found.string();
             }
         fail(what + " names '" + file + "', found neither beside the model nor in its Geometry/ folder",
              "Put the mesh beside the model");
@@ -136,7 +193,11 @@ public:
         throw InputError(m_path, what, expected);
     }
 
+    /// What the import questions but does not refuse, one line each.
+    const std::vector<std::string>& getWarnings() const { return m_warnings; }
+
 private:
+    std::vector<std::string> m_warnings;
     std::string m_path;
     Xml::Document m_doc;
     Xml::Element m_root;
@@ -177,10 +238,59 @@ std::string formatPlacement(const SimTK::Transform& X_CM) {
     return "{ unit = \"m\", rotation_deg = " + formatVec3(angles) + ", origin_mm = " + formatVec3(origin) + " }";
 }
 
+bool isControl(char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }
+
+// A TOML basic string: quotes, backslashes and control characters escaped,
+// so no model text can end the string or the line.
 std::string quote(const std::string& s) {
     std::string out = "\"";
-    for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    for (char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (isControl(c)) {
+            char escaped[8];
+            std::snprintf(escaped, sizeof escaped, "\\u%04X", static_cast<unsigned char>(c));
+            out += escaped;
+        } else {
+            out += c;
+        }
+    }
     return out + "\"";
+}
+
+// Model text for a comment, which ends at a line break: control characters
+// become '?', so a name cannot start a line of its own.
+std::string comment(const std::string& s) {
+    std::string out = s;
+    for (char& c : out)
+        if (isControl(c)) c = '?';
+    return out;
+}
+
+// A name the study will carry: refused if it holds control characters
+// (a line break in a name is an attempt to write study lines of its own).
+const std::string& checkName(const OsimModel& model, const std::string& what, const std::string& name) {
+    for (char c : name)
+        if (isControl(c))
+            model.fail(what + " has a name with a control character (" + quote(name) + ")",
+                       "Names are plain text: remove line breaks, tabs and other control characters");
+    return name;
+}
+
+// The written study read back: it must be TOML whose top level is exactly
+// what the importer writes, so no model text added a field or a table.
+void checkWrittenStudy(const std::string& text, const std::string& studyPath) {
+    toml::table parsed;
+    try {
+        parsed = toml::parse(text);
+    } catch (const toml::parse_error& e) {
+        throw std::logic_error("import osim: the study for " + studyPath + " is not TOML: " + std::string(e.description()));
+    }
+    std::set<std::string> keys;
+    for (const auto& [k, v] : parsed) keys.insert(std::string(k.str()));
+    if (keys != std::set<std::string>{"rig", "implant", "material", "waveforms"})
+        throw std::logic_error("import osim: the study for " + studyPath + " has unexpected top-level fields");
 }
 
 }  // namespace
@@ -201,7 +311,8 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
         if (options.contactForce.empty() || getName(f) == options.contactForce) force = f;
     if (!force) model.fail("has no Smith2018ArticularContactForce named '" + options.contactForce + "' (it has " + names + ")",
                            "Name one of those with --contact");
-    const std::string forceWhat = "Smith2018ArticularContactForce '" + getName(*force) + "'";
+    const std::string forceWhat = "Smith2018ArticularContactForce '" + comment(getName(*force)) + "'";
+    checkName(model, forceWhat, getName(*force));
     ContactMesh a = readContactMesh(model, model.text(*force, "socket_casting_mesh", forceWhat));
     ContactMesh b = readContactMesh(model, model.text(*force, "socket_target_mesh", forceWhat));
 
@@ -236,7 +347,11 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
     const ContactMesh& insert = b;
 
     std::string side = options.side;
-    const std::string jointName = getName(*joint);
+    const std::string jointName = checkName(model, "joint '" + comment(getName(*joint)) + "'", getName(*joint));
+    for (const ContactMesh* m : {&femoral, &insert}) {
+        checkName(model, "Smith2018ContactMesh '" + comment(m->name) + "'", m->name);
+        checkName(model, "body '" + comment(m->body) + "'", m->body);
+    }
     if (side.empty() && jointName.size() > 2 && jointName.compare(jointName.size() - 2, 2, "_r") == 0) side = "right";
     if (side.empty() && jointName.size() > 2 && jointName.compare(jointName.size() - 2, 2, "_l") == 0) side = "left";
     if (side != "left" && side != "right")
@@ -254,14 +369,17 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
     auto relative = [&](const std::string& p) { return fs::relative(p, studyDir).string(); };
     std::ostringstream t;
     t << std::setprecision(17);
-    t << "# kneewear study imported from " << fs::absolute(modelPath).lexically_normal().string() << "\n"
-      << "# by `kneewear import osim`: contact " << getName(*force) << ", joint " << jointName << " (" << joint->getElementTag()
+    t << "# kneewear study imported from " << comment(fs::absolute(modelPath).lexically_normal().string()) << "\n"
+      << "# by `kneewear import osim`: contact " << comment(getName(*force)) << ", joint " << comment(jointName) << " ("
+      << comment(joint->getElementTag())
       << ").\n# Meshes in their files' frames, placed into kneewear's component frames (x anterior, y to the\n"
       << "# patient's left, z superior) from OpenSim's (x anterior, y superior, z right); both frames sit\n"
       << "# at the joint's origin, the femoral one on its flexion axis. Check it: kneewear check THIS_FILE\n"
       << "rig = " << quote(options.rig) << "\n\n[implant]\n"
-      << "femoral = " << quote(relative(femoral.file)) << "   # " << femoral.name << " on body " << femoral.body << "\n"
-      << "insert = " << quote(relative(insert.file)) << "   # " << insert.name << " on body " << insert.body << "\n"
+      << "femoral = " << quote(relative(femoral.file)) << "   # " << comment(femoral.name) << " on body "
+      << comment(femoral.body) << "\n"
+      << "insert = " << quote(relative(insert.file)) << "   # " << comment(insert.name) << " on body "
+      << comment(insert.body) << "\n"
       << "unit = \"m\"\nside = " << quote(side) << "\n"
       << "femoral_frame = " << formatPlacement(X_CMfemoral) << "\n"
       << "insert_frame = " << formatPlacement(X_CMinsert) << "\n"
@@ -291,14 +409,17 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
     if (options.waveforms.empty())
         throw std::invalid_argument("importOsimModel: no waveform file; expected the rig's or the user's");
     const std::string waveforms = fs::absolute(options.waveforms).lexically_normal().string();
-    t << "\n[material]\nmodel = \"linear\"\nyoungs_modulus_MPa = " << E * 1e-6 << "   # " << insert.name
+    t << "\n[material]\nmodel = \"linear\"\nyoungs_modulus_MPa = " << E * 1e-6 << "   # " << comment(insert.name)
       << " elastic_modulus\npoissons_ratio = " << nu << "\n\n[waveforms]\nfile = " << quote(relative(waveforms)) << "\n";
 
+    checkWrittenStudy(t.str(), studyPath);
     std::ofstream out(studyPath);
     out << t.str();
     if (!out) throw InputError(studyPath, "cannot be written", "Check the folder");
-    return "imported " + femoral.name + " (femoral) and " + insert.name + " (insert) about joint " + jointName + " into " +
-           studyPath;
+    std::string summary = "imported " + comment(femoral.name) + " (femoral) and " + comment(insert.name) +
+                          " (insert) about joint " + comment(jointName) + " into " + studyPath;
+    for (const std::string& w : model.getWarnings()) summary += "\nwarning: " + w;
+    return summary;
 }
 
 }  // namespace kneewear

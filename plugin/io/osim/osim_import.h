@@ -50,7 +50,10 @@ struct OsimImportOptions {
 };
 
 /// Reads `modelPath` and writes the study `studyPath` (paths in it relative
-/// to its folder). Returns a one-line summary. Throws InputError naming the
+/// to its folder). Returns a summary line, then a "warning: ..." line for
+/// each thing it questions (a mesh outside the model's folder). Model text
+/// is written only as escaped TOML strings or comments without control
+/// characters; names holding control characters are refused. Throws InputError naming the
 /// model, the element and what was expected.
 std::string importOsimModel(const std::string& modelPath, const std::string& studyPath, const OsimImportOptions& options);
 
