@@ -5,6 +5,7 @@ add_library(kneewear
   common/subprocess.cc
   common/installation.cc
   common/message_text.cc
+  common/folder_lock.cc
   units/units.cc
   mesh/surface_mesh.cc
   mesh/ply_header.cc

@@ -99,7 +99,7 @@ def main():
 
     def make_implant(variant):
         meshes = os.path.join(a.out, "meshes", variant)
-        subprocess.run([a.kneewear, "mesh", "implant", "--variant", variant, "--out", meshes], check=True,
+        subprocess.run([a.kneewear, "mesh", "implant", "--variant", variant, "--out", meshes, "--overwrite"], check=True,
                        capture_output=True)
         return [f"implant.femoral={meshes}/femoral_component.stl", f"implant.insert={meshes}/insert_articular.stl",
                 f"implant.backing={meshes}/insert_backing.stl"]

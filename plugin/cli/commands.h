@@ -100,11 +100,13 @@ void loadPluginsOf(const Study& study, const PluginOptions& plugins);
 int runListRigs(const std::vector<std::string>& plugins, std::ostream& out);
 
 /// Writes the parametric implant's meshes, or a named variant's
-/// (makeImplantVariant), as binary STL in mm to `outDir`.
-int runMeshImplant(const std::string& outDir, const std::string& variant, std::ostream& out);
+/// (makeImplantVariant), as binary STL in mm to `outDir` (locked while it
+/// writes). Files already there are refused unless `overwrite`.
+int runMeshImplant(const std::string& outDir, const std::string& variant, bool overwrite, std::ostream& out);
 
 /// Writes the implant of `spec` as runMeshImplant does, a line per file to `out`.
-void writeImplant(const CruciateRetainingImplantSpec& spec, const std::string& outDir, std::ostream& out);
+void writeImplant(const CruciateRetainingImplantSpec& spec, const std::string& outDir, bool overwrite,
+                  std::ostream& out);
 
 /// Wall time of single cylinder-on-plate runs (best of `repeats`).
 int runCylinderBench(bool json, int repeats, std::ostream& out);

@@ -150,7 +150,7 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
         const auto& [variant, implant] = implants[i];
         const std::string dir = folder + "/" + std::to_string(i);
         std::ostringstream quiet;
-        writeImplant(implant, dir, quiet);
+        writeImplant(implant, dir, true, quiet);  // its own temporary folder
         const Study study = readStudy(studyPath, {"implant.femoral=\"" + dir + "/femoral_component.stl\"",
                                                   "implant.insert=\"" + dir + "/insert_articular.stl\"",
                                                   "implant.backing=\"" + dir + "/insert_backing.stl\""});

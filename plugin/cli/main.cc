@@ -114,6 +114,8 @@ int main(int argc, char** argv) {
     CLI::App* meshImplant = mesh->add_subcommand("implant", "The parametric cruciate-retaining implant, or a named variant");
     std::string meshOut, meshVariant = "default";
     meshImplant->add_option("--out", meshOut, "Folder for the STL files (created)")->required();
+    bool meshOverwrite = false;
+    meshImplant->add_flag("--overwrite", meshOverwrite, "Replace the STL files of an earlier export in the folder");
     meshImplant
         ->add_option("--variant", meshVariant,
                      "default, flat-on-flat, low-conformity, j-curve, asymmetric, coarse or fine "
@@ -239,7 +241,7 @@ int main(int argc, char** argv) {
             return kneewear::cli::runCheck(checkStudy, checkOverrides, checkOut, checkJson, checkNoFigure, checkPlugins, std::cout);
         if (importOsim->parsed()) return kneewear::cli::runImportOsim(osimModel, osimStudy, osimOptions, std::cout);
         if (rigs->parsed()) return kneewear::cli::runListRigs(rigPlugins, std::cout);
-        if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, meshVariant, std::cout);
+        if (meshImplant->parsed()) return kneewear::cli::runMeshImplant(meshOut, meshVariant, meshOverwrite, std::cout);
         if (demoContact->parsed()) return kneewear::cli::runContactDemo(load, cells, std::cout);
         if (benchContact->parsed()) return kneewear::cli::runContactBench(json, seconds, std::cout);
         if (benchCycle->parsed()) return kneewear::cli::runCycleBench(json, seconds, benchVariants, benchRig, std::cout);

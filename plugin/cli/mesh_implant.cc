@@ -4,17 +4,27 @@
 #include <filesystem>
 
 #include "cli/commands.h"
+#include "common/folder_lock.h"
 #include "common/input_error.h"
 #include "mesh/implant_geometry.h"
 #include "mesh/mesh_writer.h"
 
 namespace kneewear::cli {
 
-void writeImplant(const CruciateRetainingImplantSpec& spec, const std::string& outDir, std::ostream& out) {
+void writeImplant(const CruciateRetainingImplantSpec& spec, const std::string& outDir, bool overwrite,
+                  std::ostream& out) {
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);
     if (ec) throw InputError(outDir, "output folder cannot be created: " + ec.message(), "Choose a writable --out folder");
+    const FolderLock lock(outDir);
     const ImplantMeshes m = makeCruciateRetainingImplant(spec);
+    // As `kneewear run`: files of an earlier export are replaced only when asked.
+    std::string existing;
+    for (const ImplantFile& f : getImplantFiles(m))
+        if (std::filesystem::exists(outDir + "/" + f.name, ec)) existing += (existing.empty() ? "" : ", ") + std::string(f.name);
+    if (!existing.empty() && !overwrite)
+        throw InputError(outDir, "holds files the export would replace (" + existing + ")",
+                         "Choose another --out, or pass --overwrite to replace them");
     for (const ImplantFile& f : getImplantFiles(m)) {
         writeSurfaceMesh(f.mesh, outDir + "/" + f.name, MeshFormat::StlBinary, LengthUnit::Millimetre);
         out << outDir << "/" << f.name << ": " << f.mesh.getNumElements() << " triangles\n";
@@ -22,8 +32,8 @@ void writeImplant(const CruciateRetainingImplantSpec& spec, const std::string& o
     out << "flexion axis " << spec.calcFlexionAxisHeight() * 1e3 << " mm above the insert underside\n";
 }
 
-int runMeshImplant(const std::string& outDir, const std::string& variant, std::ostream& out) {
-    writeImplant(makeImplantVariant(variant), outDir, out);
+int runMeshImplant(const std::string& outDir, const std::string& variant, bool overwrite, std::ostream& out) {
+    writeImplant(makeImplantVariant(variant), outDir, overwrite, out);
     return 0;
 }
 

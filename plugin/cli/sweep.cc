@@ -1,10 +1,13 @@
 // `kneewear sweep`: a sweep's variants on a local process pool or a Slurm
 // job array (sweep/sweep_runner.h), then results.csv and its figures.
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
 #include "cli/commands.h"
+#include "common/folder_lock.h"
+#include "common/input_error.h"
 #include "registry.h"
 #include "run/figures.h"
 #include "sweep/sweep_runner.h"
@@ -28,6 +31,17 @@ std::string collect(const SweepFolder& folder, bool skipFigures, std::ostream& o
     return {};
 }
 
+// An argument as a POSIX shell reads it back: pasting the printed sbatch
+// line into a shell runs no part of a folder's name ($(...), quotes, ';').
+std::string quoteForShell(const std::string& arg) {
+    if (!arg.empty() && arg.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_./=%:,+-@") ==
+                            std::string::npos)
+        return arg;
+    std::string quoted = "'";
+    for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+}
+
 // Refuses, before any variant starts, a sweep whose study (or a variant's
 // `set` of `plugins`) names a plug-in the user did not allow.
 void checkPluginConsent(const SweepSpec& spec, bool allowed) {
@@ -45,6 +59,10 @@ void checkPluginConsent(const SweepSpec& spec, bool allowed) {
 int runSweep(const std::string& sweepPath, const std::string& outDir, const SweepOptions& options, std::ostream& out) {
     const SweepSpec spec = readSweep(sweepPath);
     checkPluginConsent(spec, options.allowPlugins);
+    std::error_code ec;
+    std::filesystem::create_directories(outDir, ec);
+    if (ec) throw InputError(outDir, "sweep folder cannot be created: " + ec.message(), "Choose a writable --out folder");
+    const FolderLock lock(outDir);  // one sweep per folder, for its whole life (Slurm: while it submits)
     const SweepFolder folder(outDir, spec);
     const std::vector<SweepVariant> todo = folder.findVariantsToRun(options.retryFailed);
     out << "kneewear sweep: " << folder.getVariants().size() << " variants in " << folder.getDirectory() << ", "
@@ -56,7 +74,7 @@ int runSweep(const std::string& sweepPath, const std::string& outDir, const Swee
             return 0;
         }
         out << "kneewear sweep: submission " << sub.number << ", " << sub.tasks << " array tasks:";
-        for (const std::string& a : sub.sbatch) out << ' ' << a;
+        for (const std::string& a : sub.sbatch) out << ' ' << quoteForShell(a);
         out << '\n';
         if (options.dryRun) {
             out << "kneewear sweep: --dry-run: not submitted (the script is " << folder.getDirectory()
@@ -68,11 +86,16 @@ int runSweep(const std::string& sweepPath, const std::string& outDir, const Swee
         return 0;
     }
     const int failed = runSweepLocally(folder, todo, options.jobs, getOwnExecutable(), options.allowPlugins);
+    const int signal = getSweepStopSignal();
     const std::string figureError = collect(folder, options.skipFigures, out);
     out << describeSweepStatus(folder);
     std::string error = figureError;
     if (failed > 0)
         error = std::to_string(failed) + " variants failed (kneewear sweep status " + folder.getDirectory() + ")" +
+                (error.empty() ? "" : "; and " + error);
+    if (signal != 0)
+        error = std::string("interrupted by ") + strsignal(signal) +
+                ": its running variants were stopped and wait unfinished; rerun the same command to resume them" +
                 (error.empty() ? "" : "; and " + error);
     if (!error.empty()) throw std::runtime_error(error);
     return 0;
@@ -93,6 +116,8 @@ int runSweepCollect(const std::string& dir, bool skipFigures, std::ostream& out)
 
 int runSweepTask(const std::string& dir, int submission, int task, std::ostream&) {
     const int failed = runSlurmTask(SweepFolder(dir), submission, task, getOwnExecutable());
+    if (const int signal = getSweepStopSignal())
+        throw std::runtime_error(std::string("interrupted by ") + strsignal(signal) + "; resubmit to resume");
     if (failed > 0) throw std::runtime_error(std::to_string(failed) + " variants of this task failed");
     return 0;
 }

@@ -34,8 +34,8 @@ ProcessResult runProcess(const std::vector<std::string>& argv) { return runProce
 
 ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOptions& options) {
     if (argv.empty()) throw std::invalid_argument("runProcess: argv is empty; expected the program's path first");
-    if (options.timeLimit > 0 && options.outputFile.empty())
-        throw std::invalid_argument("runProcess: a time limit needs ProcessOptions::outputFile");
+    if ((options.timeLimit > 0 || options.stop) && options.outputFile.empty())
+        throw std::invalid_argument("runProcess: a time limit or a stop signal needs ProcessOptions::outputFile");
     ProcessResult result;
     const bool toFile = !options.outputFile.empty();
     int pipeFd[2] = {-1, -1};
@@ -90,6 +90,11 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOpti
         for (;;) {
             const pid_t done = waitpid(pid, &status, WNOHANG);
             if (done == pid || (done < 0 && errno != EINTR)) break;
+            if (options.stop && result.forwardedSignal == 0)
+                if (const int signal = options.stop->load(); signal != 0) {
+                    kill(-pid, signal);  // its process group: the terminal's Ctrl-C never reached it
+                    result.forwardedSignal = signal;
+                }
             if (options.timeLimit > 0 &&
                 std::chrono::duration<double>(Clock::now() - start).count() > options.timeLimit) {
                 kill(-pid, SIGKILL);

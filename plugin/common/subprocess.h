@@ -3,6 +3,7 @@
 // of a user's folder name is ever interpreted (quotes, ';', '$', spaces).
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ struct ProcessResult {
     int exitCode = -1;        ///< the program's exit status; -1 if it did not exit normally
     int signal = 0;           ///< the signal that ended it, 0 if none
     double timedOutAfter = 0; ///< s: killed (SIGKILL, with its process group) at ProcessOptions::timeLimit; 0 if not
+    int forwardedSignal = 0;  ///< the ProcessOptions::stop signal sent to its process group, 0 if none
     std::string output;       ///< its standard output and standard error, interleaved
     std::string startError;   ///< why it could not be started
 
@@ -31,10 +33,14 @@ ProcessResult runProcess(const std::vector<std::string>& argv);
 struct ProcessOptions {
     std::string outputFile;   ///< standard output and error go here (created or truncated), not to ProcessResult::output
     double timeLimit = 0;     ///< s; > 0: kill the program and its children (its own process group) after this long
+    /// When it becomes non-zero (a signal handler of the caller's sets it),
+    /// that signal is sent to the program's process group, and runProcess
+    /// waits for the program to end. Needs an output file, as a time limit.
+    const std::atomic<int>* stop = nullptr;
 };
 
-/// As above, with the output in a file and an optional time limit (a time
-/// limit needs an output file). Throws std::invalid_argument otherwise.
+/// As above, with the output in a file, an optional time limit and stop
+/// signal (both need an output file). Throws std::invalid_argument otherwise.
 ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOptions& options);
 
 /// The absolute path of `name` found on $PATH (or "" if none), for

@@ -154,8 +154,12 @@ void applyOverride(json& root, const std::string& file, const std::string& overr
         node = &next;
     }
     json& target = (*node)[path.back()];
-    // A table merges into the table the file gives (--set 'evolution={interval_Mc=0.05}' keeps its method).
-    if (value.is_object() && target.is_object()) target.merge_patch(value);
+    // A study section given as a table merges into the file's (--set
+    // 'evolution={interval_Mc=0.05}' keeps its method): its absent fields
+    // would otherwise fall back to defaults unseen. A table inside a section
+    // is one value and replaces the file's (a rig's `station.path` of
+    // another shape).
+    if (path.size() == 1 && value.is_object() && target.is_object()) target.merge_patch(value);
     else target = value;
 }
 

@@ -109,7 +109,9 @@ struct Study {
 /// VALUE is read as a TOML value (0.5, true, "text", [1, 2, 3], { ... }),
 /// or as a string when it is not one (a path), then typed and checked with
 /// the file's fields; relative paths resolve against the study's folder. A
-/// table value merges into the table the file gives (its other fields stay).
+/// whole section given as a table ("evolution={interval_Mc=0.05}") merges
+/// into the file's section (its other fields stay); a table inside a
+/// section ("station.path={...}") replaces the file's table.
 Study readStudy(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// The study as run, in the file's units (for summary.json and fingerprints).

@@ -13,6 +13,7 @@
 #include <regex>
 #include <sstream>
 
+#include "common/folder_lock.h"
 #include "common/input_error.h"
 #include "common/installation.h"
 #include "io/result_files.h"
@@ -70,6 +71,25 @@ void removeFiles(const std::vector<fs::path>& files) {
         std::error_code ec;
         fs::remove(f, ec);
         if (ec) throw InputError(f.string(), "cannot be removed: " + ec.message(), "Check the folder's permissions");
+    }
+}
+
+// A study input stored under a result's name in the output folder would be
+// deleted by --overwrite or rewritten by the run: refused in every mode.
+void refuseInputsAmongOutputs(const Study& study, const std::string& dir) {
+    std::error_code ec;
+    const fs::path folder = fs::weakly_canonical(dir, ec);
+    for (const auto& [field, path] : std::initializer_list<std::pair<const char*, const std::string*>>{
+             {"implant.femoral", &study.femoralMesh}, {"implant.insert", &study.insertMesh},
+             {"implant.backing", &study.backingMesh}, {"waveforms.file", &study.waveformsFile},
+             {"(the study)", &study.source}}) {
+        if (path->empty()) continue;
+        const fs::path input = fs::weakly_canonical(*path, ec);
+        if (input.parent_path() == folder && isRunOutput(input.filename().string()))
+            throw InputError(study.source.empty() ? "(study)" : study.source,
+                             std::string("field '") + field + "' names " + input.string() +
+                                 ", a file the run writes in its output folder",
+                             "Move or rename the input, or choose another --out");
     }
 }
 
@@ -263,6 +283,8 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
                                 const StudyRunOptions& options, std::ostream& out) {
     const Clock::time_point start = options.startTime;
     checkOutputFolder(outDir);
+    const FolderLock lock(outDir);  // held to the end: one writer per folder
+    refuseInputsAmongOutputs(study, outDir);
     prepareOutputFolder(outDir, options);
 
     DriverSettings settings;

@@ -1,5 +1,6 @@
 #include "sweep/sweep_runner.h"
 
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -133,6 +135,34 @@ std::vector<std::string> readSubmissionTask(const fs::path& file, int task) {
     return tasks[task].get<std::vector<std::string>>();
 }
 
+// SIGINT or SIGTERM to the sweep: forwarded to every running variant's
+// process group (runProcess's stop), no variant started after it.
+std::atomic<int> g_stopSignal{0};
+
+void onStopSignal(int signal) { g_stopSignal = signal; }
+
+// Installs onStopSignal for SIGINT and SIGTERM while it lives.
+class StopOnSignals {
+public:
+    StopOnSignals() {
+        g_stopSignal = 0;
+        struct sigaction action {};
+        action.sa_handler = onStopSignal;
+        sigemptyset(&action.sa_mask);
+        sigaction(SIGINT, &action, &m_int);
+        sigaction(SIGTERM, &action, &m_term);
+    }
+    ~StopOnSignals() {
+        sigaction(SIGINT, &m_int, nullptr);
+        sigaction(SIGTERM, &m_term, nullptr);
+    }
+    StopOnSignals(const StopOnSignals&) = delete;
+    StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+private:
+    struct sigaction m_int {}, m_term {};
+};
+
 }  // namespace
 
 SweepFolder::SweepFolder(const std::string& dir, const SweepSpec& spec)
@@ -228,9 +258,15 @@ VariantStatus SweepFolder::runVariant(const SweepVariant& v, const std::string& 
     // An unfinished or failed earlier attempt continues from its checkpoint.
     argv.push_back(fs::exists(out / "checkpoint.json") ? "--resume" : "--overwrite");
     const auto start = std::chrono::steady_clock::now();
-    const ProcessResult r = runProcess(argv, {log.string(), m_spec.timeLimit});
+    const ProcessResult r = runProcess(argv, {log.string(), m_spec.timeLimit, &g_stopSignal});
     VariantStatus s;
     s.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (r.forwardedSignal != 0) {
+        // Stopped, not failed: no marker, so a rerun resumes it from its checkpoint.
+        s.state = VariantState::Unfinished;
+        s.message = std::string("interrupted (") + strsignal(r.forwardedSignal) + ")";
+        return s;
+    }
     s.state = r.succeeded() ? VariantState::Complete : VariantState::Failed;
     if (!r.succeeded()) {
         const std::string line = r.timedOutAfter > 0 ? "" : findErrorLine(log);
@@ -256,10 +292,11 @@ int runSweepLocally(const SweepFolder& folder, const std::vector<SweepVariant>& 
     std::atomic<size_t> next{0};
     std::atomic<int> failed{0}, done{0};
     std::mutex print;
+    const StopOnSignals stopOnSignals;
     auto work = [&] {
-        for (size_t i; (i = next++) < variants.size();) {
+        for (size_t i; g_stopSignal == 0 && (i = next++) < variants.size();) {
             const VariantStatus s = folder.runVariant(variants[i], kneewear, threads, allowPlugins);
-            failed += s.state != VariantState::Complete;
+            failed += s.state == VariantState::Failed;
             const std::lock_guard<std::mutex> lock(print);
             std::cout << "kneewear sweep: " << variants[i].name << ' ' << describeState(s.state) << " in "
                       << formatNumber(std::round(s.wallSeconds * 10) / 10) << " s [" << ++done << '/'
@@ -358,16 +395,19 @@ int runSlurmTask(const SweepFolder& folder, int number, int task, const std::str
     const char* cpus = std::getenv("SLURM_CPUS_PER_TASK");
     const int threads = cpus ? std::max(1, std::atoi(cpus)) : folder.getSpec().slurm.cpusPerTask;
     int failed = 0;
+    const StopOnSignals stopOnSignals;
     for (const std::string& name : names)
         for (const SweepVariant& v : folder.getVariants())
-            if (v.name == name) {
+            if (v.name == name && g_stopSignal == 0) {
                 const VariantStatus s = folder.runVariant(v, kneewear, threads, allowPlugins);
-                failed += s.state != VariantState::Complete;
+                failed += s.state == VariantState::Failed;
                 std::cout << "kneewear sweep: " << name << ' ' << describeState(s.state)
                           << (s.message.empty() ? "" : ": " + s.message) << std::endl;
             }
     return failed;
 }
+
+int getSweepStopSignal() { return g_stopSignal; }
 
 std::string describeSweepStatus(const SweepFolder& folder) {
     std::map<VariantState, int> count;

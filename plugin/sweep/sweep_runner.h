@@ -65,7 +65,10 @@ private:
 };
 
 /// Runs `variants` on `jobs` concurrent processes, each with
-/// max(1, processors / jobs) threads. Returns how many failed.
+/// max(1, processors / jobs) threads. Returns how many failed. SIGINT or
+/// SIGTERM meanwhile is forwarded to every running variant's process group;
+/// they are waited for and left unfinished (no marker: a rerun resumes
+/// them), no other variant starts, and getSweepStopSignal() tells the signal.
 int runSweepLocally(const SweepFolder& folder, const std::vector<SweepVariant>& variants, int jobs,
                     const std::string& kneewear, bool allowPlugins);
 
@@ -86,8 +89,12 @@ SlurmSubmission prepareSlurmSubmission(const SweepFolder& folder, const std::vec
 std::string submitToSlurm(const SweepFolder& folder, const SlurmSubmission& submission);
 
 /// One array task: the variants of `task` in submission `number`, one after
-/// another. Returns how many failed.
+/// another. Returns how many failed. Signals as runSweepLocally.
 int runSlurmTask(const SweepFolder& folder, int number, int task, const std::string& kneewear);
+
+/// The SIGINT or SIGTERM that stopped the last runSweepLocally or
+/// runSlurmTask, 0 if none did.
+int getSweepStopSignal();
 
 /// "6 variants: 4 complete, 1 failed, 1 unfinished, 0 pending" and one line
 /// per failed or unfinished variant.
