@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
         ->allow_extra_args(false);
     run->add_option("--out", runOut, "Output folder (created)");
     run->add_flag("--resume", runOptions.resume, "Continue from the folder's checkpoint");
+    run->add_flag("--resume-other-version", runOptions.allowOtherVersion,
+                  "With --resume: continue a checkpoint another kneewear version wrote (recorded in resume_changes)");
     run->add_flag("--overwrite", runOptions.overwrite,
                   "Remove an earlier run's result files from the folder first (without it such a folder is refused)");
     run->add_flag("--no-figures", runOptions.skipFigures, "Write no PNG figures (scripts/plot_knee.py can make them later)");
@@ -74,6 +76,8 @@ int main(int argc, char** argv) {
     run->callback([&] {
         if (runOptions.resume && runOptions.overwrite)
             throw CLI::ValidationError("--resume and --overwrite", "cannot be combined: resume continues the folder's run");
+        if (runOptions.allowOtherVersion && !runOptions.resume)
+            throw CLI::ValidationError("--resume-other-version", "goes with --resume");
     });
 
     CLI::App* check = app.add_subcommand(

@@ -1,6 +1,7 @@
 #include "driver/damage_driver.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -113,8 +114,19 @@ DriverResult DamageDriver::run(bool resume,
     m_result = DriverResult();
     DriverResult& result = m_result;
     if (resume) {
-        Checkpoint c = readCheckpoint(
-            checkpointPath, {field.getNumElements(), static_cast<int>(regions.names.size()) + 1, total});
+        Checkpoint c = readCheckpoint(checkpointPath, {field.getNumElements(), static_cast<int>(regions.names.size()) + 1,
+                                                       total, thickness, layer.calcTotalArea()});
+        if (!c.kneewearVersion.empty() && c.kneewearVersion != m_settings.kneewearVersion) {
+            if (!m_settings.allowOtherVersion)
+                throw InputError(checkpointPath,
+                                 "was written by kneewear " + c.kneewearVersion + ", this is kneewear " +
+                                     m_settings.kneewearVersion,
+                                 "Results may differ between versions: resume with --resume-other-version to "
+                                 "continue it anyway (resume_changes records it), or start anew without --resume");
+            c.resumeChanges = appendResumeChange(
+                c.resumeChanges, c.state.simulations + 1,
+                nlohmann::json{{"kneewear_version", {{"was", c.kneewearVersion}, {"now", m_settings.kneewearVersion}}}}.dump());
+        }
         // Numerical settings may change from the next simulation on; anything
         // that changes what already ran may not.
         if (c.fingerprint != m_settings.fingerprint) {
@@ -132,10 +144,14 @@ DriverResult DamageDriver::run(bool resume,
         result.probes = std::move(c.probes);
         result.earlierWallSeconds = c.wallSeconds;
         result.resumeChanges = std::move(c.resumeChanges);
+        result.runId = c.runId.empty() ? m_settings.runId : c.runId;
+        result.earlierContactEvaluations = c.contactEvaluations;
         m_rig.setLastCyclePoses(std::move(c.lastCycle));
     } else {
         m_rig.setLastCyclePoses({});  // a run starts afresh, whatever this rig ran before
+        result.runId = m_settings.runId;
     }
+    const long long evaluationsBefore = contact.getNumEvaluations();
     result.finalState = field.getState();
 
     std::vector<ContactReport> reports;
@@ -210,9 +226,18 @@ DriverResult DamageDriver::run(bool resume,
             const double wall =
                 result.earlierWallSeconds +
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - m_settings.startTime).count();
-            writeCheckpoint(checkpointPath,
-                            {m_settings.fingerprint, wall, field.getState(), result.steps, result.probes, result.resumeChanges,
-                             m_rig.getLastCyclePoses()});
+            Checkpoint c;
+            c.runId = result.runId;
+            c.kneewearVersion = m_settings.kneewearVersion;
+            c.contactEvaluations = result.earlierContactEvaluations + (contact.getNumEvaluations() - evaluationsBefore);
+            c.fingerprint = m_settings.fingerprint;
+            c.wallSeconds = wall;
+            c.state = field.getState();
+            c.steps = result.steps;
+            c.probes = result.probes;
+            c.resumeChanges = result.resumeChanges;
+            c.lastCycle = m_rig.getLastCyclePoses();
+            writeCheckpoint(checkpointPath, c);
         }
         if (wornThrough)
             throw WearThroughError(step.simulation, field.getState().cycles,

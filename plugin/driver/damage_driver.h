@@ -27,6 +27,15 @@ struct DriverSettings {
     /// checkpoint written for another fingerprint is refused on resume. When
     /// both are JSON objects the refusal names the fields that differ.
     std::string fingerprint;
+    /// The run's identity (io/checkpoint.h makeRunId), written into each
+    /// checkpoint; a resume keeps the checkpoint's (one made before version
+    /// 5 gets this one).
+    std::string runId;
+    /// This kneewear's version, written into each checkpoint. A checkpoint
+    /// of another version is refused unless `allowOtherVersion`; then the
+    /// resume is recorded in resume_changes.
+    std::string kneewearVersion;
+    bool allowOtherVersion = false;
     /// When this process's part of the run started: the checkpoint's wall
     /// time adds this process's time since then to the earlier parts'.
     std::chrono::steady_clock::time_point startTime = std::chrono::steady_clock::now();
@@ -65,6 +74,10 @@ struct DriverResult {
     double earlierWallSeconds = 0;
     /// The resumes that changed a numerical setting (Checkpoint::resumeChanges, JSON).
     std::string resumeChanges = "[]";
+    /// The run's identity (the checkpoint's on a resume) and the contact
+    /// evaluations of its earlier processes, from its checkpoint.
+    std::string runId;
+    long long earlierContactEvaluations = 0;
 };
 
 /// A simulation could not be completed (no equilibrium, integrator failure,

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <cstdint>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 
 #include "common/fnv1a.h"
@@ -16,7 +19,11 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kVersion = 4;
+constexpr int kVersion = 5;
+
+// Read values may exceed the physical bounds by round-off of the sums that
+// made them (a worn-through run stops just past its thickness).
+constexpr double kBoundSlack = 1.01;
 
 json toJson(const std::vector<DamageMeasures>& measures) {
     json a = json::array();
@@ -34,7 +41,11 @@ json toJson(const std::vector<DamageMeasures>& measures) {
 // field's JSON path.
 class Reader {
 public:
-    Reader(std::string path) : m_path(std::move(path)) {}
+    // maxDepth, maxArea 0: unbounded (a shape without the layer's geometry).
+    Reader(std::string path, double maxDepth = 0, double maxArea = 0)
+        : m_path(std::move(path)),
+          m_maxDepth(maxDepth > 0 ? maxDepth * kBoundSlack : std::numeric_limits<double>::max()),
+          m_maxArea(maxArea > 0 ? maxArea * kBoundSlack : std::numeric_limits<double>::max()) {}
 
     [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
         const std::string name = field.size() > 1 && field[0] == '.' ? field.substr(1) : field;  // top level
@@ -93,19 +104,22 @@ public:
         const json& a = at(object, "measures", field);
         if (!a.is_array() || static_cast<int>(a.size()) != count)
             fail(field + ".measures", "must hold " + std::to_string(count) + " regions' measures (regions, then total)");
+        // Physical bounds: depths within the layer, areas within it, volumes within both.
         std::vector<DamageMeasures> out;
-        const double inf = std::numeric_limits<double>::max();
+        const double depth = m_maxDepth, area = m_maxArea;
+        const double volume = std::min(m_maxDepth * m_maxArea, std::numeric_limits<double>::max());
         for (size_t i = 0; i < a.size(); ++i) {
             const std::string f = field + ".measures[" + std::to_string(i) + "]";
-            out.push_back({number(a[i], "wear_volume_m3", f, 0, inf), number(a[i], "damage_volume_m3", f, -inf, inf),
-                           number(a[i], "wear_depth_m", f, 0, inf), number(a[i], "damage_depth_m", f, -inf, inf),
-                           number(a[i], "wear_area_m2", f, 0, inf), number(a[i], "damage_area_m2", f, 0, inf)});
+            out.push_back({number(a[i], "wear_volume_m3", f, 0, volume), number(a[i], "damage_volume_m3", f, -volume, volume),
+                           number(a[i], "wear_depth_m", f, 0, depth), number(a[i], "damage_depth_m", f, -depth, depth),
+                           number(a[i], "wear_area_m2", f, 0, area), number(a[i], "damage_area_m2", f, 0, area)});
         }
         return out;
     }
 
 private:
     std::string m_path;
+    double m_maxDepth, m_maxArea;  // m, m^2: the layer's thickest element and its area, with kBoundSlack
 };
 
 }  // namespace
@@ -121,6 +135,9 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
         probes.push_back({{"cycles", p.cycles}, {"measures", toJson(p.measures)}});
     json j = {{"format", "kneewear-checkpoint"},
               {"version", kVersion},
+              {"run_id", c.runId},
+              {"kneewear_version", c.kneewearVersion},
+              {"contact_evaluations", c.contactEvaluations},
               {"fingerprint", c.fingerprint},
               {"elements", c.state.getNumElements()},
               {"wall_seconds", c.wallSeconds},
@@ -155,7 +172,11 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
                          "Check the output folder's permissions");
 }
 
-Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape) {
+namespace {
+
+// The checkpoint's JSON after the checks every reader makes: a regular file,
+// JSON, the format, a version this kneewear reads, the checksum.
+json readVerifiedJson(const std::string& path) {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (!fs::exists(path, ec))
@@ -173,21 +194,55 @@ Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape)
         throw InputError(path, std::string("is not a valid checkpoint (") + e.what() + ")",
                          "The file is damaged; delete it and run without --resume");
     }
-    const Reader r(path);
     if (!j.is_object() || j.value("format", json()) != "kneewear-checkpoint")
         throw InputError(path, "is not a kneewear checkpoint (field 'format')", "Run without --resume to start anew");
     const json version = j.value("version", json());
-    if (version != kVersion && version != 3 && version != 2)
+    if (version != kVersion && version != 4 && version != 3 && version != 2)
         throw InputError(path, "field 'version' = " + version.dump() + "; this kneewear reads versions 2 to " +
                                    std::to_string(kVersion),
                          "Run without --resume to start anew");
-    const json& stored = r.at(j, "checksum", "");
+    const json& stored = Reader(path).at(j, "checksum", "");
     json body = j;
     body.erase("checksum");
     if (!stored.is_string() || calcFnv1aHex(body.dump()) != stored.get<std::string>())
         throw InputError(path, "checksum mismatch: the checkpoint is corrupt",
                          "Delete it and run without --resume; results are not trustworthy from it");
+    return j;
+}
 
+}  // namespace
+
+CheckpointIdentity readCheckpointIdentity(const std::string& path) {
+    const json j = readVerifiedJson(path);
+    const Reader r(path);
+    CheckpointIdentity id;
+    if (j.at("version") >= 5) {
+        id.runId = j.value("run_id", "");
+        id.kneewearVersion = j.value("kneewear_version", "");
+    }
+    const json& fingerprint = r.at(j, "fingerprint", "");
+    if (!fingerprint.is_string()) r.fail("fingerprint", "must be a string");
+    id.fingerprint = fingerprint.get<std::string>();
+    const json& s = r.at(j, "state", "");
+    id.cycles = r.number(s, "cycles", "state", 0, 1e15);
+    id.simulations = static_cast<int>(r.integer(s, "simulations", "state", 0, std::numeric_limits<int>::max()));
+    return id;
+}
+
+std::string makeRunId() {
+    std::random_device entropy;
+    std::ostringstream id;
+    id << std::hex << std::setfill('0');
+    for (int i = 0; i < 2; ++i) id << std::setw(8) << static_cast<std::uint32_t>(entropy());
+    return id.str();
+}
+
+Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape) {
+    const json j = readVerifiedJson(path);
+    const json version = j.at("version");
+    const double maxThickness =
+        shape.thickness.empty() ? 0 : *std::max_element(shape.thickness.begin(), shape.thickness.end());
+    const Reader r(path, maxThickness, shape.layerArea);
     Checkpoint c;
     const json& fingerprint = r.at(j, "fingerprint", "");
     if (!fingerprint.is_string()) r.fail("fingerprint", "must be a string");
@@ -204,6 +259,19 @@ Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape)
     const double lowest = -std::numeric_limits<double>::max();
     c.state.wearDepth = r.numbers(s, "wear_depth_m", "state", n, 0);
     c.state.creepDepth = r.numbers(s, "creep_depth_m", "state", n, lowest);
+    // Each element's wear and creep within its own thickness.
+    if (shape.thickness.size() == static_cast<size_t>(n))
+        for (long long e = 0; e < n; ++e) {
+            const double h = shape.thickness[e] * kBoundSlack;
+            for (const auto& [name, depth] : {std::pair<const char*, double>{"wear_depth_m", c.state.wearDepth[e]},
+                                              {"creep_depth_m", c.state.creepDepth[e]}})
+                if (!(std::abs(depth) <= h)) {
+                    std::ostringstream what;
+                    what << "= " << depth << " m is deeper than element " << e << "'s layer (" << shape.thickness[e]
+                         << " m thick)";
+                    r.fail(std::string("state.") + name + "[" + std::to_string(e) + "]", what.str());
+                }
+        }
     c.state.pressureCycleSum = r.numbers(s, "pressure_cycle_sum_Pa_cycles", "state", n, 0);
 
     const json& steps = r.at(j, "steps", "");
@@ -245,7 +313,17 @@ Checkpoint readCheckpoint(const std::string& path, const CheckpointShape& shape)
         }
         c.resumeChanges = changes.dump();
     }
-    if (version == kVersion) {
+    if (version >= 5) {
+        const json& id = r.at(j, "run_id", "");
+        const json& written = r.at(j, "kneewear_version", "");
+        if (!id.is_string() || id.get<std::string>().size() > 64) r.fail("run_id", "must be a string of at most 64 characters");
+        if (!written.is_string() || written.get<std::string>().size() > 64)
+            r.fail("kneewear_version", "must be a string of at most 64 characters");
+        c.runId = id.get<std::string>();
+        c.kneewearVersion = written.get<std::string>();
+        c.contactEvaluations = r.integer(j, "contact_evaluations", "", 0, std::numeric_limits<long long>::max() / 2);
+    }
+    if (version >= 4) {
         const json& last = r.at(j, "last_cycle", "");
         const int frames = static_cast<int>(r.integer(last, "frames", "last_cycle", 0, 1 << 20));
         const int unknowns = static_cast<int>(r.integer(last, "unknowns", "last_cycle", 0, 1 << 10));

@@ -3,7 +3,10 @@
 //
 // Format (JSON, one object; doubles printed by nlohmann::json's shortest
 // round-trip form, so they read back exactly):
-//   format        "kneewear-checkpoint"      version   4 (2 and 3 are read too)
+//   format        "kneewear-checkpoint"      version   5 (2 to 4 are read too)
+//   run_id        the run's identity, made at its first start (version 5)
+//   kneewear_version  the kneewear that wrote it (version 5)
+//   contact_evaluations  every part's contact evaluations so far (version 5)
 //   fingerprint   string identifying the run (the study as run and a hash
 //                 of every input file's contents)
 //   elements      number of layer elements
@@ -24,9 +27,12 @@
 // leaves either the previous or the new checkpoint.
 //
 // Reading trusts nothing: every field is checked against the run that
-// resumes (CheckpointShape) before anything is allocated from it, so a
-// damaged or forged file (checksum recomputed) is an InputError naming the
-// file and the field, never a crash or a huge allocation.
+// resumes (CheckpointShape) before anything is allocated from it, and every
+// value against its physical bounds (an element's wear and creep within its
+// thickness, measures' depths within the thickest element, areas within the
+// layer's, volumes within both), so a damaged or forged file (checksum
+// recomputed: it guards against accidents only) is an InputError naming the
+// file and the field, never a crash, a huge allocation or an impossible result.
 #pragma once
 
 #include <string>
@@ -37,6 +43,9 @@
 namespace kneewear {
 
 struct Checkpoint {
+    std::string runId;            ///< made at the run's first start (makeRunId); "" before version 5
+    std::string kneewearVersion;  ///< of the kneewear that wrote it; "" before version 5
+    long long contactEvaluations = 0;  ///< every part's, up to this checkpoint
     std::string fingerprint;
     double wallSeconds = 0;  ///< s, the run's wall time up to this checkpoint
     DamageState state;
@@ -53,7 +62,27 @@ struct CheckpointShape {
     int elements = 0;           ///< the layer's element count
     int measuresPerRecord = 0;  ///< regions + 1 (the total)
     double totalCycles = 0;     ///< the run's total; a checkpoint cannot be past it
+    /// Each element's layer thickness (m) and the layer's area (m^2): the
+    /// physical bounds of what is read. Empty / 0: unbounded (format tests).
+    std::vector<double> thickness;
+    double layerArea = 0;
 };
+
+/// What a run's folder needs to know of its checkpoint before resuming it:
+/// read without the run's shape, only its identity and progress.
+struct CheckpointIdentity {
+    std::string runId, kneewearVersion;  ///< "" for checkpoints before version 5
+    std::string fingerprint;
+    double cycles = 0;
+    int simulations = 0;
+};
+
+/// Reads a checkpoint's identity. Throws InputError as readCheckpoint does
+/// for a missing, unreadable or corrupt (checksum) file.
+CheckpointIdentity readCheckpointIdentity(const std::string& path);
+
+/// A new run's identity: 16 random hexadecimal digits.
+std::string makeRunId();
 
 /// Writes atomically. Throws InputError naming the path if it cannot.
 void writeCheckpoint(const std::string& path, const Checkpoint& checkpoint);

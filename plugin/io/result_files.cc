@@ -77,12 +77,14 @@ void writePvd(const std::string& path, const std::vector<std::pair<double, std::
     finish(out, path);
 }
 
-void writeStoAndCsv(const std::string& base, const std::string& name, const std::vector<NamedColumn>& columns) {
+void writeStoAndCsv(const std::string& base, const std::string& name, const std::vector<NamedColumn>& columns,
+                    const std::vector<std::pair<std::string, std::string>>& headerFields) {
     const size_t rows = columns.empty() ? 0 : columns[0].second.size();
     std::ofstream sto = openForWriting(base + ".sto");
     std::ofstream csv = openForWriting(base + ".csv");
-    sto << name << "\nversion=1\nnRows=" << rows << "\nnColumns=" << columns.size()
-        << "\ninDegrees=yes\nendheader\n";
+    sto << name << "\nversion=1\nnRows=" << rows << "\nnColumns=" << columns.size() << "\ninDegrees=yes\n";
+    for (const auto& [key, value] : headerFields) sto << key << '=' << value << '\n';
+    sto << "endheader\n";
     for (size_t c = 0; c < columns.size(); ++c) {
         sto << (c ? "\t" : "") << columns[c].first;
         csv << (c ? "," : "") << columns[c].first;

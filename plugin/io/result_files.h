@@ -24,9 +24,11 @@ void writeTextFile(const std::string& path, const std::string& text);
 /// ParaView collection: (time value, file name relative to the .pvd) pairs.
 void writePvd(const std::string& path, const std::vector<std::pair<double, std::string>>& series);
 
-/// OpenSim storage (.sto, tab-separated, "inDegrees=yes" stated) and a CSV
-/// with the same columns; the first column is time.
+/// OpenSim storage (.sto, tab-separated, "inDegrees=yes" stated, then each
+/// of `headerFields` as a "key=value" line) and a CSV with the same columns;
+/// the first column is time.
 void writeStoAndCsv(const std::string& pathWithoutExtension, const std::string& name,
-                    const std::vector<NamedColumn>& columns);
+                    const std::vector<NamedColumn>& columns,
+                    const std::vector<std::pair<std::string, std::string>>& headerFields = {});
 
 }  // namespace kneewear

@@ -15,6 +15,8 @@
 
 #include "common/folder_lock.h"
 #include "common/input_error.h"
+#include "common/message_text.h"
+#include "io/checkpoint.h"
 #include "common/installation.h"
 #include "io/result_files.h"
 #include "run/figures.h"
@@ -143,7 +145,7 @@ nlohmann::json toJson(const DamageMeasures& m, double cycles, double density) {
 
 // The rig's frame outputs, then the contact force, area and peak pressure
 // per region and in total, at each of one simulation's frames.
-void writeSimulationFrames(const std::string& base, const Rig& rig, const SimulationView& view) {
+void writeSimulationFrames(const std::string& base, const Rig& rig, const SimulationView& view, const std::string& runId) {
     const std::vector<std::string>& names = rig.getContact().getParameters().regions.names;
     std::vector<NamedColumn> cols = {{"time", {}}};
     for (size_t i = 0; i < view.frames.size(); ++i) {
@@ -161,7 +163,7 @@ void writeSimulationFrames(const std::string& base, const Rig& rig, const Simula
             for (size_t c = 1; c < row.size(); ++c) cols.push_back({row[c].first, {}});
         for (size_t c = 0; c < row.size(); ++c) cols[c].second.push_back(row[c].second);
     }
-    writeStoAndCsv(base, "kneewear simulation frames", cols);
+    writeStoAndCsv(base, "kneewear simulation frames", cols, {{"run_id", runId}});
 }
 
 void writeInsertVtp(const std::string& path, Rig& rig, const SimulationView& view,
@@ -277,6 +279,75 @@ private:
     double m_simulationSeconds = 0, m_lastCycles = 0;
 };
 
+// The run_id a result file of the folder carries ("" if it carries none):
+// summary.json's field, a simulation .sto's header line.
+std::string readRunId(const fs::path& file) {
+    std::ifstream in(file);
+    if (file.extension() == ".json") {
+        try {
+            const nlohmann::json j = nlohmann::json::parse(in);
+            return j.is_object() ? j.value("run_id", "") : "";
+        } catch (const nlohmann::json::exception&) {
+            return "";
+        }
+    }
+    for (std::string line; std::getline(in, line) && line != "endheader";)
+        if (line.rfind("run_id=", 0) == 0) return line.substr(7);
+    return "";
+}
+
+// A resume continues the folder's own run: every result file that carries a
+// run_id carries the checkpoint's (another run's checkpoint copied in, or
+// a folder holding two runs' files, is refused).
+void checkFolderIsOneRun(const std::string& dir, const std::string& runId) {
+    if (runId.empty()) return;  // a checkpoint older than run ids
+    static const std::regex carriesId(R"(summary\.json|simulation_[0-9]{3,}\.sto)");
+    for (const fs::path& f : findRunOutputs(dir)) {
+        if (!std::regex_match(f.filename().string(), carriesId)) continue;
+        const std::string other = readRunId(f);
+        if (!other.empty() && other != runId)
+            throw InputError(dir, "holds " + f.filename().string() + " of run " + shortenForMessage(other, 64) +
+                                      ", but its checkpoint is run " + runId + "'s",
+                             "These are two runs' files: resume only the folder a run wrote, or start anew "
+                             "with --overwrite");
+    }
+}
+
+// Before a resume: the checkpoint read for its identity, and a study whose
+// total is below what already ran refused with what to do.
+CheckpointIdentity checkResume(const Study& study, const std::string& dir) {
+    const CheckpointIdentity id = readCheckpointIdentity(dir + "/checkpoint.json");
+    if (id.cycles > study.totalCycles * (1 + 1e-12)) {
+        std::ostringstream what;
+        what << "field 'run.cycles_Mc' = " << study.totalCycles / 1e6 << " is below the " << id.cycles / 1e6
+             << " Mc this folder's run has already simulated (" << dir << ")";
+        throw InputError(study.source.empty() ? "(study)" : study.source, what.str(),
+                         "A run cannot be shortened: keep its results as they are, raise run.cycles_Mc to continue "
+                         "it, or run the shorter study into another folder");
+    }
+    checkFolderIsOneRun(dir, id.runId);
+    return id;
+}
+
+// Whether the folder's run already reached its total, as its complete
+// summary.json of the same run says. A finished run resumed with another
+// study or edited inputs is refused as the driver refuses any resume.
+bool isFinished(const std::string& dir, const CheckpointIdentity& id, const Study& study) {
+    std::ifstream in(dir + "/summary.json");
+    if (!in || id.runId.empty() || id.cycles < study.totalCycles * (1 - 1e-12)) return false;
+    try {
+        const nlohmann::json s = nlohmann::json::parse(in);
+        if (!s.value("complete", false) || s.value("run_id", "") != id.runId) return false;
+    } catch (const nlohmann::json::exception&) {
+        return false;
+    }
+    const std::string other = describeFingerprintDifference(id.fingerprint, describeRunFingerprint(study));
+    if (!other.empty())
+        throw InputError(dir + "/checkpoint.json", "was written by a different run: " + other,
+                         "Resume with the study and input files that wrote it, or run without --resume");
+    return true;
+}
+
 }  // namespace
 
 StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string& outDir,
@@ -286,6 +357,18 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
     const FolderLock lock(outDir);  // held to the end: one writer per folder
     refuseInputsAmongOutputs(study, outDir);
     prepareOutputFolder(outDir, options);
+    CheckpointIdentity resumed;
+    if (options.resume) {
+        resumed = checkResume(study, outDir);
+        if (isFinished(outDir, resumed, study)) {
+            out << "kneewear run: " << outDir << " holds run " << resumed.runId << ", complete at "
+                << resumed.cycles / 1e6 << " Mc in " << resumed.simulations
+                << " simulations; nothing to resume, its results are unchanged\n";
+            StudyRunResult done;
+            done.alreadyComplete = true;
+            return done;
+        }
+    }
 
     DriverSettings settings;
     settings.laws = study.laws;
@@ -295,6 +378,9 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
     settings.detectionThreshold = study.detectionThreshold;
     settings.checkpointPath = outDir + "/checkpoint.json";
     settings.fingerprint = describeRunFingerprint(study);
+    settings.runId = options.resume && !resumed.runId.empty() ? resumed.runId : makeRunId();
+    settings.kneewearVersion = getVersion();
+    settings.allowOtherVersion = options.allowOtherVersion;
     settings.startTime = start;
 
     Progress progress(study);
@@ -309,7 +395,7 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
         const std::vector<CrossShear> crossShears = calcCrossShears(view.loading, getCrossShearConvention(study.laws));
         lastSliding = calcCycleSlidingSummaries(view.loading, rig.getContact().getParameters().regions, crossShears);
         const std::string base = outDir + "/" + formatSimulationName(step.simulation);
-        writeSimulationFrames(base, rig, view);
+        writeSimulationFrames(base, rig, view, settings.runId);
         writeInsertVtp(base + "_insert.vtp", rig, view, crossShears);
         progress.onStep(step);
     };
@@ -325,9 +411,10 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
     run.stoppedBecause = stopped;
     const DriverResult& result = run.driver;
 
-    std::vector<std::pair<double, std::string>> series;
+    std::vector<std::pair<double, std::string>> series;  // only the files there (a resume may lack older ones)
     for (const StepRecord& s : result.steps)
-        series.emplace_back((s.startCycles + s.cycles) / 1e6, formatSimulationName(s.simulation) + "_insert.vtp");
+        if (const std::string name = formatSimulationName(s.simulation) + "_insert.vtp"; fs::exists(outDir + "/" + name))
+            series.emplace_back((s.startCycles + s.cycles) / 1e6, name);
     writePvd(outDir + "/insert.pvd", series);
     std::vector<std::string> regionNames = rig.getContact().getParameters().regions.names;
     regionNames.push_back("total");
@@ -338,13 +425,14 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
     run.wallSeconds = wall;
     const double memory = getPeakMemoryMegabytes();
     nlohmann::json summary = {{"kneewear_version", getVersion()},
+                              {"run_id", result.runId},
                               {"complete", stopped.empty()},
                               {"cycles", cycles},
                               {"simulations", result.steps.size()},
                               {"resumed", options.resume},
                               {"wall_seconds", wall},
                               {"peak_memory_MB", memory},
-                              {"contact_evaluations", rig.getContact().getNumEvaluations()},
+                              {"contact_evaluations", result.earlierContactEvaluations + rig.getContact().getNumEvaluations()},
                               {"wear_law", study.laws.wearLaw ? study.laws.wearLaw->getName() : "archard"},
                               {"density_g_per_cm3", gramsPerCubicCentimetreFromKilogramsPerCubicMetre(study.density)},
                               {"fingerprint", nlohmann::json::parse(settings.fingerprint)}};

@@ -28,6 +28,7 @@ struct StudyRunOptions {
     bool resume = false;       ///< continue from the folder's checkpoint
     bool overwrite = false;    ///< remove an earlier run's result files first; without it such a folder is refused
     bool skipFigures = false;  ///< write no PNG figures
+    bool allowOtherVersion = false;  ///< resume a checkpoint another kneewear version wrote (DriverSettings)
     /// When the run started (its wall time counts from here: mesh loading included).
     std::chrono::steady_clock::time_point startTime = std::chrono::steady_clock::now();
 };
@@ -37,13 +38,21 @@ struct StudyRunResult {
     std::string stoppedBecause;  ///< empty when the run reached its total
     std::string figureError;     ///< empty when the figures were made (or not asked for)
     double wallSeconds = 0;      ///< every part of the run (s)
+    /// A resume of a run that had reached its total: nothing was run or
+    /// rewritten (`driver` is empty), the folder's results stand.
+    bool alreadyComplete = false;
 
     bool isComplete() const { return stoppedBecause.empty(); }
 };
 
 /// Runs `study` on `rig` into `outDir` (created; refused if it holds an
-/// earlier run, unless resuming or overwriting). Throws InputError for bad
-/// input (folder, checkpoint, a result file that cannot be written).
+/// earlier run, unless resuming or overwriting; locked for the call's
+/// life, common/folder_lock.h). Each run has an identity (run_id, made at
+/// its first start) in its checkpoint, summary.json and simulation .sto
+/// headers; a resume refuses a folder whose files carry another run's, and
+/// a resume of a run that already reached its total is a no-op. Throws
+/// InputError for bad input (folder, checkpoint, a result file that cannot
+/// be written).
 StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string& outDir,
                                 const StudyRunOptions& options, std::ostream& out);
 

@@ -44,11 +44,12 @@ for f in "$work/whole"/*; do
   case $name in
     summary.json|checkpoint.json)
       # What differs between an uninterrupted and a resumed process: time,
-      # memory, its own contact evaluations, the resumed flag, and the
-      # checkpoint's checksum over its time.
-      strip='import json,sys; d=json.load(open(sys.argv[1])); [d.pop(k, None) for k in ("wall_seconds","peak_memory_MB","contact_evaluations","resumed","checksum")]; print(json.dumps(d, sort_keys=True))'
+      # memory, contact evaluations, the resumed flag, the run's identity
+      # and the checkpoint's checksum over them.
+      strip='import json,sys; d=json.load(open(sys.argv[1])); [d.pop(k, None) for k in ("wall_seconds","peak_memory_MB","contact_evaluations","resumed","checksum","run_id")]; print(json.dumps(d, sort_keys=True))'
       cmp -s <(/usr/bin/python3 -c "$strip" "$f") <(/usr/bin/python3 -c "$strip" "$work/killed/$name") ||
         { echo "differs: $name"; status=1; } ;;
+    *.sto) cmp -s <(grep -v '^run_id=' "$f") <(grep -v '^run_id=' "$work/killed/$name") || { echo "differs: $name"; status=1; } ;;
     *) cmp -s "$f" "$work/killed/$name" || { echo "differs: $name"; status=1; } ;;
   esac
 done

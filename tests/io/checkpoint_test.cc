@@ -130,7 +130,7 @@ TEST(Checkpoint, ForgedFieldsAreCheckedBeforeUse) {
     expectInputError([] { readCheckpoint(writeForged("regions", [](json& j) { j["steps"][0]["measures"].erase(1); }), kShape); },
                      {"regions.checkpoint.json", "field 'steps[0].measures'", "2 regions"});
     expectInputError([] { readCheckpoint(writeForged("v1", [](json& j) { j["version"] = 1; }), kShape); },
-                     {"v1.checkpoint.json", "field 'version' = 1", "reads versions 2 to 4"});
+                     {"v1.checkpoint.json", "field 'version' = 1", "reads versions 2 to 5"});
     expectInputError([] { readCheckpoint(writeForged("poses", [](json& j) { j["last_cycle"]["frames"] = 50; }), kShape); },
                      {"poses.checkpoint.json", "field 'last_cycle.q_m_or_rad'", "has 6 entries; expected 102"});
     expectInputError([] { readCheckpoint(writeForged("posesnan", [](json& j) { j["last_cycle"]["q_m_or_rad"][4] = "x"; }), kShape); },
@@ -139,6 +139,34 @@ TEST(Checkpoint, ForgedFieldsAreCheckedBeforeUse) {
                      {"manyaxes.checkpoint.json", "field 'last_cycle.unknowns'"});
     expectInputError([] { readCheckpoint(writeForged("number", [](json& j) { j["steps"][0]["simulation"] = 2; }), kShape); },
                      {"number.checkpoint.json", "field 'steps[0].simulation'"});
+}
+
+// Issue 36.15: a checksum anyone can recompute guards against accidents
+// only; every value is bounded by the layer it describes: an element's wear
+// and creep by its thickness, measures' depths by the thickest element,
+// areas by the layer's, volumes by both.
+TEST(Checkpoint, ValuesBeyondTheLayersPhysicsAreRefused) {
+    CheckpointShape shape = kShape;
+    shape.thickness = {6e-3, 6e-3, 8e-3};
+    shape.layerArea = 3e-4;  // m^2
+    // Measures of a plausible run (m^3, m, m^2), then one value forged.
+    const auto physical = [](json& j) {
+        const json m = {{"wear_volume_m3", 1e-9}, {"damage_volume_m3", 2e-9}, {"wear_depth_m", 1e-4},
+                        {"damage_depth_m", 2e-4}, {"wear_area_m2", 1e-4}, {"damage_area_m2", 1e-4}};
+        for (json* records : {&j["steps"], &j["probes"]})
+            for (json& r : *records) r["measures"] = {m, m};
+    };
+    EXPECT_NO_THROW(readCheckpoint(writeForged("physical", physical), shape));
+    expectInputError([&] { readCheckpoint(writeForged("deep", [&](json& j) { physical(j); j["state"]["wear_depth_m"][2] = 1.0; }), shape); },
+                     {"deep.checkpoint.json", "field 'state.wear_depth_m[2]'", "deeper than element 2's layer (0.008 m thick)"});
+    expectInputError([&] { readCheckpoint(writeForged("risen", [&](json& j) { physical(j); j["state"]["creep_depth_m"][0] = -0.5; }), shape); },
+                     {"field 'state.creep_depth_m[0]'", "deeper than element 0's layer"});
+    expectInputError([&] { readCheckpoint(writeForged("depth", [&](json& j) { physical(j); j["steps"][0]["measures"][1]["damage_depth_m"] = -1.0; }), shape); },
+                     {"field 'steps[0].measures[1].damage_depth_m'", "outside [-0.00808, 0.00808]"});
+    expectInputError([&] { readCheckpoint(writeForged("area", [&](json& j) { physical(j); j["probes"][0]["measures"][0]["damage_area_m2"] = 1.0; }), shape); },
+                     {"field 'probes[0].measures[0].damage_area_m2'", "outside [0, 0.000303]"});
+    expectInputError([&] { readCheckpoint(writeForged("volume", [&](json& j) { physical(j); j["steps"][0]["measures"][0]["wear_volume_m3"] = 1e-3; }), shape); },
+                     {"field 'steps[0].measures[0].wear_volume_m3'"});
 }
 
 TEST(Checkpoint, FingerprintDifferencesNameTheFields) {

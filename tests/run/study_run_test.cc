@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "amti/amti_study.h"
+#include "common/fnv1a.h"
 #include "common/test_helpers.h"
 #include "io/study.h"
 #include "registry.h"
@@ -99,14 +100,18 @@ TEST(StudyRun, AStoppedRunWritesEverythingItFinishedAndResumesWithNewNumericalSe
     // Numerical settings may change: the run continues from simulation 3
     // with 16 frames and says so.
     const Study resumed = makeShortStudy({"run.frames_per_cycle=16"});
+    const long long checkpointed = readJson(out + "/checkpoint.json")["contact_evaluations"];
+    EXPECT_GT(checkpointed, 0);
     std::unique_ptr<Rig> rig = makeRig(resumed);
     const StudyRunResult r = runPipeline(resumed, *rig, out, true);
     EXPECT_TRUE(r.isComplete()) << r.stoppedBecause;
     const json done = readJson(out + "/summary.json");
     EXPECT_EQ(done["complete"], true);
     EXPECT_EQ(done["simulations"], 3);
-    // This invocation's evaluations only: its rig ran simulation 3 alone.
-    EXPECT_EQ(done["contact_evaluations"], rig->getContact().getNumEvaluations());
+    // Every part's evaluations: the stopped run's committed ones and this rig's (simulation 3).
+    EXPECT_EQ(done["contact_evaluations"], checkpointed + rig->getContact().getNumEvaluations());
+    EXPECT_EQ(done["run_id"], stopped["run_id"]);
+    EXPECT_EQ(done["run_id"].get<std::string>().size(), 16u);
     EXPECT_EQ(countLines(out + "/evolution.csv"), 1 + 3);
     EXPECT_EQ(done["resume_changes"],
               json::parse(R"([{"from_simulation": 3, "changed": {"run.frames_per_cycle": {"was": 12, "now": 16}}}])"));
@@ -116,6 +121,74 @@ TEST(StudyRun, AStoppedRunWritesEverythingItFinishedAndResumesWithNewNumericalSe
     const std::string doneRows((std::istreambuf_iterator<char>(doneTable)), std::istreambuf_iterator<char>());
     EXPECT_EQ(doneRows.substr(0, stoppedRows.size()), stoppedRows);
     EXPECT_GT(done["total"]["wear_volume_mm3"].get<double>(), stopped["total"]["wear_volume_mm3"].get<double>());
+}
+
+// Issue 36.6: a finished run resumed is a no-op that says so, and its
+// summary keeps every field (cross-shear, sliding, totals).
+TEST(StudyRun, AFinishedRunResumedIsANoOp) {
+    const std::string out = getTestDirectory() + "/finished";
+    const Study study = makeShortStudy({"run.cycles_Mc=0.5"});
+    {
+        std::unique_ptr<Rig> rig = makeRig(study);
+        ASSERT_TRUE(runPipeline(study, *rig, out, false).isComplete());
+    }
+    std::ifstream before(out + "/summary.json");
+    const std::string summary((std::istreambuf_iterator<char>(before)), std::istreambuf_iterator<char>());
+    ASSERT_NE(summary.find("cross_shear"), std::string::npos);
+    std::unique_ptr<Rig> rig = makeRig(study);
+    const StudyRunResult again = runPipeline(study, *rig, out, true);
+    EXPECT_TRUE(again.alreadyComplete);
+    EXPECT_EQ(rig->getContact().getNumEvaluations(), 0);
+    std::ifstream after(out + "/summary.json");
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after)), std::istreambuf_iterator<char>()), summary);
+    // A study whose total is below what ran says so, and what to do.
+    testing::expectInputError([&] { runPipeline(makeShortStudy({"run.cycles_Mc=0.25"}), *rig, out, true); },
+                              {"'run.cycles_Mc' = 0.25 is below the 0.5 Mc", "A run cannot be shortened"});
+}
+
+// Issue 36.8: another run's checkpoint in a folder is refused by its run
+// id, while a legitimate resume with a changed resumable field goes on.
+TEST(StudyRun, AnotherRunsCheckpointIsRefusedByItsRunId) {
+    const std::string a = getTestDirectory() + "/a", b = getTestDirectory() + "/b";
+    const Study study = makeShortStudy({"run.cycles_Mc=0.5"});
+    for (const std::string& out : {a, b}) {
+        std::unique_ptr<Rig> rig = makeRig(study);
+        ASSERT_TRUE(runPipeline(study, *rig, out, false).isComplete());
+    }
+    EXPECT_NE(readJson(a + "/summary.json")["run_id"], readJson(b + "/summary.json")["run_id"]);
+    std::filesystem::copy_file(b + "/checkpoint.json", a + "/checkpoint.json",
+                               std::filesystem::copy_options::overwrite_existing);
+    const Study longer = makeShortStudy({"run.cycles_Mc=0.75", "evolution.interval_Mc=0.05"});
+    std::unique_ptr<Rig> rig = makeRig(longer);
+    testing::expectInputError([&] { runPipeline(longer, *rig, a, true); },
+                              {"holds simulation_001.sto of run", "but its checkpoint is run", "two runs' files"});
+    const StudyRunResult r = runPipeline(longer, *rig, b, true);  // b's own checkpoint: goes on
+    EXPECT_TRUE(r.isComplete()) << r.stoppedBecause;
+    EXPECT_EQ(readJson(b + "/summary.json")["resume_changes"][0]["changed"].count("evolution.interval_Mc"), 1u);
+}
+
+// Issue 36.20: a checkpoint of another kneewear version resumes only when asked, and says so.
+TEST(StudyRun, ACheckpointOfAnotherVersionResumesOnlyWhenAsked) {
+    const std::string out = getTestDirectory() + "/version";
+    {
+        const Study study = makeShortStudy({"run.cycles_Mc=0.25"});
+        std::unique_ptr<Rig> rig = makeRig(study);
+        ASSERT_TRUE(runPipeline(study, *rig, out, false).isComplete());
+    }
+    json c = readJson(out + "/checkpoint.json");
+    c["kneewear_version"] = "0.0.1";
+    c.erase("checksum");
+    c["checksum"] = calcFnv1aHex(c.dump());
+    std::ofstream(out + "/checkpoint.json") << c.dump();
+    const Study more = makeShortStudy({"run.cycles_Mc=0.5"});
+    std::unique_ptr<Rig> rig = makeRig(more);
+    testing::expectInputError([&] { runPipeline(more, *rig, out, true); },
+                              {"was written by kneewear 0.0.1, this is kneewear", "--resume-other-version"});
+    StudyRunOptions options;
+    options.resume = options.allowOtherVersion = true;
+    std::ostringstream log;
+    ASSERT_TRUE(runStudyPipeline(more, *rig, out, options, log).isComplete());
+    EXPECT_EQ(readJson(out + "/summary.json")["resume_changes"][0]["changed"]["kneewear_version"]["was"], "0.0.1");
 }
 
 }  // namespace kneewear
