@@ -98,11 +98,22 @@ CrossShearConvention readConvention(StudySection& wear, json& fields) {
     return parseCrossShearConvention(name);
 }
 
+// Physical ranges of the constants a study may give (plugin/damage/README.md,
+// "Allowed ranges"): beyond them no UHMWPE behaves so, and the damage
+// would run past what the evolution's root finding can bracket.
+// Archard k: UHMWPE on CoCr measures 1e-7 to 1e-5 mm^3/(N m) in pin-on-plate
+// tests (method.md E4's 2.59e-7 among them); 1e-4 leaves ten times the top.
+constexpr double kMaxArchardFactorMm3PerNm = 1e-4;
+// Lee-Pienkowski C1, C2 (per MPa): the fit's 3.491e-3 and 7.966e-4 (E5); a
+// creep compliance of 0.01 per MPa (a long-time modulus of 100 MPa, a fifth
+// of UHMWPE's 463) bounds C1, half of it the slope per decade.
+constexpr double kMaxCreepC1PerMpa = 1e-2, kMaxCreepC2PerMpa = 5e-3;
+
 std::vector<DamageLawType>& wearTypes() {
     static std::vector<DamageLawType> types{
         {"archard", "Archard1953Wear: depth = k sum p |v| dt, constant k (factor_mm3_per_Nm) from pin-on-plate tests",
          [](StudySection& wear, DamageLaws& laws) {
-             const double k = wear.number("factor_mm3_per_Nm", 2.59e-7, 0, 1);
+             const double k = wear.number("factor_mm3_per_Nm", 2.59e-7, 0, kMaxArchardFactorMm3PerNm);
              laws.wearFactor = wearFactorSiFromMm3PerNm(k);
              return json{{"factor_mm3_per_Nm", k}};
          }},
@@ -141,8 +152,8 @@ std::vector<DamageLawType>& creepTypes() {
              const LeePienkowskiCreep fit;
              // The file's constants are per MPa: C (1/Pa) = C (1/MPa) / 1e6.
              const double perMpa = pascalsFromMegapascals(1);
-             const double c1 = creep.number("c1_per_MPa", fit.c1 * perMpa, -1, 1);
-             const double c2 = creep.number("c2_per_MPa", fit.c2 * perMpa, -1, 1);
+             const double c1 = creep.number("c1_per_MPa", fit.c1 * perMpa, -kMaxCreepC1PerMpa, kMaxCreepC1PerMpa);
+             const double c2 = creep.number("c2_per_MPa", fit.c2 * perMpa, -kMaxCreepC2PerMpa, kMaxCreepC2PerMpa);
              const double tRef = creep.number("reference_time_s", fit.referenceTime, 1e-9, kHuge);
              laws.creep = {c1 / perMpa, c2 / perMpa, tRef};
              return json{{"c1_per_MPa", c1}, {"c2_per_MPa", c2}, {"reference_time_s", tRef}};

@@ -14,6 +14,16 @@ namespace kneewear {
 
 namespace {
 
+// A damage state that cannot be physically true (a law's constants outside
+// its data, an overflow) ends the run as a failed simulation, not a result.
+void checkDamageIsFinite(const DamageState& d) {
+    for (int e = 0; e < d.getNumElements(); ++e)
+        if (!std::isfinite(d.wearDepth[e]) || !std::isfinite(d.creepDepth[e]))
+            throw std::runtime_error("element " + std::to_string(e) + "'s damage is not finite (wear " +
+                                     std::to_string(d.wearDepth[e]) + " m, creep " + std::to_string(d.creepDepth[e]) +
+                                     " m): check the wear and creep laws' constants");
+}
+
 // The elements pressed through what is left of the layer (d >= h, strain >= 1)
 // at any frame: the insert is worn or crushed through and E2 no longer holds.
 void checkPenetration(const ElasticFoundationContact& contact, const std::vector<SimTK::State>& frames,
@@ -189,33 +199,39 @@ DriverResult DamageDriver::run(bool resume,
         }
         // Land exactly on the total rather than a round-off short of it.
         if (cycles >= remaining * (1 - 1e-12)) cycles = remaining;
-        // Wearing through ends the test: stop at the first cycle count where
-        // some element's damage reaches its thickness.
-        const auto wearThroughExcess = [&](double n) {
-            return calcWearThroughExcess(calcDamageCandidate(current, loading, rates, n, m_settings.laws, thickness),
-                                         thickness);
-        };
         bool wornThrough = false;
-        if (wearThroughExcess(cycles) >= 0) {
-            RootOptions options;
-            options.relTolerance = 1e-12;
-            const std::optional<RootBracket> at =
-                findFirstCrossing(wearThroughExcess, 0, cycles, "wear-through cycle count", options);
-            cycles = at->above;
-            wornThrough = true;
+        DamageState next;
+        StepRecord step;
+        try {
+            // Wearing through ends the test: stop at the first cycle count
+            // where some element's damage reaches its thickness.
+            const auto wearThroughExcess = [&](double n) {
+                return calcWearThroughExcess(
+                    calcDamageCandidate(current, loading, rates, n, m_settings.laws, thickness), thickness);
+            };
+            if (wearThroughExcess(cycles) >= 0) {
+                RootOptions options;
+                options.relTolerance = 1e-12;
+                cycles = findFirstCrossing(wearThroughExcess, 0, cycles, "wear-through cycle count", options)->above;
+                wornThrough = true;
+            }
+            for (double probe : m_settings.probeCycles)                                  // 4 damage
+                if (probe > current.cycles && probe <= current.cycles + cycles)
+                    result.probes.push_back(
+                        {probe, calcDamageMeasures(calcDamageCandidate(current, loading, rates, probe - current.cycles,
+                                                                       m_settings.laws, thickness),
+                                                   layer, regions, m_settings.detectionThreshold)});
+            next = calcDamageCandidate(current, loading, rates, cycles, m_settings.laws, thickness);
+            if (cycles == remaining) next.cycles = total;
+            ++next.simulations;
+            step = {next.simulations, current.cycles, cycles,
+                    calcDamageMeasures(next, layer, regions, m_settings.detectionThreshold)};
+            checkDamageIsFinite(next);
+        } catch (const SimulationError&) {
+            throw;
+        } catch (const std::exception& e) {  // a law's damage no root or bound can take: a stopped run
+            throw SimulationError(simulation, current.cycles, e.what(), checkpointPath);
         }
-
-        for (double probe : m_settings.probeCycles)                                      // 4 damage
-            if (probe > current.cycles && probe <= current.cycles + cycles)
-                result.probes.push_back(
-                    {probe, calcDamageMeasures(calcDamageCandidate(current, loading, rates, probe - current.cycles,
-                                                                   m_settings.laws, thickness),
-                                               layer, regions, m_settings.detectionThreshold)});
-        DamageState next = calcDamageCandidate(current, loading, rates, cycles, m_settings.laws, thickness);
-        if (cycles == remaining) next.cycles = total;
-        ++next.simulations;
-        StepRecord step{next.simulations, current.cycles, cycles,
-                        calcDamageMeasures(next, layer, regions, m_settings.detectionThreshold)};
         field.commit(std::move(next));                                                   // 5 evolution
         result.steps.push_back(step);
         result.finalState = field.getState();

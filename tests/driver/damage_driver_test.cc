@@ -100,6 +100,28 @@ TEST(DamageDriver, AFailedRunKeepsWhatItCommitted) {
     EXPECT_EQ(driver.getResult().finalState.wearDepth, rig.updDamageField().getWearDepths());
 }
 
+// Issue 36.12: whatever fails after the forward analysis (here the
+// wear-through root of a creep law far outside UHMWPE's range) is a failed
+// simulation, as a failed forward analysis is: the run stops, keeps what it
+// committed, and its outputs can be written.
+TEST(DamageDriver, AFailureInTheDamageStepIsAFailedSimulation) {
+    CylinderOnPlateRig rig;
+    DriverSettings settings = makeSettings("");
+    settings.laws.creepEnabled = true;
+    settings.laws.creep.c1 = 1e-6;  // 1 per MPa: 300 times the Lee-Pienkowski fit
+    DamageDriver driver(rig, settings);
+    try {
+        driver.run();
+        FAIL() << "the run completed";
+    } catch (const SimulationError& e) {
+        EXPECT_EQ(e.getSimulation(), 1);
+        EXPECT_NE(std::string(e.what()).find("simulation 1 (from 0.000000 Mc) failed: wear-through cycle count"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_TRUE(driver.getResult().steps.empty());
+}
+
 TEST(DamageDriver, ALayerPressedThroughStopsWithTheElements) {
     // Fault injection: the second simulation's frames lower the cylinder by
     // the plate thickness h, so the central elements' deflection exceeds h.
