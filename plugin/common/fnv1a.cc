@@ -1,6 +1,7 @@
 #include "common/fnv1a.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "common/input_error.h"
@@ -14,6 +15,9 @@ std::string formatHex64(std::uint64_t h) {
 }
 
 std::string calcFileFnv1aHex(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))  // a FIFO would block here
+        throw InputError(path, "is not a regular file, so its contents cannot be fingerprinted", "Name a file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "cannot be read to fingerprint its contents", "Check the path and permissions");
     std::uint64_t h = kFnv1aOffset;

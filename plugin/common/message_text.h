@@ -14,4 +14,8 @@ constexpr std::size_t kMaxEchoedLength = 240;
 /// "... (N characters) ...", at most about `max` + 40 characters.
 std::string shortenForMessage(const std::string& text, std::size_t max = kMaxEchoedLength);
 
+/// A number for a message: six significant digits ("1e+300", not the 301
+/// digits of std::to_string), "nan" and "inf" as such.
+std::string formatForMessage(double x);
+
 }  // namespace kneewear

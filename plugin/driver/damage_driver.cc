@@ -171,6 +171,12 @@ DriverResult DamageDriver::run(bool resume,
         if (calcWearThroughExcess(current, thickness) >= 0)  // a resumed worn-through run
             throw WearThroughError(current.simulations, current.cycles,
                                    describeWornThrough(current, thickness, layer));
+        if (current.simulations >= kMaxSimulations)
+            throw SimulationError(simulation, current.cycles,
+                                  "the run reached " + std::to_string(kMaxSimulations) +
+                                      " simulations, the most one run may take (the evolution's steps are too short "
+                                      "to reach the total; raise evolution.threshold_percent)",
+                                  checkpointPath);
         if (onStart) onStart(simulation, current.cycles);
         std::vector<SimTK::State> frames;
         CycleLoading loading;

@@ -20,6 +20,10 @@
 
 namespace kneewear {
 
+/// The most simulations one run may take: a fixed-step study needing more is
+/// refused as input, a variable-step run reaching it stops (partial results).
+constexpr int kMaxSimulations = 100000;
+
 struct EvolutionRule {
     enum class Method { None, Fixed, Variable };
     Method method = Method::Variable;

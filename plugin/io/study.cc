@@ -1,5 +1,6 @@
 #include "io/study.h"
 
+#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 
 #include "common/fnv1a.h"
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "damage/law_registry.h"
 #include "io/study_section.h"
 
@@ -171,6 +173,12 @@ json readTableFile(const std::string& file, const std::string& what, const std::
     if (!fs::exists(file, ec)) throw InputError(file, what + " file does not exist", "Check the path");
     if (!fs::is_regular_file(file, ec))
         throw InputError(file, "is not a regular file (a directory or a device?)", "Name a .toml or .json " + what + " file");
+    // Studies, sweeps and calibrations are a few kilobytes; bounding them
+    // bounds every string in them before any is read.
+    constexpr std::uintmax_t kMaxTableFileBytes = 16u << 20;
+    if (const std::uintmax_t size = fs::file_size(file, ec); !ec && size > kMaxTableFileBytes)
+        throw InputError(file, "is " + std::to_string(size) + " bytes, more than a " + what + " file can need",
+                         "Expected at most " + std::to_string(kMaxTableFileBytes) + " bytes");
     try {
         if (fs::path(file).extension() == ".json") {
             std::ifstream in(file);
@@ -293,6 +301,11 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
     s.equilibriumJacobian = run.text("equilibrium_jacobian", "exact", {"exact", "differences"});
     s.detectionThreshold = run.number("detection_threshold_mm", 0.01, 0, 100) * 1e-3;
     run.rejectUnknown();
+    if (s.evolution.method == EvolutionRule::Method::Fixed && s.totalCycles / s.evolution.interval > kMaxSimulations)
+        throw InputError(file, "field 'evolution.interval_Mc' = " + formatForMessage(s.evolution.interval / 1e6) + " makes " +
+                                   formatForMessage(std::ceil(s.totalCycles / s.evolution.interval)) + " simulations of run.cycles_Mc = " +
+                                   formatForMessage(s.totalCycles / 1e6),
+                         "A run takes at most " + std::to_string(kMaxSimulations) + " simulations: give a longer interval");
     top.rejectUnknown();
 
     return s;
@@ -388,16 +401,25 @@ std::string describeStudy(const Study& s) {
 
 void checkStudyInputFile(const Study& study, const std::string& field, const std::string& path) {
     namespace fs = std::filesystem;
-    std::error_code ec;
+    const std::string source = study.source.empty() ? "(study)" : study.source;
     if (path.empty())
-        throw InputError(study.source.empty() ? "(study)" : study.source,
-                         "field '" + field + "' is required by rig '" + study.rig + "'",
+        throw InputError(source, "field '" + field + "' is required by rig '" + study.rig + "'",
                          "Name the file (see the rig's example study: kneewear rigs)");
-    if (fs::exists(path, ec)) return;
+    if (path.size() > PATH_MAX)
+        throw InputError(source, "field '" + field + "' is a path of " + std::to_string(path.size()) + " characters",
+                         "A path has at most " + std::to_string(PATH_MAX));
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory)
+        throw InputError(source, "field '" + field + "' names " + path + ", which cannot be resolved: " + ec.message(),
+                         "Check the path (a loop of symbolic links?)");
+    if (fs::is_regular_file(status)) return;
+    if (fs::exists(status))  // a FIFO would block the run, a device or folder read forever or fail
+        throw InputError(source, "field '" + field + "' names " + path + ", which is not a regular file (a folder, a FIFO or a device)",
+                         "Name a file");
     const std::string folder =
         study.source.empty() ? std::string("the working directory") : fs::absolute(study.source).parent_path().string();
-    throw InputError(study.source.empty() ? "(study)" : study.source,
-                     "field '" + field + "' names " + path + ", which does not exist",
+    throw InputError(source, "field '" + field + "' names " + path + ", which does not exist",
                      "Paths in a study resolve against the study's own folder (" + folder + ")");
 }
 

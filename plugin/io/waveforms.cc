@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <stdexcept>
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "common/simbody.h"
 
 namespace kneewear {
@@ -39,6 +41,9 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }  // namespace
 
 WaveformTable readWaveformTable(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))  // a FIFO would block forever
+        throw InputError(path, "is not a regular file (a folder, a FIFO or a device)", "Name a waveform file");
     std::ifstream in(path);
     if (!in) throw InputError(path, "cannot be opened", "Check the waveform file path");
     const bool storage = endsWith(path, ".sto") || endsWith(path, ".mot");
@@ -75,6 +80,13 @@ WaveformTable readWaveformTable(const std::string& path) {
         if (first == std::string::npos || line[first] == '#') continue;
         const std::vector<std::string> fields = splitFields(line, !storage);
         if (t.columns.empty()) {
+            for (size_t c = 0; c < fields.size(); ++c)
+                for (size_t k = 0; k < c; ++k)
+                    if (fields[k] == fields[c])
+                        throw InputError(path + ":" + std::to_string(lineNo),
+                                         "the header names column '" + fields[c] + "' twice (columns " +
+                                             std::to_string(k + 1) + " and " + std::to_string(c + 1) + ")",
+                                         "Give each column its own name: a study names the one it reads");
             t.columns = fields;
             t.data.assign(fields.size(), {});
             continue;
@@ -139,10 +151,10 @@ Waveforms::Waveforms(const WaveformTable& table, const WaveformTiming& timing,
         throw InputError(table.source, "has no column '" + name + "' (columns: " + have + ")",
                          "Rename the column, or map it in the study's [waveforms.columns]");
     };
-    if (!(period > 0)) throw InputError(table.source, "cycle period " + std::to_string(period) + " s", "Expected > 0");
+    if (!(period > 0)) throw InputError(table.source, "cycle period " + formatForMessage(period) + " s", "Expected > 0");
     if (!(timing.phaseShift >= 0 && timing.phaseShift < 1) || !(timing.closingSpan >= 0 && timing.closingSpan <= 0.5))
-        throw std::invalid_argument("Waveforms: phase shift " + std::to_string(timing.phaseShift) + ", closing span " +
-                                    std::to_string(timing.closingSpan) + "; expected [0, 1) and [0, 0.5]");
+        throw std::invalid_argument("Waveforms: phase shift " + formatForMessage(timing.phaseShift) + ", closing span " +
+                                    formatForMessage(timing.closingSpan) + "; expected [0, 1) and [0, 0.5]");
     const double toSeconds = timing.timeUnit == WaveformTimeUnit::Millisecond      ? 1e-3
                              : timing.timeUnit == WaveformTimeUnit::PercentOfCycle ? period / 100
                                                                                     : 1.0;
@@ -150,13 +162,13 @@ Waveforms::Waveforms(const WaveformTable& table, const WaveformTiming& timing,
     for (double& ti : t) ti *= toSeconds;
     for (size_t i = 0; i < t.size(); ++i) {
         if (i == 0 && t[0] < 0)
-            throw InputError(table.locateRow(0), "time starts at " + std::to_string(t[0]) + " s", "Start the cycle at t >= 0");
+            throw InputError(table.locateRow(0), "time starts at " + formatForMessage(t[0]) + " s", "Start the cycle at t >= 0");
         if (i > 0 && !(t[i] > t[i - 1]))
-            throw InputError(table.locateRow(i), "time does not increase (" + std::to_string(t[i - 1]) +
-                                                     " s on the line before, then " + std::to_string(t[i]) + " s)",
+            throw InputError(table.locateRow(i), "time does not increase (" + formatForMessage(t[i - 1]) +
+                                                     " s on the line before, then " + formatForMessage(t[i]) + " s)",
                              "Sort the rows by time and remove duplicates");
         if (i > 0 && t[i] - t[i - 1] > 0.1 * period * (1 + 1e-9))  // exactly a tenth passes despite rounding
-            throw InputError(table.locateRow(i), "gap of " + std::to_string(t[i] - t[i - 1]) +
+            throw InputError(table.locateRow(i), "gap of " + formatForMessage(t[i] - t[i - 1]) +
                                                      " s since the previous row (line " +
                                                      std::to_string(table.lines.at(i - 1)) + ")",
                              "Sample the cycle at least every tenth of its period (is the time column in "
@@ -164,22 +176,22 @@ Waveforms::Waveforms(const WaveformTable& table, const WaveformTiming& timing,
     }
     const double end = t.front() + period;
     if (!(end - t.front() > 0.5 * period))  // found by fuzzing: t_0 = 2e57 s absorbed the period
-        throw InputError(table.source, "time starts at " + std::to_string(t.front()) + " s, where a " +
-                                           std::to_string(period) + " s cycle cannot be resolved in double precision",
+        throw InputError(table.source, "time starts at " + formatForMessage(t.front()) + " s, where a " +
+                                           formatForMessage(period) + " s cycle cannot be resolved in double precision",
                          "Start the cycle near t = 0");
     size_t rows = t.size();
     const bool closes = rows > 1 && std::abs(t.back() - end) <= 1e-9 * period;
     if (!closes && t.back() > end)
-        throw InputError(table.source, "spans " + std::to_string(t.back() - t.front()) + " s, more than the cycle's " +
-                                           std::to_string(period) + " s",
+        throw InputError(table.source, "spans " + formatForMessage(t.back() - t.front()) + " s, more than the cycle's " +
+                                           formatForMessage(period) + " s",
                          "Give exactly one cycle, or set the cycle period");
     if (closes) --rows;
     t.resize(rows);
     // The wrap-around gap, from the last row to the first of the next cycle.
     if (end - t.back() > 0.1 * period * (1 + 1e-9))
-        throw InputError(table.source, "gap of " + std::to_string(end - t.back()) + " s from the last row (t = " +
-                                           std::to_string(t.back()) + " s) to the cycle's end (t = " +
-                                           std::to_string(end) + " s)",
+        throw InputError(table.source, "gap of " + formatForMessage(end - t.back()) + " s from the last row (t = " +
+                                           formatForMessage(t.back()) + " s) to the cycle's end (t = " +
+                                           formatForMessage(end) + " s)",
                          "Sample the whole cycle, at least every tenth of its period");
     // The phase shift moves every sample back by shift (wrapping into the
     // cycle); `first` is the sample that becomes the earliest.

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -149,6 +150,28 @@ SurfaceMesh buildSurfaceMesh(const std::vector<SimTK::Vec3>& positions,
                              " read, " + std::to_string(out.numDegenerateDropped) +
                              " degenerate)",
                          "Check that the file holds a surface mesh, not points or lines");
+
+    // Coincident duplicates (the same three vertices, either winding) would
+    // count their area twice: an input error, never a silent doubling.
+    std::map<std::array<int, 3>, size_t> seen;
+    for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+        std::array<int, 3> key = mesh.triangles[i];
+        std::sort(key.begin(), key.end());
+        const auto [it, added] = seen.emplace(key, i);
+        if (!added) {
+            size_t count = 0;
+            std::set<std::array<int, 3>> distinct;
+            for (const auto& t : mesh.triangles) {
+                std::array<int, 3> k = t;
+                std::sort(k.begin(), k.end());
+                count += !distinct.insert(k).second;
+            }
+            throw InputError(source,
+                             "holds " + std::to_string(count) + " duplicate triangle(s) on the same vertices (kept triangle " +
+                                 std::to_string(i) + " repeats triangle " + std::to_string(it->second) + ")",
+                             "Remove the duplicates; each would count its area twice");
+        }
+    }
 
     // Consistent orientation: two triangles sharing an edge must traverse it
     // in opposite directions.

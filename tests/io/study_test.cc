@@ -173,4 +173,15 @@ TEST(Study, ATableOverrideMergesIntoTheFilesTable) {
     EXPECT_EQ(readStudy(file, {"evolution.interval_Mc=0.05"}).evolution.method, EvolutionRule::Method::Fixed);
 }
 
+// Issue 36.19: a fixed-step study needing more than 100,000 simulations is
+// refused as input, naming the count.
+TEST(Study, AFixedStepStudyOfTooManySimulationsIsRefused) {
+    const std::string file = writeTestFile("tiny_steps.toml", kMinimal);
+    expectInputError([&] { readStudy(file, {"evolution.method=\"fixed\"", "evolution.interval_Mc=1e-9"}); },
+                     {"tiny_steps.toml", "'evolution.interval_Mc' = 1e-09 makes 5e+09 simulations", "at most 100000"});
+    EXPECT_NO_THROW(readStudy(file, {"evolution.method=\"fixed\"", "evolution.interval_Mc=5e-5"}));
+    // Variable steps are bounded as they run (DamageDriver), not here.
+    EXPECT_NO_THROW(readStudy(file, {"evolution.interval_Mc=1e-9"}));
+}
+
 }  // namespace kneewear

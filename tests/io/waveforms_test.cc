@@ -1,6 +1,9 @@
 #include "io/waveforms.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
 
 #include <cmath>
 #include <fstream>
@@ -72,6 +75,23 @@ TEST(Waveforms, BadFilesAreClearErrors) {
     const std::string open = writeTestFile("open.csv", "time_s,flexion_deg,axial_N\n" + makeRows(1.0, ",", false));
     expectInputError([&] { Waveforms(readWaveformTable(open), WaveformTiming{"time_s", 1.0}, kChannels); },
                      {"open.csv", "ends the cycle"});
+    // Issue 36.19 and 36.13: a column named twice is refused (a study names
+    // the one it reads); a time of 1e300 is printed in six digits, not 301.
+    const std::string twice = writeTestFile("twice.csv", "time_s,axial_N,axial_N\n0,1,2\n");
+    expectInputError([&] { readWaveformTable(twice); }, {"twice.csv:1", "column 'axial_N' twice (columns 2 and 3)"});
+    const std::string huge = writeTestFile("huge.csv", "time_s,flexion_deg,axial_N\n1e300,0,1\n");
+    try {
+        Waveforms(readWaveformTable(huge), WaveformTiming{"time_s", 1.0}, kChannels);
+        ADD_FAILURE() << "a time of 1e300 s was taken";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("time starts at 1e+300 s"), std::string::npos) << e.what();
+        EXPECT_LT(std::string(e.what()).size(), 400u) << e.what();
+    }
+    // Issue 36.14: a FIFO is refused, not read forever.
+    const std::string fifo = kTmp + "/waves.fifo";
+    std::filesystem::remove(fifo);
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    expectInputError([&] { readWaveformTable(fifo); }, {"waves.fifo", "is not a regular file"});
 }
 
 }  // namespace kneewear

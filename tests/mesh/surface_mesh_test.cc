@@ -71,6 +71,17 @@ TEST(SurfaceMesh, DetectsInconsistentOrientation) {
     EXPECT_TRUE(warned);
 }
 
+// Issue 36.16: coincident duplicate triangles (either winding, vertices
+// welded from separate copies) are an input error, not doubled area.
+TEST(SurfaceMesh, DuplicateTrianglesAreRefused) {
+    std::vector<SimTK::Vec3> v = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}};
+    testing::expectInputError([&] { buildSurfaceMesh(v, {{0, 1, 2}, {0, 2, 3}, {0, 4, 5}}, "doubled.stl"); },
+                              {"doubled.stl", "holds 1 duplicate triangle(s)", "repeats triangle 0"});
+    testing::expectInputError([&] { buildSurfaceMesh(v, {{0, 1, 2}, {0, 2, 3}, {0, 2, 1}, {3, 2, 0}}, "flipped.stl"); },
+                              {"flipped.stl", "holds 2 duplicate triangle(s)"});
+    EXPECT_EQ(buildSurfaceMesh(v, {{0, 1, 2}, {0, 2, 3}}, "single.stl").getNumElements(), 2);
+}
+
 TEST(SurfaceMesh, SameElementsFromStlObjPly) {
     const SurfaceMesh patch = makePatch();
     const struct {
