@@ -1,6 +1,7 @@
 #include "calibration/wear_calibration.h"
 
 #include <Eigen/Dense>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -34,6 +35,34 @@ double calcPredictedVolume(const CalibrationTest& t, const LawCurve& curve) {
 namespace {
 
 // The curve of constants theta (SI) of `form`.
+// The tests fix the constants only if the Jacobian of the predicted
+// volumes has full column rank: its columns scaled to unit length, the
+// smallest singular value against the largest. A rank-deficient fit (tests
+// of one cross-shear for a curve in CS, identical tests) names the
+// constants that move together along the null direction.
+void checkIdentifiable(const Eigen::MatrixXd& J, const std::vector<std::string>& names) {
+    Eigen::VectorXd norms = J.colwise().norm();
+    std::string flat;
+    for (int j = 0; j < J.cols(); ++j)
+        if (!(norms[j] > 0)) flat += (flat.empty() ? "" : ", ") + names[j];
+    if (!flat.empty())
+        throw std::invalid_argument("the tests' volumes do not depend on " + flat + ", so the tests cannot fix it");
+    const Eigen::MatrixXd scaled = J * norms.cwiseInverse().asDiagonal();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeFullV);
+    const Eigen::VectorXd sigma = svd.singularValues();
+    const double ratio = sigma[sigma.size() - 1] / sigma[0];
+    if (ratio > 1e-8) return;
+    const Eigen::VectorXd null = svd.matrixV().col(J.cols() - 1);
+    std::string together;
+    for (int j = 0; j < J.cols(); ++j)
+        if (std::abs(null[j]) > 0.1) together += (together.empty() ? "" : " and ") + names[j];
+    char condition[32];
+    std::snprintf(condition, sizeof condition, "%.3g", ratio);
+    throw std::invalid_argument("the tests cannot separate " + together +
+                                " (their volumes change alike along them: singular-value ratio " + condition +
+                                "); the fit is unidentifiable");
+}
+
 LawCurve makeCurve(LawCurve::Form form, const Eigen::VectorXd& theta, const std::vector<double>& nodes) {
     LawCurve c;
     c.form = form;
@@ -138,12 +167,17 @@ CalibrationFit fitWearCurve(LawCurve::Form form, const std::vector<CalibrationTe
     const double nan = std::numeric_limits<double>::quiet_NaN();
     fit.residualStandardDeviation = m > p ? std::sqrt(r.squaredNorm() / (m - p)) * kbar * exposure : nan;
     const Eigen::MatrixXd J = jacobian(x);
+    checkIdentifiable(J, names);
     const Eigen::MatrixXd covariance = (J.transpose() * J).inverse();  // in x, per unit s^2
     for (int j = 0; j < p; ++j)
         fit.standardErrors.push_back(m > p ? std::sqrt(covariance(j, j)) * scale[j] *
                                                  fit.residualStandardDeviation / (kbar * exposure)
                                            : nan);
     for (const CalibrationTest& t : tests) fit.predictedVolume.push_back(calcPredictedVolume(t, fit.curve));
+    for (int j = 0; j < p; ++j)
+        if (m > p && !std::isfinite(fit.standardErrors[j]))
+            throw std::invalid_argument("fitWearCurve(): the standard error of " + names[j] +
+                                        " is not finite: the tests cannot fix it");
     return fit;
 }
 

@@ -95,5 +95,22 @@ TEST(WearCalibration, TooFewTestsAreRefused) {
     EXPECT_THROW(fitWearCurve(LawCurve::Form::Saturating, tests), std::invalid_argument);
 }
 
+// Issue 36.18: tests that cannot separate the constants (one path run three
+// times: one cross-shear for a line in CS) are refused, naming them, where
+// the fit used to return NaN standard errors.
+TEST(WearCalibration, TestsThatCannotSeparateTheConstantsAreRefused) {
+    std::vector<CalibrationTest> tests = makeTests(false);
+    tests = {tests[1], tests[1], tests[1]};
+    LawCurve truth;
+    truth.a = 1.0e-16, truth.b = 6.0e-16;
+    setMeasured(tests, truth, 0.01, 3);
+    try {
+        fitWearCurve(LawCurve::Form::Linear, tests);
+        FAIL() << "an unidentifiable fit was returned";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot separate at_zero and slope"), std::string::npos) << e.what();
+    }
+}
+
 }  // namespace
 }  // namespace kneewear
