@@ -20,6 +20,12 @@ namespace {
 
 using nlohmann::json;
 
+// Bounds of the study's geometry: positions within a metre of the machine's
+// origin (an implant is under 0.1 m across; 1e300 mm is an input error, not
+// a pose the solver should discover), angles within a turn, layers at least
+// a tenth of a millimetre.
+constexpr double kMaxPlacementMm = 1000, kMaxAngleDeg = 360, kMinLayerMm = 0.1;
+
 json toJson(const toml::node& node) {
     if (const auto* t = node.as_table()) {
         json j = json::object();
@@ -42,8 +48,8 @@ SimTK::Transform readPose(StudySection& parent, const std::string& key, const Si
     const json j = parent.sub(key);
     if (j.is_null()) return fallback;
     StudySection s(j, parent.path(key), parent.getFile());
-    const SimTK::Vec3 p = s.vec3("translation_mm", fallback.p() * 1e3) * 1e-3;
-    const SimTK::Vec3 a = s.vec3("rotation_deg", SimTK::Vec3(0)) * (SimTK::Pi / 180);
+    const SimTK::Vec3 p = s.vec3("translation_mm", fallback.p() * 1e3, kMaxPlacementMm) * 1e-3;
+    const SimTK::Vec3 a = s.vec3("rotation_deg", SimTK::Vec3(0), kMaxAngleDeg) * (SimTK::Pi / 180);
     s.rejectUnknown();
     const SimTK::Rotation R(SimTK::BodyRotationSequence, a[0], SimTK::XAxis, a[1], SimTK::YAxis, a[2], SimTK::ZAxis);
     return SimTK::Transform(R, p);
@@ -74,11 +80,11 @@ MeshPlacement readPlacement(StudySection& implant, const std::string& key, Lengt
                       "Name the file axes that point anterior, to the left and superior, e.g. [\"-x\", \"-z\", \"y\"]");
         }
     } else {
-        const SimTK::Vec3 a = s.vec3("rotation_deg", SimTK::Vec3(0)) * (SimTK::Pi / 180);
+        const SimTK::Vec3 a = s.vec3("rotation_deg", SimTK::Vec3(0), kMaxAngleDeg) * (SimTK::Pi / 180);
         R_CM = SimTK::Rotation(SimTK::BodyRotationSequence, a[0], SimTK::XAxis, a[1], SimTK::YAxis, a[2], SimTK::ZAxis);
     }
     // The file's point that becomes the component frame's origin.
-    const SimTK::Vec3 origin = s.vec3("origin_mm", SimTK::Vec3(0)) * 1e-3;
+    const SimTK::Vec3 origin = s.vec3("origin_mm", SimTK::Vec3(0), kMaxPlacementMm) * 1e-3;
     m.X_CM = SimTK::Transform(R_CM, -(R_CM * origin));
     s.rejectUnknown();
     return m;
@@ -100,9 +106,9 @@ Study::FlexionAxisInput readFlexionAxis(StudySection& implant) {
         if (!j.contains("point_mm") || !j.contains("direction"))
             failField(s, "point_mm", "and 'direction' are required unless fit = \"posterior_condyles\"",
                       "Give the axis in the femoral file's axes (mm), or fit it");
-        const SimTK::Vec3 d = s.vec3("direction", SimTK::Vec3(0));
+        const SimTK::Vec3 d = s.vec3("direction", SimTK::Vec3(0), 1e6);
         if (!(d.norm() > 0)) failField(s, "direction", "is the zero vector", "Give the axis direction, e.g. [0, 1, 0]");
-        in.givenInM = {s.vec3("point_mm", SimTK::Vec3(0)) * 1e-3, SimTK::UnitVec3(d)};
+        in.givenInM = {s.vec3("point_mm", SimTK::Vec3(0), kMaxPlacementMm) * 1e-3, SimTK::UnitVec3(d)};
     }
     s.rejectUnknown();
     return in;
@@ -224,8 +230,16 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
     s.femoralPlacement = readPlacement(implant, "femoral_frame", unit);
     s.insertPlacement = readPlacement(implant, "insert_frame", unit);
     if (!implant.sub("flexion_axis").is_null()) s.flexionAxis = readFlexionAxis(implant);
-    if (const double t = implant.number("thickness_mm", 0, 0, 1e3); t > 0) s.thickness = t * 1e-3;
-    if (const double t = implant.number("fallback_thickness_mm", 0, 0, 1e3); t > 0) s.fallbackThickness = t * 1e-3;
+    // 0: not given; else a layer an insert can have (kMinLayerMm to 100 mm).
+    const auto layerThickness = [&](const char* key) {
+        const double t = implant.number(key, 0, 0, 100);
+        if (t > 0 && t < kMinLayerMm)
+            failField(implant, key, "= " + formatForMessage(t) + " mm is thinner than any insert",
+                      "Give the layer's thickness in mm (at least " + formatForMessage(kMinLayerMm) + "), or 0 for none");
+        return t;
+    };
+    if (const double t = layerThickness("thickness_mm"); t > 0) s.thickness = t * 1e-3;
+    if (const double t = layerThickness("fallback_thickness_mm"); t > 0) s.fallbackThickness = t * 1e-3;
     s.minThickness = implant.number("min_thickness_mm", 0, 0, 1e3) * 1e-3;
     if (const double t = implant.number("max_thickness_mm", 0, 0, 1e3); t > 0) s.maxThickness = t * 1e-3;
     if (!(s.maxThickness > s.minThickness))

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
+#include "common/message_text.h"
 #include "mesh/layer_thickness.h"
 #include "mesh/placement.h"
 
@@ -108,6 +109,7 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
         if (c.sided) c.scale *= getAnatomicalSign(study), c.offset *= getAnatomicalSign(study);
     Waveforms waveforms(table, study.timing, inputs, warnings);
     checkFrameSampling(study, waveforms, warnings);
+    checkPlausibleRanges(study, waveforms, warnings);
     return waveforms;
 }
 
@@ -146,6 +148,45 @@ SampledWaveform sampleWaveform(const PeriodicSpline& w, double period, int n) {
 }
 
 }  // namespace
+
+// What a knee simulator's channels plausibly span, in SI: beyond it a unit
+// or a scale was mixed up (a .sto whose inDegrees lies, N given as kN).
+struct PlausibleRange {
+    const char* name;
+    double lo, hi;  // SI (rad, m, N, N m)
+    const char* unit;
+    double toUnit;  // SI -> the unit the message names
+};
+constexpr double kDeg = 3.14159265358979323846 / 180;  // SimTK::Pi is not constexpr
+constexpr PlausibleRange kPlausibleRanges[] = {
+    {"flexion", -30 * kDeg, 150 * kDeg, "deg", 1 / kDeg},   {"ie", -45 * kDeg, 45 * kDeg, "deg", 1 / kDeg},
+    {"vv", -45 * kDeg, 45 * kDeg, "deg", 1 / kDeg},         {"ap", -0.05, 0.05, "mm", 1e3},
+    {"ml", -0.05, 0.05, "mm", 1e3},                         {"si", -0.05, 0.05, "mm", 1e3},
+    {"axial", 0, 1e4, "N", 1},                              {"ap_force", -1e4, 1e4, "N", 1},
+    {"ml_force", -1e4, 1e4, "N", 1},                        {"ie_torque", -100, 100, "N m", 1},
+    {"vv_torque", -100, 100, "N m", 1},
+};
+
+void checkPlausibleRanges(const Study& study, const Waveforms& waveforms, std::vector<std::string>* warnings) {
+    if (!warnings) return;
+    const std::string where = study.source.empty() ? "(study)" : study.source;
+    for (const std::string& name : waveforms.getNames())
+        for (const PlausibleRange& r : kPlausibleRanges) {
+            if (name != r.name) continue;
+            const SampledWaveform w = sampleWaveform(waveforms.get(name), waveforms.getPeriod(), 2000);
+            std::ostringstream msg;
+            msg << where << ": column '" << waveforms.getColumn(name) << "' of " << waveforms.getSource() << " (the rig's '"
+                << name << "') spans " << formatForMessage(w.lo * r.toUnit) << " to " << formatForMessage(w.hi * r.toUnit)
+                << ' ' << r.unit;
+            if (w.lo < r.lo || w.hi > r.hi)
+                warnings->push_back(msg.str() + ", beyond the plausible " + formatForMessage(r.lo * r.toUnit) + " to " +
+                                    formatForMessage(r.hi * r.toUnit) + ' ' + r.unit +
+                                    " of a knee simulator: check its unit and scale (waveforms.columns." + name + ")");
+            else if (name == "flexion" && w.hi - w.lo < kDeg)
+                warnings->push_back(msg.str() + ", less than 1 deg over a cycle: radians read as degrees? (waveforms.columns." +
+                                    name + ".unit)");
+        }
+}
 
 void checkFrameSampling(const Study& study, const Waveforms& waveforms, std::vector<std::string>* warnings) {
     const int n = study.framesPerCycle, fine = 2000;

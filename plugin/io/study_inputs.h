@@ -47,6 +47,14 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
 /// the contact cannot pull.
 void checkCompressive(const Waveforms& waveforms, const std::string& name);
 
+/// Warns (into `warnings`) of each knee channel (flexion, ap, ml, si, ie,
+/// vv, axial, the forces and torques, by the rig's names) whose cycle spans
+/// beyond what a knee simulator plausibly runs (flexion -30 to 150 deg, IE
+/// and VV +-45 deg, AP, ML and SI +-50 mm, axial 0 to 10 kN, other forces
+/// +-10 kN, torques +-100 N m), and of a flexion spanning under 1 deg: a
+/// mixed-up unit or scale. readStudyWaveforms calls it.
+void checkPlausibleRanges(const Study& study, const Waveforms& waveforms, std::vector<std::string>* warnings);
+
 /// The inverse analysis sees the waveforms only at its n frames
 /// t_i = i T / n. Rule, for every channel against the cycle sampled at 2000
 /// points: the frames' mean within 10 % of the channel's range of the

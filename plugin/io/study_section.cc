@@ -10,7 +10,7 @@ namespace {
 
 std::string format(double x) {
     std::ostringstream s;
-    s << x;
+    s << x;  // six significant digits; nan and inf as such
     return s.str();
 }
 
@@ -35,7 +35,8 @@ double StudySection::number(const std::string& key, double fallback, double min,
     if (!v) return fallback;
     if (!v->is_number()) fail(key, "must be a number, not " + std::string(v->type_name()));
     const double x = v->get<double>();
-    if (!(x >= min && x <= max)) fail(key, "= " + v->dump() + " is outside [" + format(min) + ", " + format(max) + "]");
+    // format(), not dump(): JSON prints NaN and infinity as null.
+    if (!(x >= min && x <= max)) fail(key, "= " + format(x) + " is outside [" + format(min) + ", " + format(max) + "]");
     return x;
 }
 
@@ -134,12 +135,17 @@ std::vector<std::string> StudySection::texts(const std::string& key) {
     return out;
 }
 
-SimTK::Vec3 StudySection::vec3(const std::string& key, const SimTK::Vec3& fallback) {
+SimTK::Vec3 StudySection::vec3(const std::string& key, const SimTK::Vec3& fallback, double maxAbs) {
     const json* v = find(key);
     if (!v) return fallback;
     if (!v->is_array() || v->size() != 3 || !(*v)[0].is_number() || !(*v)[1].is_number() || !(*v)[2].is_number())
         fail(key, "must be an array of three numbers");
-    return {(*v)[0].get<double>(), (*v)[1].get<double>(), (*v)[2].get<double>()};
+    const SimTK::Vec3 x((*v)[0].get<double>(), (*v)[1].get<double>(), (*v)[2].get<double>());
+    for (int i = 0; i < 3; ++i)
+        if (!(std::abs(x[i]) <= maxAbs))
+            fail(key, "= [" + format(x[0]) + ", " + format(x[1]) + ", " + format(x[2]) + "] has an entry outside [" +
+                          format(-maxAbs) + ", " + format(maxAbs) + "]");
+    return x;
 }
 
 json StudySection::sub(const std::string& key) {

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -46,7 +47,9 @@ public:
     bool flag(const std::string& key, bool fallback);
     /// An array of strings, or empty when absent.
     std::vector<std::string> texts(const std::string& key);
-    SimTK::Vec3 vec3(const std::string& key, const SimTK::Vec3& fallback);
+    /// Three finite numbers, each within [-maxAbs, maxAbs].
+    SimTK::Vec3 vec3(const std::string& key, const SimTK::Vec3& fallback,
+                     double maxAbs = std::numeric_limits<double>::max());
     /// A sub-table (null when absent), to read with its own StudySection.
     nlohmann::json sub(const std::string& key);
 

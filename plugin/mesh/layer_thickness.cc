@@ -60,6 +60,23 @@ std::vector<double> calcThicknessToBacking(const SurfaceMesh& layer, const Surfa
         }
     }
     if (!missed.empty()) {
+        // Rays that find the backing going outward instead: the layer is
+        // wound inside out (its normals point into the insert), not misplaced.
+        int outward = 0;
+        for (int e : missed) {
+            RayHit hit;
+            outward += bvh.findFirstHit(layer.centroids[e], SimTK::Vec3(layer.normals[e]), 1e-12, options.maxDistance,
+                                        RayFacing::Any, hint, &hit);
+        }
+        if (2 * outward > static_cast<int>(missed.size())) {
+            std::ostringstream msg;
+            msg << "normals point away from the femur: " << outward << " of the " << missed.size()
+                << " elements whose inward rays miss the backing " << backing.source
+                << " find it along their normals instead, so the articular surface is wound inside out";
+            throw InputError(layer.source, msg.str(),
+                             "Re-export the articular surface with its normals pointing out of the insert "
+                             "(towards the femoral component), or reverse its triangles' winding");
+        }
         std::ostringstream msg;
         msg << missed.size() << " of " << layer.getNumElements()
             << " elements' inward rays miss the backing surface " << backing.source

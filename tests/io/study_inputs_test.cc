@@ -95,6 +95,29 @@ TEST(StudyInputs, TooFewFramesToResolveTheWaveformsAreRefused) {
     for (const std::string& w : warnings) EXPECT_EQ(w.find("frames_per_cycle"), std::string::npos) << w;
 }
 
+// Issue 36.21: a channel beyond what a knee simulator runs (axial in kN
+// read as N ten thousand times over, flexion of a fraction of a degree) is
+// warned of, naming the column, its span and the plausible one.
+TEST(StudyInputs, ImplausibleChannelRangesAreWarnedOf) {
+    std::vector<std::string> warnings;
+    const auto axial = [](double t) { return 1500 + 500 * std::cos(2 * SimTK::Pi * t); };
+    readStudyWaveforms(makeStudy(makeTable(axial)), kInputs, &warnings);
+    for (const std::string& w : warnings) EXPECT_EQ(w.find("beyond the plausible"), std::string::npos) << w;
+    Study big = makeStudy(makeTable(axial));
+    big.columns["axial"] = {"axial_N", "", 20, 0};  // 20-40 kN
+    readStudyWaveforms(big, kInputs, &warnings);
+    const auto has = [&](const std::string& text) {
+        return std::any_of(warnings.begin(), warnings.end(), [&](const std::string& w) { return w.find(text) != std::string::npos; });
+    };
+    EXPECT_TRUE(has("column 'axial_N' of ")) << warnings.back();
+    EXPECT_TRUE(has(" to 40000 N, beyond the plausible 0 to 10000 N")) << warnings.back();
+    Study radians = makeStudy(makeTable([](double) { return 1000; }));
+    radians.columns["flexion"] = {"flexion_deg", "", 0.01, 0};  // 0 to 0.54 deg
+    warnings.clear();
+    readStudyWaveforms(radians, kInputs, &warnings);
+    EXPECT_TRUE(has("less than 1 deg over a cycle: radians read as degrees?")) << (warnings.empty() ? "" : warnings.back());
+}
+
 TEST(StudyInputs, TheImplantOfTheDefaultStudyIsInSiWithBothRegions) {
     const KneeImplant implant = loadKneeImplant(readStudy(KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml"));
     ASSERT_EQ(implant.regions.names.size(), 2u);

@@ -184,4 +184,19 @@ TEST(Study, AFixedStepStudyOfTooManySimulationsIsRefused) {
     EXPECT_NO_THROW(readStudy(file, {"evolution.interval_Mc=1e-9"}));
 }
 
+// Issue 36.21: NaN, a pose 1e300 mm away and a layer of 1e-300 mm are
+// input errors (exit 2) naming the field, and NaN prints as nan, not null.
+TEST(Study, ImpossibleGeometryIsAnInputError) {
+    const std::string file = writeTestFile("geometry.toml", kMinimal);
+    expectInputError([&] { readStudy(file, {"implant.femoral_pose={ translation_mm = [0.0, 0.0, 1e300] }"}); },
+                     {"geometry.toml", "implant.femoral_pose.translation_mm", "1e+300", "outside [-1000, 1000]"});
+    expectInputError([&] { readStudy(file, {"implant.insert_pose={ rotation_deg = [nan, 0.0, 0.0] }"}); },
+                     {"implant.insert_pose.rotation_deg", "[nan, 0, 0]"});
+    expectInputError([&] { readStudy(file, {"implant.thickness_mm=1e-300"}); },
+                     {"implant.thickness_mm", "thinner than any insert"});
+    expectInputError([&] { readStudy(file, {"material.youngs_modulus_MPa=nan"}); },
+                     {"material.youngs_modulus_MPa' = nan is outside"});
+    EXPECT_NO_THROW(readStudy(file, {"implant.femoral_pose={ translation_mm = [0.0, 0.0, 45.0] }"}));
+}
+
 }  // namespace kneewear

@@ -56,6 +56,27 @@ TEST(LayerThickness, MissIsAnErrorUnlessFallbackGiven) {
     EXPECT_THROW(calcThicknessToBacking(layer, backing, options), InputError);
 }
 
+// Issue 36.21: a layer wound inside out (normals into the insert) is named
+// as such, not as rays that miss the backing.
+TEST(LayerThickness, ALayerWoundInsideOutIsNamed) {
+    const SurfaceMesh up = makeRectangleMesh(0.04, 0.02, 8, 4);
+    std::vector<std::array<int, 3>> flipped = up.triangles;
+    for (auto& t : flipped) std::swap(t[1], t[2]);
+    const SurfaceMesh layer = buildSurfaceMesh(up.vertices, flipped, "inside_out.stl");
+    SurfaceMesh backing = makeRectangleMesh(0.05, 0.03, 2, 2);
+    std::vector<SimTK::Vec3> v = backing.vertices;
+    for (SimTK::Vec3& p : v) p[2] = -0.006;
+    backing = buildSurfaceMesh(v, backing.triangles, "underside.stl");
+    try {
+        calcThicknessToBacking(layer, backing);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("inside_out.stl: normals point away from the femur: 64 of the 64"), std::string::npos) << what;
+    }
+    EXPECT_NO_THROW(calcThicknessToBacking(up, backing));
+}
+
 }  // namespace kneewear
 
 namespace kneewear {
