@@ -132,6 +132,10 @@ add_test(NAME kneewear_one_writer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/one_writer.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/one_writer)
 set_tests_properties(kneewear_one_writer PROPERTIES LABELS unit TIMEOUT 300)
+add_test(NAME kneewear_bounds
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bounds.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/bounds)
+set_tests_properties(kneewear_bounds PROPERTIES LABELS unit TIMEOUT 300)
 add_test(NAME kneewear_check
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/check)

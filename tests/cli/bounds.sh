@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Issue 36, items 10-14 and 19-21 through the command: every failure stays
+# inside exit codes 0/1/2 (no abort, no hang, no bad_alloc), bounded
+# messages, and impossible inputs refused before work starts.
+# Usage: bounds.sh KNEEWEAR SOURCE_DIR WORK_DIR
+set -uo pipefail
+kneewear=$1 src=$2 work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+expect_rc() {  # expect_rc CODE LOG command...: at most 60 s
+  local code=$1 log=$2; shift 2
+  timeout 60 "$@" > "$log" 2>&1
+  local rc=$?
+  [ $rc -eq "$code" ] || fail "'$*' exited $rc, expected $code: $(tail -c 600 "$log")"
+}
+sed -e "s|\"../../meshes/|\"$src/meshes/|" -e "s|\"default_waveforms.csv\"|\"$src/rigs/amti/default_waveforms.csv\"|" \
+    -e 's/^method = "variable"/method = "none"/' -e 's/^cycles_Mc = 5.0/cycles_Mc = 0.1/' \
+    -e 's/^frames_per_cycle = 50/frames_per_cycle = 8/' "$src/rigs/amti/default.toml" > base.toml
+
+# 10. A grid of 2^20 variants: refused naming the count (was an abort, 134).
+{ echo 'study = "base.toml"'; for k in $(seq 20); do printf '[[variables]]\nfield = "station.f%d"\nvalues = [1, 2]\n' "$k"; done; } > grid.toml
+expect_rc 2 log_grid "$kneewear" sweep grid.toml --out grid
+grep -q "make 1048576 variants" log_grid || fail "grid: $(cat log_grid)"
+# 12. A creep constant far outside UHMWPE's: input error, not an empty folder.
+expect_rc 2 log_c1 "$kneewear" run base.toml --set creep.c1_per_MPa=1.0 --out c1
+grep -q "creep.c1_per_MPa' = 1 is outside \[-0.01, 0.01\]" log_c1 || fail "c1: $(cat log_c1)"
+# 13. A 20 MB value: the message stays short.
+/usr/bin/python3 -c "open('rig.toml','w').write('rig = \"' + 'r' * 2_000_000 + '\"\n' + open('base.toml').read().replace('rig = ', '# rig = ', 1))"
+expect_rc 2 log_rig "$kneewear" check rig.toml --out rig
+[ "$(wc -c < log_rig)" -lt 5000 ] || fail "a 2 MB rig value was echoed: $(wc -c < log_rig) bytes"
+# 14. A FIFO as the waveform file: refused at once by run and check, not read forever.
+mkfifo waves.fifo
+sed -e "s|\"$src/rigs/amti/default_waveforms.csv\"|\"$work/waves.fifo\"|" base.toml > fifo.toml
+for cmd in run check; do
+  expect_rc 2 "log_fifo_$cmd" "$kneewear" "$cmd" fifo.toml --out "fifo_$cmd" --no-figures
+  grep -q "waves.fifo, which is not a regular file" "log_fifo_$cmd" || fail "FIFO ($cmd): $(cat "log_fifo_$cmd")"
+done
+# ... and a loop of symbolic links is named as such.
+ln -s loop_b loop_a && ln -s loop_a loop_b
+sed -e "s|\"$src/rigs/amti/default_waveforms.csv\"|\"$work/loop_a\"|" base.toml > loop.toml
+expect_rc 2 log_loop "$kneewear" check loop.toml --out loop --no-figures
+grep -q "cannot be resolved: Too many levels of symbolic links" log_loop || fail "symlink loop: $(cat log_loop)"
+# 19. Fixed steps of 1e-9 Mc: refused (5e7 simulations), not a 115-day ETA.
+expect_rc 2 log_tiny "$kneewear" run base.toml --set evolution.method=fixed --set evolution.interval_Mc=1e-9 --out tiny
+grep -q "makes 1e+08 simulations" log_tiny || fail "tiny steps: $(cat log_tiny)"
+# 21. --slurm --dry-run prints its arguments quoted for a shell.
+printf 'study = "base.toml"\n[[variables]]\nfield = "wear.factor_mm3_per_Nm"\nvalues = [1e-7]\n' > one.toml
+expect_rc 0 log_dry "$kneewear" sweep one.toml --out 'x$(touch PWNED)' --slurm --dry-run
+grep -q -- "'--chdir=.*x\$(touch PWNED)'" log_dry || fail "dry-run quoting: $(cat log_dry)"
+line=$(grep "array tasks:" log_dry | sed 's/.*array tasks://')
+eval "set -- $line"  # what pasting the line into a shell does
+[ ! -e PWNED ] || fail "the printed sbatch line runs a command"
+echo "bounds: designs, law constants, long values, FIFOs, link loops, tiny steps, quoting: ok"
