@@ -15,6 +15,28 @@ namespace kneewear {
 
 double getAnatomicalSign(const Study& study) { return study.side == "right" ? 1.0 : -1.0; }
 
+namespace {
+
+// The femoral component's lowest band (its distal condyles, 2 mm deep in
+// its component frame, z superior) faces the insert: its area-weighted
+// normal points down. Up means the surface is wound inside out, which the
+// contact would meet as surfaces that never touch.
+void checkFemoralNormalsFaceTheInsert(const SurfaceMesh& femoralInC) {
+    double lowest = SimTK::Infinity;
+    for (const SimTK::Vec3& c : femoralInC.centroids) lowest = std::min(lowest, c[2]);
+    double nz = 0, area = 0;
+    for (int e = 0; e < femoralInC.getNumElements(); ++e)
+        if (femoralInC.centroids[e][2] < lowest + 2e-3) nz += femoralInC.areas[e] * femoralInC.normals[e][2], area += femoralInC.areas[e];
+    if (area > 0 && nz > 0.5 * area)
+        throw InputError(femoralInC.source,
+                         "normals point away from the insert: the femoral component's distal surface faces up (mean "
+                         "normal z = " + formatForMessage(nz / area) + " in its component frame), so it is wound inside out",
+                         "Re-export it with normals pointing out of the component, or reverse its triangles' winding "
+                         "(if the frame is what is upside down, fix implant.femoral_frame)");
+}
+
+}  // namespace
+
 KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnings,
                             std::optional<FlexionAxisFit>* fittedAxis) {
     const std::string where = study.source.empty() ? "(study)" : study.source;
@@ -27,6 +49,7 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
         return m;
     };
     SurfaceMesh femoralInC = load("implant.femoral", study.femoralMesh, study.femoralPlacement);
+    checkFemoralNormalsFaceTheInsert(femoralInC);
     implant.insertInI = load("implant.insert", study.insertMesh, study.insertPlacement);
     if (study.backingMesh.empty() && !study.thickness)
         throw InputError(where, "neither 'implant.backing' nor 'implant.thickness_mm' is given",

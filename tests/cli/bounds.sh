@@ -50,4 +50,19 @@ grep -q -- "'--chdir=.*x\$(touch PWNED)'" log_dry || fail "dry-run quoting: $(ca
 line=$(grep "array tasks:" log_dry | sed 's/.*array tasks://')
 eval "set -- $line"  # what pasting the line into a shell does
 [ ! -e PWNED ] || fail "the printed sbatch line runs a command"
+# 21. A femoral component wound inside out is named as such.
+/usr/bin/python3 - "$src/meshes/default/femoral_component.stl" inside_out.stl <<'PY'
+import struct, sys
+data = open(sys.argv[1], "rb").read()
+n = struct.unpack_from("<I", data, 80)[0]
+out = bytearray(data[:84])
+for i in range(n):
+    f = struct.unpack_from("<12fH", data, 84 + 50 * i)
+    normal, a, b, c = f[0:3], f[3:6], f[6:9], f[9:12]
+    out += struct.pack("<12fH", *[-x for x in normal], *a, *c, *b, f[12])
+open(sys.argv[2], "wb").write(bytes(out))
+PY
+sed -e "s|\"$src/meshes/default/femoral_component.stl\"|\"$work/inside_out.stl\"|" base.toml > inside_out.toml
+expect_rc 2 log_inside_out "$kneewear" check inside_out.toml --out inside_out --no-figures
+grep -q "inside_out.stl: normals point away from the insert" log_inside_out || fail "inside-out femur: $(cat log_inside_out)"
 echo "bounds: designs, law constants, long values, FIFOs, link loops, tiny steps, quoting: ok"

@@ -181,6 +181,24 @@ TEST(OsimImport, ModelTextCannotWriteLinesOfTheStudy) {
     EXPECT_DOUBLE_EQ(study.totalCycles, 5e6);
 }
 
+// Issue 36.21: a mesh_file outside the model's folder is imported with a
+// warning that names it.
+TEST(OsimImport, AMeshOutsideTheModelsFolderIsWarnedOf) {
+    const std::string dir = getTestDirectory() + "/outside";
+    const std::string model = writeModel(dir + "/model");
+    std::filesystem::create_directories(dir + "/elsewhere");
+    std::filesystem::rename(dir + "/model/Geometry/fem.stl", dir + "/elsewhere/fem.stl");
+    std::ifstream in(model);
+    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "<mesh_file>fem.stl</mesh_file>";
+    xml.replace(xml.find(from), from.size(), "<mesh_file>../elsewhere/fem.stl</mesh_file>");
+    std::ofstream(model) << xml;
+    const std::string summary = importOsimModel(model, dir + "/s.toml", makeOptions());
+    EXPECT_NE(summary.find("\nwarning: Smith2018ContactMesh 'femoral_component' <mesh_file> names "), std::string::npos)
+        << summary;
+    EXPECT_NE(summary.find("elsewhere/fem.stl, outside the model's folder"), std::string::npos) << summary;
+}
+
 // Issue 36.11: an .osim nested deeper than any model is refused before the
 // XML reader (which recurses per level) sees it.
 TEST(OsimImport, AModelNestedTooDeepIsRefusedUnread) {
