@@ -19,4 +19,4 @@ set_target_properties(kneewear_rigs PROPERTIES EXPORT_NAME rigs)
 install(TARGETS kneewear_rigs kneewear_rig_amti kneewear_rig_iso14243 kneewear_rig_pin_on_plate kneewear_rig_cylinder kneewear_rig_indenter
         EXPORT kneewearTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kneewear/rigs FILES_MATCHING PATTERN "*.h"
-        PATTERN "default_results" EXCLUDE)
+        PATTERN "expected" EXCLUDE)

@@ -136,6 +136,11 @@ add_test(NAME kneewear_bounds
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bounds.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/bounds)
 set_tests_properties(kneewear_bounds PROPERTIES LABELS unit TIMEOUT 300)
+# The default predictions against rigs/expected/ (scripts/regenerate_default_results).
+add_test(NAME kneewear_default_prediction
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rigs/default_prediction.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/default_prediction)
+set_tests_properties(kneewear_default_prediction PROPERTIES LABELS unit TIMEOUT 300)
 add_test(NAME kneewear_check
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/check)
