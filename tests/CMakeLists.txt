@@ -21,6 +21,15 @@ endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
+# A command-line test script: bash SCRIPT KNEEWEAR SOURCE_DIR WORK_DIR [ARGS...],
+# its work folder tmp/WORK, with its label and time limit (s).
+function(kneewear_add_script_test name script work label timeout)
+  add_test(NAME ${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/tmp/${work} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+endfunction()
+
 kneewear_add_test(ndebug_guard_test common/ndebug_guard_test.cc)
 kneewear_add_test(fork_join_test common/fork_join_test.cc)
 kneewear_add_test(root_finding_test common/root_finding_test.cc)
@@ -109,46 +118,19 @@ kneewear_add_test(osim_import_test io/osim_import_test.cc)
 kneewear_add_test(knee_kinematics_test machine/knee_kinematics_test.cc)
 
 # SIGKILL partway through `kneewear run`, then --resume: the same result files.
-add_test(NAME kneewear_run_survives_sigkill
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/tmp/kill_resume)
-set_tests_properties(kneewear_run_survives_sigkill PROPERTIES LABELS slow TIMEOUT 600)
+kneewear_add_script_test(kneewear_run_survives_sigkill cli/kill_resume.sh kill_resume slow 600)
 # The variant-table row that stopped at 2.5 Mc (IE's stiffness negative along
 # a worn low-conformity insert at 12 frames): it must complete 5 Mc.
-add_test(NAME kneewear_run_low_conformity_iso_invivo_12fr
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variant_run.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/tmp/low_conformity_iso_invivo_12fr low-conformity iso14243
-          invivo_like_waveforms.csv --set run.frames_per_cycle=12)
-set_tests_properties(kneewear_run_low_conformity_iso_invivo_12fr PROPERTIES LABELS slow TIMEOUT 900)
-add_test(NAME kneewear_run_output_folder_errors
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_folder.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/tmp/output_folder)
-set_tests_properties(kneewear_run_output_folder_errors PROPERTIES LABELS unit TIMEOUT 300)
-add_test(NAME kneewear_plugin_consent
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_consent.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/tmp/plugin_consent $<TARGET_FILE_DIR:test_plugin_registers_nothing>)
-set_tests_properties(kneewear_plugin_consent PROPERTIES LABELS unit TIMEOUT 300)
-add_test(NAME kneewear_one_writer
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/one_writer.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/tmp/one_writer)
-set_tests_properties(kneewear_one_writer PROPERTIES LABELS unit TIMEOUT 300)
-add_test(NAME kneewear_bounds
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bounds.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/tmp/bounds)
-set_tests_properties(kneewear_bounds PROPERTIES LABELS unit TIMEOUT 300)
+kneewear_add_script_test(kneewear_run_low_conformity_iso_invivo_12fr cli/variant_run.sh low_conformity_iso_invivo_12fr
+  slow 900 low-conformity iso14243 invivo_like_waveforms.csv --set run.frames_per_cycle=12)
+kneewear_add_script_test(kneewear_run_output_folder_errors cli/output_folder.sh output_folder unit 300)
+kneewear_add_script_test(kneewear_plugin_consent cli/plugin_consent.sh plugin_consent unit 300 $<TARGET_FILE_DIR:test_plugin_registers_nothing>)
+kneewear_add_script_test(kneewear_one_writer cli/one_writer.sh one_writer unit 300)
+kneewear_add_script_test(kneewear_bounds cli/bounds.sh bounds unit 300)
 # The default predictions against rigs/expected/ (scripts/regenerate_default_results).
-add_test(NAME kneewear_default_prediction
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rigs/default_prediction.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/tmp/default_prediction)
-set_tests_properties(kneewear_default_prediction PROPERTIES LABELS unit TIMEOUT 300)
-add_test(NAME kneewear_check
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/tmp/check)
-set_tests_properties(kneewear_check PROPERTIES LABELS unit TIMEOUT 300)
-add_test(NAME kneewear_calibrate_wear
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/tmp/calibrate)
-set_tests_properties(kneewear_calibrate_wear PROPERTIES LABELS unit TIMEOUT 300)
+kneewear_add_script_test(kneewear_default_prediction rigs/default_prediction.sh default_prediction unit 300)
+kneewear_add_script_test(kneewear_check cli/check.sh check unit 300)
+kneewear_add_script_test(kneewear_calibrate_wear cli/calibrate.sh calibrate unit 300)
 kneewear_add_test(tibial_axes_test machine/tibial_axes_test.cc)
 kneewear_add_test(waveform_axis_test machine/waveform_axis_test.cc)
 
@@ -168,10 +150,7 @@ add_test(NAME kneewear_bench_cycle_iso_variant
   COMMAND $<TARGET_FILE:kneewear_cli> bench cycle --json --seconds 0.001 --rig iso14243-1 --variant coarse)
 set_tests_properties(kneewear_bench_cycle_iso_variant PROPERTIES LABELS unit TIMEOUT 600
   PASS_REGULAR_EXPRESSION "\"elements\":2940,.*\"rig\":\"iso14243-1\",.*\"variant\":\"coarse\"")
-add_test(NAME kneewear_run_hardening
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hardening.sh $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/tmp/hardening)
-set_tests_properties(kneewear_run_hardening PROPERTIES LABELS unit TIMEOUT 600)
+kneewear_add_script_test(kneewear_run_hardening cli/hardening.sh hardening unit 600)
 add_test(NAME kneewear_installed_command
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/installed.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/installed)
 set_tests_properties(kneewear_installed_command PROPERTIES LABELS unit TIMEOUT 600)

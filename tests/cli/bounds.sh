@@ -6,13 +6,7 @@
 set -uo pipefail
 kneewear=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-fail() { echo "FAIL: $*"; exit 1; }
-expect_rc() {  # expect_rc CODE LOG command...: at most 60 s
-  local code=$1 log=$2; shift 2
-  timeout 60 "$@" > "$log" 2>&1
-  local rc=$?
-  [ $rc -eq "$code" ] || fail "'$*' exited $rc, expected $code: $(tail -c 600 "$log")"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 sed -e "s|\"../../meshes/|\"$src/meshes/|" -e "s|\"default_waveforms.csv\"|\"$src/rigs/amti/default_waveforms.csv\"|" \
     -e 's/^method = "variable"/method = "none"/' -e 's/^cycles_Mc = 5.0/cycles_Mc = 0.1/' \
     -e 's/^frames_per_cycle = 50/frames_per_cycle = 8/' "$src/rigs/amti/default.toml" > base.toml

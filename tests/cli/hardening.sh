@@ -9,13 +9,7 @@
 set -uo pipefail
 kneewear=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-fail() { echo "FAIL: $*"; exit 1; }
-expect_rc() {  # expect_rc CODE LOG command...: runs command, output to LOG
-  local code=$1 log=$2; shift 2
-  "$@" > "$log" 2>&1
-  local rc=$?
-  [ $rc -eq "$code" ] || fail "'$*' exited $rc, expected $code: $(tail -5 "$log")"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 study() {  # study NAME EDITS...: the default study, 0.1 Mc without evolution, 8 frames, with sed edits
   local name=$1; shift
   sed -e "s|\"../../meshes/|\"$src/meshes/|" -e "s|\"default_waveforms.csv\"|\"$work/waves.csv\"|" \

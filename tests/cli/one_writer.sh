@@ -8,13 +8,7 @@
 set -uo pipefail
 kneewear=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-fail() { echo "FAIL: $*"; exit 1; }
-expect_rc() {  # expect_rc CODE LOG command...
-  local code=$1 log=$2; shift 2
-  "$@" > "$log" 2>&1
-  local rc=$?
-  [ $rc -eq "$code" ] || fail "'$*' exited $rc, expected $code: $(tail -5 "$log")"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 wait_for() {  # wait_for FILE: up to 60 s
   for _ in $(seq 600); do [ -s "$1" ] && return 0; sleep 0.1; done
   fail "$1 did not appear"

@@ -7,13 +7,7 @@
 set -uo pipefail
 kneewear=$1 src=$2 work=$3 plugins=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-fail() { echo "FAIL: $*"; exit 1; }
-expect_rc() {  # expect_rc CODE LOG command...
-  local code=$1 log=$2; shift 2
-  "$@" > "$log" 2>&1
-  local rc=$?
-  [ $rc -eq "$code" ] || fail "'$*' exited $rc, expected $code: $(tail -5 "$log")"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 export KNEEWEAR_TEST_MARKER="$work/marker"
 lib="$plugins/libtest_plugin_registers_nothing.so"
 [ -f "$lib" ] || fail "no test plug-in at $lib"

@@ -8,6 +8,17 @@
 #include "mesh/mesh_generators.h"
 
 namespace kneewear {
+namespace {
+
+// A plane backing "underside.stl", x by y (m), at height z (m).
+SurfaceMesh makeFlatBacking(double x, double y, double z) {
+    const SurfaceMesh plane = makeRectangleMesh(x, y, 2, 2);
+    std::vector<SimTK::Vec3> v = plane.vertices;
+    for (SimTK::Vec3& p : v) p[2] = z;
+    return buildSurfaceMesh(v, plane.triangles, "underside.stl");
+}
+
+}  // namespace
 
 TEST(LayerThickness, UniformAndInvalid) {
     const SurfaceMesh layer = makeRectangleMesh(0.01, 0.01, 3, 3);
@@ -34,10 +45,7 @@ TEST(LayerThickness, DistanceToInclinedBacking) {
 
 TEST(LayerThickness, MissIsAnErrorUnlessFallbackGiven) {
     const SurfaceMesh layer = makeRectangleMesh(0.04, 0.02, 8, 4);
-    SurfaceMesh backing = makeRectangleMesh(0.02, 0.03, 2, 2);  // covers only |x| < 10 mm
-    std::vector<SimTK::Vec3> v = backing.vertices;
-    for (SimTK::Vec3& p : v) p[2] = -0.006;
-    backing = buildSurfaceMesh(v, backing.triangles, "underside.stl");
+    const SurfaceMesh backing = makeFlatBacking(0.02, 0.03, -0.006);  // covers only |x| < 10 mm
     try {
         calcThicknessToBacking(layer, backing);
         FAIL() << "expected InputError";
@@ -63,10 +71,7 @@ TEST(LayerThickness, ALayerWoundInsideOutIsNamed) {
     std::vector<std::array<int, 3>> flipped = up.triangles;
     for (auto& t : flipped) std::swap(t[1], t[2]);
     const SurfaceMesh layer = buildSurfaceMesh(up.vertices, flipped, "inside_out.stl");
-    SurfaceMesh backing = makeRectangleMesh(0.05, 0.03, 2, 2);
-    std::vector<SimTK::Vec3> v = backing.vertices;
-    for (SimTK::Vec3& p : v) p[2] = -0.006;
-    backing = buildSurfaceMesh(v, backing.triangles, "underside.stl");
+    const SurfaceMesh backing = makeFlatBacking(0.05, 0.03, -0.006);
     try {
         calcThicknessToBacking(layer, backing);
         FAIL() << "expected InputError";
