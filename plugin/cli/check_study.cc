@@ -25,10 +25,21 @@ int runCheck(const std::string& studyPath, const std::vector<std::string>& overr
         out << "kneewear check " << studyPath << " (" << check.wallSeconds << " s)\n";
         out << "thickness (mm): min " << check.thicknessMin * 1e3 << ", median " << check.thicknessMedian * 1e3
             << ", max " << check.thicknessMax * 1e3 << '\n';
-        if (const auto& f = check.flexionAxisFit)
-            out << "flexion axis fitted through (mm) " << f->axis.point * 1e3 << " along " << f->axis.direction
-                << ", condyle radii " << f->condyles[0].radius * 1e3 << " / " << f->condyles[1].radius * 1e3
-                << " mm, RMS residual " << f->rmsResidual * 1e3 << " mm\n";
+        if (const auto& f = check.flexionAxisFit) {
+            const SimTK::Vec3 p = f->axis.point * 1e3, d = f->axis.direction;
+            const double deg = 180 / SimTK::Pi;
+            out << "flexion axis fitted, in the femoral component frame (mm): through [" << p[0] << ", " << p[1] << ", "
+                << p[2] << "] along [" << d[0] << ", " << d[1] << ", " << d[2] << "], tilted " << f->tilt * deg
+                << " deg from y (" << f->frontalTilt * deg << " frontal, " << f->transverseTilt * deg
+                << " transverse)\n";
+            const char* names[2] = {"-y", "+y"};
+            for (int k = 0; k < 2; ++k) {
+                const CondyleCircleFit& c = f->condyles[k];
+                out << "  " << names[k] << " condyle: radius " << c.radius * 1e3 << " mm, RMS residual "
+                    << c.rmsResidual * 1e3 << " mm, " << c.numPoints << " faces used, " << c.numRejected
+                    << " rejected\n";
+            }
+        }
         if (check.staticPoseError.empty()) {
             out << "static pose: contact force " << check.totalForce << " N\n";
             for (const RegionCheck& r : check.regions)

@@ -71,6 +71,7 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
             const FlexionAxisFit fit =
                 fitFlexionAxis(implant.femoralInF, study.flexionAxis->minFlexion, study.flexionAxis->maxFlexion);
             axisInC = fit.axis;
+            if (warnings) warnings->insert(warnings->end(), fit.warnings.begin(), fit.warnings.end());
             if (fittedAxis) *fittedAxis = fit;
         } else {
             const FlexionAxis& m = study.flexionAxis->givenInM;

@@ -129,9 +129,22 @@ std::string describeStudyCheck(const StudyCheck& c) {
               {"wall_seconds", c.wallSeconds}};
     if (const auto& f = c.flexionAxisFit) {
         const SimTK::Vec3 p = f->axis.point * 1e3, d = f->axis.direction;
-        j["flexion_axis"] = {{"point_mm", {p[0], p[1], p[2]}},
+        const double deg = 180 / SimTK::Pi;
+        json condyles = json::array();
+        for (const CondyleCircleFit& k : f->condyles)
+            condyles.push_back({{"centre_mm", {k.centre[0] * 1e3, k.centre[1] * 1e3, k.centre[2] * 1e3}},
+                                {"radius_mm", k.radius * 1e3},
+                                {"rms_residual_mm", k.rmsResidual * 1e3},
+                                {"faces_used", k.numPoints},
+                                {"faces_rejected", k.numRejected}});
+        j["flexion_axis"] = {{"frame", "femoral component frame C (x anterior, y left, z superior), mm"},
+                             {"point_mm", {p[0], p[1], p[2]}},
                              {"direction", {d[0], d[1], d[2]}},
+                             {"tilt_deg", f->tilt * deg},
+                             {"frontal_tilt_deg", f->frontalTilt * deg},
+                             {"transverse_tilt_deg", f->transverseTilt * deg},
                              {"rms_residual_mm", f->rmsResidual * 1e3},
+                             {"condyles", condyles},
                              {"condyle_radii_mm", {f->condyles[0].radius * 1e3, f->condyles[1].radius * 1e3}}};
     }
     return j.dump(2);
