@@ -116,6 +116,7 @@ kneewear_add_test(iso14243_station_test rigs/iso14243/iso14243_station_test.cc s
 kneewear_add_test(study_inputs_test io/study_inputs_test.cc)
 kneewear_add_test(osim_import_test io/osim_import_test.cc)
 kneewear_add_test(knee_kinematics_test machine/knee_kinematics_test.cc)
+kneewear_add_test(knee_implant_test machine/knee_implant_test.cc)
 
 # SIGKILL partway through `kneewear run`, then --resume: the same result files.
 kneewear_add_script_test(kneewear_run_survives_sigkill cli/kill_resume.sh kill_resume slow 600)

@@ -40,6 +40,15 @@ int runCheck(const std::string& studyPath, const std::vector<std::string>& overr
                     << " rejected\n";
             }
         }
+        if (const auto& g = check.zeroPoseGap) {
+            out << "zero-pose gap (mm, along the machine's z; negative: overlap):";
+            for (size_t r = 0; r < g->perRegion.size(); ++r)
+                out << ' ' << (r < check.regionNames.size() ? check.regionNames[r] : "all") << ' ' << g->perRegion[r] * 1e3;
+            out << '\n';
+            if (const auto& t = check.seatTranslation)
+                out << "femoral_pose.seat = true would place the femoral frame at translation_mm = [" << (*t)[0] * 1e3
+                    << ", " << (*t)[1] * 1e3 << ", " << (*t)[2] * 1e3 << "]\n";
+        }
         if (check.staticPoseError.empty()) {
             out << "static pose: contact force " << check.totalForce << " N\n";
             for (const RegionCheck& r : check.regions)

@@ -44,10 +44,13 @@ json toJson(const toml::node& node) {
     return nullptr;
 }
 
-SimTK::Transform readPose(StudySection& parent, const std::string& key, const SimTK::Transform& fallback) {
+// A pose table; `seat` (when not null) reads its `seat` flag.
+SimTK::Transform readPose(StudySection& parent, const std::string& key, const SimTK::Transform& fallback,
+                          bool* seat = nullptr) {
     const json j = parent.sub(key);
     if (j.is_null()) return fallback;
     StudySection s(j, parent.path(key), parent.getFile());
+    if (seat) *seat = s.flag("seat", false);
     const SimTK::Vec3 p = s.vec3("translation_mm", fallback.p() * 1e3, kMaxPlacementMm) * 1e-3;
     const SimTK::Vec3 a = s.vec3("rotation_deg", SimTK::Vec3(0), kMaxAngleDeg) * (SimTK::Pi / 180);
     s.rejectUnknown();
@@ -245,7 +248,7 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
     if (!(s.maxThickness > s.minThickness))
         throw InputError(file, "field 'implant.max_thickness_mm' is not above implant.min_thickness_mm",
                          "Give a ceiling above the floor");
-    s.femoralPose = readPose(implant, "femoral_pose", SimTK::Transform(SimTK::Vec3(0, 0, 0.045)));
+    s.femoralPose = readPose(implant, "femoral_pose", SimTK::Transform(SimTK::Vec3(0, 0, 0.045)), &s.seatFemur);
     s.insertPose = readPose(implant, "insert_pose", SimTK::Transform());
     s.side = implant.text("side", s.side, {"left", "right"});
     implant.rejectUnknown();
@@ -345,6 +348,8 @@ json describeVec3(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 }  // namespace
 
 std::string describeStudy(const Study& s) {
+    json femoralPose = describeTransform(s.femoralPose);
+    if (s.seatFemur) femoralPose["seat"] = true;  // only when set: unseated studies describe as they always did
     json j = {{"rig", s.rig},
               {"plugins", s.plugins},
               {"implant",
@@ -352,7 +357,7 @@ std::string describeStudy(const Study& s) {
                 {"insert", s.insertMesh},
                 {"femoral_frame", describePlacement(s.femoralPlacement)},
                 {"insert_frame", describePlacement(s.insertPlacement)},
-                {"femoral_pose", describeTransform(s.femoralPose)},
+                {"femoral_pose", femoralPose},
                 {"insert_pose", describeTransform(s.insertPose)},
                 {"side", s.side}}},
               {"waveforms",

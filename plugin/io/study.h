@@ -62,6 +62,10 @@ struct Study {
     double minThickness = 0;              ///< m, floor of the measured thickness
     double maxThickness = SimTK::Infinity;  ///< m, ceiling of the measured thickness
     SimTK::Transform femoralPose;         ///< X_GF0: femoral frame F (origin on the flexion axis) at zero flexion
+    /// femoral_pose.seat = true: femoralPose's z is replaced by the height
+    /// at which the surfaces just touch at the zero pose (loadKneeImplant,
+    /// machine/knee_implant.h calcZeroPoseGap); its x, y and rotation stay.
+    bool seatFemur = false;
     SimTK::Transform insertPose;          ///< X_GI0: insert frame with every tibial axis at zero
     std::string side = "left";            ///< "left" (medial is -y) or "right" knee (medial +y)
 

@@ -99,6 +99,15 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
     implant.regions = ContactRegions::splitByPlane(implant.insertInI, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0),
                                                    medialNegative ? "medial" : "lateral",
                                                    medialNegative ? "lateral" : "medial");
+    if (study.seatFemur) {
+        try {
+            implant.X_GF0.updP()[2] -= calcZeroPoseGap(implant).least;  // the surfaces just touch
+        } catch (const std::invalid_argument& e) {
+            throw InputError(where, std::string("field 'implant.femoral_pose.seat': ") + e.what(),
+                             "Place the femoral component over the insert (femoral_pose.translation_mm x and y, "
+                             "the frames) before seating it");
+        }
+    }
     return implant;
 }
 

@@ -40,6 +40,22 @@ struct KneeImplant {
     }
 };
 
+/// How far the femoral surface sits above the insert surface at the zero
+/// pose (X_GF0, X_GI0), along G's z (the machine's superior axis): for each
+/// femoral vertex over the insert, its height above the insert surface
+/// straight below it (negative: below it, an overlap), the least per region
+/// of the insert element under it, and overall.
+struct ZeroPoseGap {
+    std::vector<double> perRegion;  ///< m, per implant.regions name; +infinity where no vertex is over the region
+    double least = 0;               ///< m, over every region
+    int numOverInsert = 0;          ///< femoral vertices with the insert below or above them
+};
+
+/// The zero-pose gap (ray casts along G's z onto the insert, as the
+/// contact's rays). Throws std::invalid_argument when no femoral vertex is
+/// over the insert (the surfaces do not face each other).
+ZeroPoseGap calcZeroPoseGap(const KneeImplant& implant);
+
 /// The elastic-foundation contact between the femoral surface on `femur`
 /// (rigid) and the insert surface on `insert` (the layer), with the
 /// implant's thickness, material and regions, reading `damage`.

@@ -648,7 +648,8 @@ void QuasiStaticEquilibrium::seat(SimTK::State& s) const {
         msg << m_settings.owner << ": at t = " << s.getTime() << " s the surfaces carry the load nowhere within -"
             << m_settings.seatBelow * 1e3 << "..+" << m_settings.seatAbove * 1e3 << " mm along " << a.name << " ("
             << e.what() << "). Check implant.femoral_pose and implant.insert_pose (the surfaces should touch in "
-            << "the zero pose) and that the meshes cover the motion";
+            << "the zero pose: kneewear check reports their gap, and femoral_pose.seat = true places the femur so) "
+            << "and that the meshes cover the motion";
         throw std::runtime_error(msg.str());
     }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "io/study_inputs.h"
 #include "mesh/placement.h"
 #include "run/figures.h"
 
@@ -57,6 +59,26 @@ void writeElementFiles(const Rig& rig, const SimTK::State* pose, const std::stri
     if (!insert || !femoral) throw InputError(dir, "cannot write the check's element files", "Check the folder");
 }
 
+// The gap between the rigid and the layer surfaces at the rig's default
+// state (its zero pose); none when they do not face each other.
+std::optional<ZeroPoseGap> calcZeroPoseGapOf(const Rig& rig) {
+    const ElasticFoundationContact& contact = rig.getContact();
+    const SimTK::System& system = contact.getLayerBody().getMatterSubsystem().getSystem();
+    SimTK::State zero = system.getDefaultState();
+    system.realize(zero, SimTK::Stage::Position);
+    KneeImplant pair;
+    pair.femoralInF = contact.getRigidSurface();
+    pair.insertInI = contact.getLayerSurface();
+    pair.X_GF0 = contact.getRigidBody().getBodyTransform(zero);
+    pair.X_GI0 = contact.getLayerBody().getBodyTransform(zero);
+    pair.regions = contact.getParameters().regions;
+    try {
+        return calcZeroPoseGap(pair);
+    } catch (const std::invalid_argument&) {
+        return std::nullopt;
+    }
+}
+
 }  // namespace
 
 StudyCheck checkStudy(const Study& study, Rig& rig, const std::vector<std::string>& makeWarnings,
@@ -74,6 +96,22 @@ StudyCheck checkStudy(const Study& study, Rig& rig, const std::vector<std::strin
     if (study.flexionAxis && study.flexionAxis->fit)
         check.flexionAxisFit = fitFlexionAxis(loadPlacedSurfaceMesh(study.femoralMesh, study.femoralPlacement),
                                               study.flexionAxis->minFlexion, study.flexionAxis->maxFlexion);
+
+    check.regionNames = contact.getParameters().regions.names;
+    if (!study.femoralMesh.empty()) {
+        // A knee study: the gap as its femoral_pose gives it, before any seat.
+        Study given = study;
+        given.seatFemur = false;
+        try {
+            check.zeroPoseGap = calcZeroPoseGap(loadKneeImplant(given));
+            SimTK::Vec3 seat = study.femoralPose.p();
+            seat[2] -= check.zeroPoseGap->least;
+            check.seatTranslation = seat;
+        } catch (const std::invalid_argument&) {  // the surfaces do not face each other: no gap to report
+        }
+    } else {
+        check.zeroPoseGap = calcZeroPoseGapOf(rig);
+    }
 
     std::optional<SimTK::State> pose;
     try {
@@ -127,6 +165,14 @@ std::string describeStudyCheck(const StudyCheck& c) {
               {"thickness_mm", {{"min", c.thicknessMin * 1e3}, {"median", c.thicknessMedian * 1e3}, {"max", c.thicknessMax * 1e3}}},
               {"warnings", c.warnings},
               {"wall_seconds", c.wallSeconds}};
+    if (const auto& g = c.zeroPoseGap) {
+        json gaps = {{"least", g->least * 1e3}};
+        for (size_t r = 0; r < g->perRegion.size(); ++r)
+            gaps[r < c.regionNames.size() ? c.regionNames[r] : "all"] =
+                std::isfinite(g->perRegion[r]) ? json(g->perRegion[r] * 1e3) : json(nullptr);
+        j["zero_pose_gap_mm"] = gaps;
+    }
+    if (const auto& t = c.seatTranslation) j["seat_translation_mm"] = {(*t)[0] * 1e3, (*t)[1] * 1e3, (*t)[2] * 1e3};
     if (const auto& f = c.flexionAxisFit) {
         const SimTK::Vec3 p = f->axis.point * 1e3, d = f->axis.direction;
         const double deg = 180 / SimTK::Pi;

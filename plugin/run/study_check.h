@@ -18,6 +18,7 @@
 
 #include "driver/rig.h"
 #include "io/study.h"
+#include "machine/knee_implant.h"
 #include "mesh/flexion_axis.h"
 
 namespace kneewear {
@@ -36,6 +37,14 @@ struct StudyCheck {
     std::string staticPoseError;            ///< empty when the static pose was found
     double thicknessMin = 0, thicknessMedian = 0, thicknessMax = 0;  ///< m
     std::optional<FlexionAxisFit> flexionAxisFit;  ///< when the study fits it
+    /// The surfaces' gap at the zero pose, per region (machine/knee_implant.h
+    /// calcZeroPoseGap; negative is overlap): a knee study's as its
+    /// femoral_pose gives it (before any seat), another rig's at its default state.
+    std::optional<ZeroPoseGap> zeroPoseGap;
+    std::vector<std::string> regionNames;   ///< of zeroPoseGap.perRegion
+    /// The femoral_pose.translation_mm that seat = true would use (m): the
+    /// study's, its z lowered by the least gap. Knee rigs (they read [implant]).
+    std::optional<SimTK::Vec3> seatTranslation;
     std::vector<std::string> warnings;
     double wallSeconds = 0;
 };
@@ -52,7 +61,9 @@ StudyCheck checkStudy(const Study& study, Rig& rig, const std::vector<std::strin
 
 /// The check as JSON: static_pose.<region>.force_N and .contact_area_mm2,
 /// static_pose.error, thickness_mm.min/median/max, flexion_axis (point_mm,
-/// direction, rms_residual_mm, condyle radii), warnings.
+/// direction, tilts, rms_residual_mm, per condyle radius, residual and
+/// faces), zero_pose_gap_mm (per region and least), seat_translation_mm,
+/// warnings.
 std::string describeStudyCheck(const StudyCheck& check);
 
 }  // namespace kneewear

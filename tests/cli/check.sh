@@ -35,4 +35,20 @@ c = json.load(open(sys.argv[1]))
 assert any("lateral region carries" in w and "does it touch?" in w for w in c["warnings"]), c["warnings"]
 assert c["static_pose"]["medial"]["force_N"] > 9 * c["static_pose"]["lateral"]["force_N"], c["static_pose"]
 PY
+# Issue 38: the zero-pose gap per condyle and the seat's translation: the
+# default's explicit 45 mm leaves a 2.4 um overlap, so the seat is 45.0024
+# mm; a study 15 mm too high reports the gap and seats to the same height.
+"$kneewear" check --json --no-figures --out high --set 'implant.femoral_pose={ translation_mm = [0.0, 0.0, 60.0] }' > high.json || true
+"$kneewear" check --json --no-figures --out seated --set 'implant.femoral_pose={ seat = true, translation_mm = [0.0, 0.0, 60.0] }' > seated.json
+python3 - default.json high.json seated.json <<'PY'
+import json, sys
+d, h, s = (json.load(open(f)) for f in sys.argv[1:])
+for region in ("medial", "lateral"):
+    assert -0.01 < d["zero_pose_gap_mm"][region] < 0, d["zero_pose_gap_mm"]
+    assert abs(h["zero_pose_gap_mm"][region] - 15 - d["zero_pose_gap_mm"][region]) < 1e-6, h["zero_pose_gap_mm"]
+for c in (d, h, s):
+    assert abs(c["seat_translation_mm"][2] - 45.0024) < 1e-3, c["seat_translation_mm"]
+assert "error" in h["static_pose"]  # 15 mm above: no static pose in the search window
+assert abs(s["static_pose"]["total_force_N"] - d["static_pose"]["total_force_N"]) < 1e-6 * d["static_pose"]["total_force_N"]
+PY
 echo "check.sh: ok"
