@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "cli/commands.h"
@@ -11,8 +12,12 @@
 
 namespace kneewear::cli {
 
-int runCheck(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
-             bool json, bool skipFigure, const PluginOptions& plugins, std::ostream& out) {
+namespace {
+
+// `reported`: set once the report is printed (a failure after it, no static
+// pose, is in the report itself).
+int runCheckReport(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
+                   bool json, bool skipFigure, const PluginOptions& plugins, std::ostream& out, bool& reported) {
     const auto start = std::chrono::steady_clock::now();
     const Study study = readStudy(studyPath, overrides);
     loadPluginsOf(study, plugins);
@@ -25,6 +30,10 @@ int runCheck(const std::string& studyPath, const std::vector<std::string>& overr
         out << "kneewear check " << studyPath << " (" << check.wallSeconds << " s)\n";
         out << "thickness (mm): min " << check.thicknessMin * 1e3 << ", median " << check.thicknessMedian * 1e3
             << ", max " << check.thicknessMax * 1e3 << '\n';
+        if (const auto& a = check.givenFlexionAxis)
+            out << "flexion axis given, in the femoral file's axes (mm): through [" << a->point[0] * 1e3 << ", "
+                << a->point[1] * 1e3 << ", " << a->point[2] * 1e3 << "] along [" << a->direction[0] << ", "
+                << a->direction[1] << ", " << a->direction[2] << "]\n";
         if (const auto& f = check.flexionAxisFit) {
             const SimTK::Vec3 p = f->axis.point * 1e3, d = f->axis.direction;
             const double deg = 180 / SimTK::Pi;
@@ -60,8 +69,23 @@ int runCheck(const std::string& studyPath, const std::vector<std::string>& overr
         for (const std::string& w : check.warnings) out << "warning: " << w << '\n';
         out << "files in " << outDir << (skipFigure ? "" : " (check.png: placement, thickness, static pressure)") << '\n';
     }
+    reported = true;
     if (!check.staticPoseError.empty()) throw std::runtime_error("no static pose: " + check.staticPoseError);
     return 0;
+}
+
+}  // namespace
+
+int runCheck(const std::string& studyPath, const std::vector<std::string>& overrides, const std::string& outDir,
+             bool json, bool skipFigure, const PluginOptions& plugins, std::ostream& out) {
+    bool reported = false;
+    try {
+        return runCheckReport(studyPath, overrides, outDir, json, skipFigure, plugins, out, reported);
+    } catch (const std::exception& e) {
+        // A script reading --json gets an input error as JSON too (and on stderr, with the exit code, as ever).
+        if (json && !reported) out << nlohmann::json{{"error", e.what()}}.dump(2) << '\n';
+        throw;
+    }
 }
 
 }  // namespace kneewear::cli

@@ -10,6 +10,10 @@
 #include "mesh/triangle_bvh.h"
 
 namespace kneewear {
+
+namespace {
+constexpr double kMaxThicknessOverHeight = 1.25;
+}  // namespace
 namespace {
 
 void checkThickness(double h, const std::string& where) {
@@ -118,6 +122,19 @@ std::vector<double> calcThicknessToBacking(const SurfaceMesh& layer, const Surfa
     thin << std::setprecision(3) << "are under a tenth of the median thickness " << median * 1e3
          << " mm (implausibly thin: check the backing surface)";
     if (numThin > 0.01 * h.size()) warn(static_cast<int>(numThin), thin.str());
+    // A ray along a tilted normal (an eminence's flank) runs further than the
+    // insert is tall, by 1/cos(tilt); past 1.25 times its height (a 37 deg
+    // flank reaching the deepest point) the thickness is implausible.
+    double top = -SimTK::Infinity, bottom = SimTK::Infinity;
+    for (const SurfaceMesh* m : {&layer, &backing})
+        for (const SimTK::Vec3& v : m->vertices) top = std::max(top, v[2]), bottom = std::min(bottom, v[2]);
+    const double tallest = kMaxThicknessOverHeight * (top - bottom);
+    const auto numTaller = std::count_if(h.begin(), h.end(), [&](double he) { return he > tallest; });
+    std::ostringstream taller;
+    taller << std::setprecision(3) << "are thicker (up to " << *std::max_element(h.begin(), h.end()) * 1e3
+           << " mm) than 1.25 times the insert's height along z (" << (top - bottom) * 1e3
+           << " mm): their rays run along tilted normals; set implant.max_thickness_mm, or check the insert frame";
+    warn(static_cast<int>(numTaller), taller.str());
     return h;
 }
 

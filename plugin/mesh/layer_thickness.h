@@ -48,7 +48,10 @@ bool isClosedSurface(const SurfaceMesh& mesh);
 /// `warnings` how many misses took the fallback, how many elements the floor
 /// raised or the ceiling lowered, and when over 1 % of the elements are under a tenth of the median
 /// thickness (implausibly thin: rays grazing a rim, or a backing that cuts
-/// the layer).
+/// the layer), and how many are thicker than 1.25 times the two surfaces'
+/// height along z (rays along steeply tilted normals). A layer wound inside
+/// out (its rays find the backing along their normals) is an InputError
+/// saying so.
 std::vector<double> calcThicknessToBacking(const SurfaceMesh& layer, const SurfaceMesh& backing,
                                            const BackingThicknessOptions& options = {},
                                            std::vector<std::string>* warnings = nullptr);

@@ -93,6 +93,7 @@ StudyCheck checkStudy(const Study& study, Rig& rig, const std::vector<std::strin
     check.thicknessMedian = h[h.size() / 2];
     // The rig fitted the axis while it was made; the fit alone is one mesh
     // load, not the whole implant again.
+    if (study.flexionAxis && !study.flexionAxis->fit) check.givenFlexionAxis = study.flexionAxis->givenInM;
     if (study.flexionAxis && study.flexionAxis->fit)
         check.flexionAxisFit = fitFlexionAxis(loadPlacedSurfaceMesh(study.femoralMesh, study.femoralPlacement),
                                               study.flexionAxis->minFlexion, study.flexionAxis->maxFlexion);
@@ -173,6 +174,13 @@ std::string describeStudyCheck(const StudyCheck& c) {
         j["zero_pose_gap_mm"] = gaps;
     }
     if (const auto& t = c.seatTranslation) j["seat_translation_mm"] = {(*t)[0] * 1e3, (*t)[1] * 1e3, (*t)[2] * 1e3};
+    if (const auto& a = c.givenFlexionAxis) {
+        const SimTK::Vec3 p = a->point * 1e3, d = a->direction;
+        j["flexion_axis"] = {{"given", true},
+                             {"frame", "the femoral file's axes, mm"},
+                             {"point_mm", {p[0], p[1], p[2]}},
+                             {"direction", {d[0], d[1], d[2]}}};
+    }
     if (const auto& f = c.flexionAxisFit) {
         const SimTK::Vec3 p = f->axis.point * 1e3, d = f->axis.direction;
         const double deg = 180 / SimTK::Pi;

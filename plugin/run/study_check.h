@@ -37,6 +37,7 @@ struct StudyCheck {
     std::string staticPoseError;            ///< empty when the static pose was found
     double thicknessMin = 0, thicknessMedian = 0, thicknessMax = 0;  ///< m
     std::optional<FlexionAxisFit> flexionAxisFit;  ///< when the study fits it
+    std::optional<FlexionAxis> givenFlexionAxis;   ///< when the study gives it (femoral file's axes, m)
     /// The surfaces' gap at the zero pose, per region (machine/knee_implant.h
     /// calcZeroPoseGap; negative is overlap): a knee study's as its
     /// femoral_pose gives it (before any seat), another rig's at its default state.

@@ -51,4 +51,14 @@ for c in (d, h, s):
 assert "error" in h["static_pose"]  # 15 mm above: no static pose in the search window
 assert abs(s["static_pose"]["total_force_N"] - d["static_pose"]["total_force_N"]) < 1e-6 * d["static_pose"]["total_force_N"]
 PY
+# check --json answers an input error in JSON too (exit 2), and echoes a given axis.
+rc=0; "$kneewear" check nowhere.toml --json --out none > none.json 2> none.err || rc=$?
+[ $rc -eq 2 ] || { echo "check of a missing study exited $rc"; exit 1; }
+"$kneewear" check --json --no-figures --out given --set 'implant.flexion_axis={ point_mm = [0.0, 0.0, 0.0], direction = [0.0, 1.0, 0.0] }' > given.json
+python3 - none.json given.json <<'PY'
+import json, sys
+none, given = (json.load(open(f)) for f in sys.argv[1:])
+assert "nowhere.toml" in none["error"], none
+assert given["flexion_axis"]["given"] and given["flexion_axis"]["direction"] == [0.0, 1.0, 0.0], given["flexion_axis"]
+PY
 echo "check.sh: ok"

@@ -64,6 +64,20 @@ TEST(LayerThickness, MissIsAnErrorUnlessFallbackGiven) {
     EXPECT_THROW(calcThicknessToBacking(layer, backing, options), InputError);
 }
 
+// Issue 38: an element thicker than the whole insert is tall (a ray along
+// a tilted normal, here a 60 deg flank over a plane 6 mm below) is warned of.
+TEST(LayerThickness, AThicknessBeyondTheInsertsHeightIsWarnedOf) {
+    const std::vector<SimTK::Vec3> v = {{0, 0, 0}, {0.001, 0, 0}, {0, 0.001, 0.0017}};  // normal tilted ~60 deg
+    const SurfaceMesh flank = buildSurfaceMesh(v, {{0, 1, 2}}, "flank.stl");
+    std::vector<std::string> warnings;
+    calcThicknessToBacking(flank, makeFlatBacking(0.05, 0.05, -0.006), {}, &warnings);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("than 1.25 times the insert's height along z (7.7 mm)"), std::string::npos) << warnings[0];
+    warnings.clear();
+    calcThicknessToBacking(makeRectangleMesh(0.01, 0.01, 2, 2), makeFlatBacking(0.05, 0.05, -0.006), {}, &warnings);
+    EXPECT_TRUE(warnings.empty());
+}
+
 // Issue 36.21: a layer wound inside out (normals into the insert) is named
 // as such, not as rays that miss the backing.
 TEST(LayerThickness, ALayerWoundInsideOutIsNamed) {
