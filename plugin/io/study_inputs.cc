@@ -90,6 +90,11 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
     implant.X_GF0 = study.femoralPose;
     implant.X_GI0 = study.insertPose;
     implant.material = study.material;
+    if (warnings && !isPlausibleUhmwpeModulus(study.material.youngsModulus))
+        warnings->push_back(where + ": field 'material.youngs_modulus_MPa' = " +
+                            formatForMessage(study.material.youngsModulus * 1e-6) + " is outside UHMWPE's " +
+                            formatForMessage(kMinUhmwpeModulus * 1e-6) + " to " + formatForMessage(kMaxUhmwpeModulus * 1e-6) +
+                            " MPa (the method's linear law: 463): check its unit and source");
     implant.contactThreads = study.threads;
     implant.equilibriumJacobian =
         study.equilibriumJacobian == "differences" ? EquilibriumJacobian::Differences : EquilibriumJacobian::Exact;

@@ -27,6 +27,16 @@
 
 namespace kneewear {
 
+/// Young's moduli (Pa) UHMWPE inserts plausibly have: conventional and
+/// highly cross-linked grades measure about 0.5 to 1.5 GPa in compression
+/// (the method's linear law: 463 MPa; its nonlinear law's small-strain
+/// modulus: 1237 MPa); 300 to 3000 MPa brackets them with margin. A modulus
+/// outside (an OpenSim JAM model's 46.3 MPa, a tenth) is questioned, not refused.
+constexpr double kMinUhmwpeModulus = 300e6, kMaxUhmwpeModulus = 3000e6;
+inline bool isPlausibleUhmwpeModulus(double youngsModulus) {
+    return youngsModulus >= kMinUhmwpeModulus && youngsModulus <= kMaxUhmwpeModulus;
+}
+
 /// Material of the elastic-foundation layer. All moduli and pressures in Pa.
 struct FoundationMaterial {
     enum class Law { Linear, Nonlinear };

@@ -199,6 +199,30 @@ TEST(OsimImport, AMeshOutsideTheModelsFolderIsWarnedOf) {
     EXPECT_NE(summary.find("elsewhere/fem.stl, outside the model's folder"), std::string::npos) << summary;
 }
 
+// Issue 38.3: a modulus a tenth of UHMWPE's (as a published JAM model has
+// it) is carried over but questioned: in the study's comments, the import's
+// warnings and the rig's warnings (kneewear check and run print them).
+TEST(OsimImport, AnImplausibleModulusIsQuestioned) {
+    const std::string dir = getTestDirectory() + "/modulus";
+    const std::string model = writeModel(dir);
+    std::ifstream in(model);
+    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "<elastic_modulus>463000000</elastic_modulus>";
+    xml.replace(xml.find(from), from.size(), "<elastic_modulus>46300000</elastic_modulus>");
+    std::ofstream(model) << xml;
+    const std::string summary = importOsimModel(model, dir + "/s.toml", makeOptions());
+    EXPECT_NE(summary.find("warning: Smith2018ContactMesh 'insert' has elastic_modulus 46.3 MPa, outside UHMWPE's 300 to 3000"),
+              std::string::npos) << summary;
+    std::ifstream written(dir + "/s.toml");
+    const std::string study((std::istreambuf_iterator<char>(written)), std::istreambuf_iterator<char>());
+    EXPECT_NE(study.find("# kneewear: Smith2018ContactMesh 'insert' has elastic_modulus 46.3 MPa"), std::string::npos);
+    std::vector<std::string> warnings;
+    loadKneeImplant(readStudy(dir + "/s.toml"), &warnings);
+    bool questioned = false;
+    for (const std::string& w : warnings) questioned |= w.find("'material.youngs_modulus_MPa' = 46.3 is outside") != std::string::npos;
+    EXPECT_TRUE(questioned);
+}
+
 // Issue 36.11: an .osim nested deeper than any model is refused before the
 // XML reader (which recurses per level) sees it.
 TEST(OsimImport, AModelNestedTooDeepIsRefusedUnread) {

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "common/input_error.h"
+#include "common/message_text.h"
+#include "material/foundation_material.h"
 #include "common/simbody.h"
 
 #include <toml++/toml.h>
@@ -195,6 +197,7 @@ public:
 
     /// What the import questions but does not refuse, one line each.
     const std::vector<std::string>& getWarnings() const { return m_warnings; }
+    void warn(const std::string& what) { m_warnings.push_back(what); }
 
 private:
     std::vector<std::string> m_warnings;
@@ -399,7 +402,8 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
             t << "max_thickness_mm = " << model.numbers(ins, "max_thickness", 1, insertWhat)[0] * 1e3 << "\n";
     } else {
         t << "thickness_mm = " << model.numbers(ins, "thickness", 1, insertWhat, {0.005})[0] * 1e3
-          << "   # OpenSim JAM's default when absent: 5 mm\n";
+          << (ins.hasElement("thickness") ? "   # the model's <thickness>\n"
+                                          : "   # none in the model: OpenSim JAM's default, 5 mm\n");
     }
     const double E = model.numbers(ins, "elastic_modulus", 1, insertWhat, {1e6})[0];
     const double nu = model.numbers(ins, "poissons_ratio", 1, insertWhat, {0.5})[0];
@@ -409,7 +413,16 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
     if (options.waveforms.empty())
         throw std::invalid_argument("importOsimModel: no waveform file; expected the rig's or the user's");
     const std::string waveforms = fs::absolute(options.waveforms).lexically_normal().string();
-    t << "\n[material]\nmodel = \"linear\"\nyoungs_modulus_MPa = " << E * 1e-6 << "   # " << comment(insert.name)
+    t << "\n[material]\nmodel = \"linear\"\n";
+    if (!isPlausibleUhmwpeModulus(E)) {
+        const std::string judgement = insertWhat + " has elastic_modulus " + formatForMessage(E * 1e-6) +
+                                      " MPa, outside UHMWPE's " + formatForMessage(kMinUhmwpeModulus * 1e-6) + " to " +
+                                      formatForMessage(kMaxUhmwpeModulus * 1e-6) +
+                                      " MPa (463 MPa in the method): check it before trusting the prediction";
+        t << "# kneewear: " << comment(judgement) << "\n";
+        model.warn(judgement);
+    }
+    t << "youngs_modulus_MPa = " << E * 1e-6 << "   # " << comment(insert.name)
       << " elastic_modulus\npoissons_ratio = " << nu << "\n\n[waveforms]\nfile = " << quote(relative(waveforms)) << "\n";
 
     checkWrittenStudy(t.str(), studyPath);
