@@ -223,6 +223,44 @@ TEST(OsimImport, AnImplausibleModulusIsQuestioned) {
     EXPECT_TRUE(questioned);
 }
 
+// Issue 38.3: the same knee in OpenSim JAM's layout - named sets, a ground,
+// a full-body chain around the knee (a ground-pelvis joint on "/ground", a
+// hip whose frame's ".." is not a body), the knee's frame parented by a
+// relative path - imports to the same study lines as the plain model.
+TEST(OsimImport, AModelInTheJamLayoutImportsAsThePlainOne) {
+    const std::string dir = getTestDirectory() + "/jam";
+    importOsimModel(writeModel(dir + "/plain"), dir + "/plain.toml", makeOptions());
+    const std::string model = writeModel(dir + "/jam");
+    std::ifstream in(model);
+    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto replace = [&](const std::string& from, const std::string& to) {
+        ASSERT_NE(xml.find(from), std::string::npos) << from;
+        xml.replace(xml.find(from), from.size(), to);
+    };
+    replace("<BodySet><objects><Body name=\"femur_r\"/>",
+            "<Ground name=\"ground\"/><BodySet name=\"bodyset\"><objects><Body name=\"pelvis\"/><Body name=\"femur_r\"/>");
+    replace("<JointSet><objects>",
+            "<JointSet name=\"jointset\"><objects>"
+            "<PinJoint name=\"ground_pelvis\"><socket_parent_frame>/ground</socket_parent_frame>"
+            "<socket_child_frame>/bodyset/pelvis</socket_child_frame></PinJoint>"
+            "<PinJoint name=\"hip_r\"><socket_parent_frame>pelvis_offset</socket_parent_frame>"
+            "<socket_child_frame>/bodyset/femur_r</socket_child_frame><frames><PhysicalOffsetFrame name=\"pelvis_offset\">"
+            "<socket_parent>..</socket_parent></PhysicalOffsetFrame></frames></PinJoint>");
+    replace("<socket_parent>/bodyset/femur_r</socket_parent>", "<socket_parent>../../../bodyset/femur_r</socket_parent>");
+    std::ofstream(model) << xml;
+    importOsimModel(model, dir + "/jam.toml", makeOptions());
+    auto placementLines = [](const std::string& path) {
+        std::ifstream study(path);
+        std::string lines;
+        for (std::string line; std::getline(study, line);)
+            if (line.rfind("femoral_frame", 0) == 0 || line.rfind("insert_frame", 0) == 0 || line.rfind("flexion_axis", 0) == 0)
+                lines += line + "\n";
+        return lines;
+    };
+    EXPECT_FALSE(placementLines(dir + "/plain.toml").empty());
+    EXPECT_EQ(placementLines(dir + "/jam.toml"), placementLines(dir + "/plain.toml"));
+}
+
 // Issue 36.11: an .osim nested deeper than any model is refused before the
 // XML reader (which recurses per level) sees it.
 TEST(OsimImport, AModelNestedTooDeepIsRefusedUnread) {

@@ -1,6 +1,7 @@
 #include "io/osim/osim_import.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <iterator>
 #include <fstream>
@@ -76,6 +77,63 @@ int findXmlDepth(const std::string& xml) {
     return deepest;
 }
 
+// A component's name in a path: its name attribute, or a set's own
+// ("BodySet" -> "bodyset", as OpenSim names them), or the ground's.
+std::string getComponentName(Xml::Element e) {
+    const std::string name = getName(e), tag = e.getElementTag();
+    if (!name.empty()) return name;
+    if (tag == "Ground") return "ground";
+    if (tag.size() > 3 && tag.compare(tag.size() - 3, 3, "Set") == 0) {
+        std::string lower = tag;
+        for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return lower;
+    }
+    return "";
+}
+
+// The component that owns `e` (its nearest ancestor that is a component:
+// lists such as <objects>, <components> and <frames> are not).
+std::optional<Xml::Element> findOwner(Xml::Element e) {
+    while (e.hasParentElement()) {
+        e = e.getParentElement();
+        if (!getComponentName(e).empty() || e.getElementTag() == "Model") return e;
+    }
+    return std::nullopt;
+}
+
+// The component named `name` among `e`'s own (directly, or inside its lists).
+std::optional<Xml::Element> findOwned(Xml::Element e, const std::string& name, int depth = 0) {
+    if (depth > 4) return std::nullopt;
+    for (Xml::element_iterator it = e.element_begin(); it != e.element_end(); ++it) {
+        const std::string own = getComponentName(*it);
+        if (own == name) return *it;
+        if (own.empty())
+            if (std::optional<Xml::Element> found = findOwned(*it, name, depth + 1)) return found;
+    }
+    return std::nullopt;
+}
+
+// `path` walked as OpenSim 4 does from `holder` (relative) or the model
+// (absolute); nullopt when a step finds nothing.
+std::optional<Xml::Element> walkPath(const std::string& path, Xml::Element holder) {
+    std::optional<Xml::Element> at = holder;
+    if (!path.empty() && path[0] == '/') {
+        while (at && at->getElementTag() != "Model") at = at->hasParentElement() ? std::optional(at->getParentElement()) : std::nullopt;
+    }
+    std::stringstream steps(path);
+    for (std::string step; at && std::getline(steps, step, '/');) {
+        if (step.empty() || step == ".") continue;
+        if (step == "ground" && at->getElementTag() == "Model") {
+            std::optional<Xml::Element> ground = findOwned(*at, "ground");
+            if (!ground) return *at;  // the model's implicit ground
+            at = ground;
+            continue;
+        }
+        at = step == ".." ? findOwner(*at) : findOwned(*at, step);
+    }
+    return at;
+}
+
 class OsimModel {
 public:
     explicit OsimModel(const std::string& path) : m_path(path) {
@@ -144,26 +202,39 @@ public:
         return {v[0], v[1], v[2]};
     }
 
-    /// The frame named by `path` (a body, or a PhysicalOffsetFrame, looked
-    /// up by its last path element; `scope` first) as (body, X_BF).
-    std::pair<std::string, SimTK::Transform> resolveFrame(const std::string& path, std::optional<Xml::Element> scope,
+    /// The frame a socket of `holder` names by `path` (a body, ground or a
+    /// PhysicalOffsetFrame) as (body, X_BF). Paths resolve as OpenSim 4's:
+    /// absolute from the model ("/bodyset/femur_r"), or relative to the
+    /// socket's owner ("..", "../x", "x"); a path that does not walk (an
+    /// older model's loose one) falls back to the component of its last
+    /// element's name, `holder`'s own first.
+    std::pair<std::string, SimTK::Transform> resolveFrame(const std::string& path, Xml::Element holder,
                                                           const std::string& what, int depth = 0) {
         if (depth > 20) fail(what + ": frame '" + path + "' refers to itself", "Check the model's frames");
-        const std::string name = path.substr(path.find_last_of('/') + 1);
-        for (Xml::Element b : findAll("Body"))
-            if (getName(b) == name) return {name, SimTK::Transform()};
-        std::optional<Xml::Element> frame;
-        if (scope) {
-            std::vector<Xml::Element> local;
-            collect(*scope, "PhysicalOffsetFrame", local);
-            for (Xml::Element f : local)
-                if (getName(f) == name) frame = f;
-        }
-        if (!frame) frame = findNamed("PhysicalOffsetFrame", name, what + " (frame '" + path + "')");
+        std::optional<Xml::Element> frame = walkPath(path, holder);
+        if (!frame) frame = findByLastName(path, holder, what);
+        const std::string tag = frame->getElementTag(), name = getComponentName(*frame);
+        if (tag == "Body" || tag == "Ground") return {name, SimTK::Transform()};
+        if (tag == "Model" && path.substr(path.find_last_of('/') + 1) == "ground") return {"ground", SimTK::Transform()};
+        if (tag != "PhysicalOffsetFrame")
+            fail(what + ": frame '" + path + "' is a " + tag + ", not a body or a PhysicalOffsetFrame",
+                 "Name a body or an offset frame");
         const std::string label = "PhysicalOffsetFrame '" + name + "'";
         const SimTK::Vec3 p = vec3(*frame, "translation", label), a = vec3(*frame, "orientation", label);
-        auto [body, X_BP] = resolveFrame(text(*frame, "socket_parent", label), scope, what, depth + 1);
+        auto [body, X_BP] = resolveFrame(text(*frame, "socket_parent", label), *frame, what, depth + 1);
         return {body, X_BP * makeTransform(a, p)};
+    }
+    /// The old lookup by a path's last element: `holder`'s own frames first,
+    /// then a body or ground, then the model's one PhysicalOffsetFrame of that name.
+    Xml::Element findByLastName(const std::string& path, Xml::Element holder, const std::string& what) {
+        const std::string name = path.substr(path.find_last_of('/') + 1);
+        std::vector<Xml::Element> local;
+        collect(holder, "PhysicalOffsetFrame", local);
+        for (Xml::Element f : local)
+            if (getName(f) == name) return f;
+        for (Xml::Element b : findAll("Body"))
+            if (getName(b) == name) return b;
+        return findNamed("PhysicalOffsetFrame", name, what + " (frame '" + path + "')");
     }
 
     static SimTK::Transform makeTransform(const SimTK::Vec3& xyzBodyAngles, const SimTK::Vec3& p) {
@@ -221,7 +292,7 @@ ContactMesh readContactMesh(OsimModel& model, const std::string& socketPath) {
     const std::vector<double> scale = model.numbers(m.element, "scale_factors", 3, what, {1, 1, 1});
     if (scale != std::vector<double>{1, 1, 1})
         model.fail(what + " has scale_factors other than 1 1 1", "Scale the mesh files themselves");
-    auto [body, X_BF] = model.resolveFrame(model.text(m.element, "socket_frame", what), std::nullopt, what);
+    auto [body, X_BF] = model.resolveFrame(model.text(m.element, "socket_frame", what), m.element, what);
     m.body = body;
     m.X_BM = X_BF * OsimModel::makeTransform(model.vec3(m.element, "orientation", what), model.vec3(m.element, "location", what));
     m.file = model.resolveMeshFile(model.text(m.element, "mesh_file", what), what + " <mesh_file>");
@@ -323,12 +394,23 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
     std::optional<Xml::Element> joint;
     SimTK::Transform X_PJ, X_CJc;  // joint parent frame in the parent body, child frame in the child body
     SimTK::UnitVec3 axisInJ(0, 0, 1);
+    std::string unresolved;  // the first joint whose frames did not resolve
     for (const char* type : {"PinJoint", "CustomJoint"})
         for (Xml::Element j : model.findAll(type)) {
             const std::string what = std::string(type) + " '" + getName(j) + "'";
             if (!j.hasElement("socket_parent_frame") || !j.hasElement("socket_child_frame")) continue;
-            auto [parent, X_P] = model.resolveFrame(model.text(j, "socket_parent_frame", what), j, what);
-            auto [child, X_C] = model.resolveFrame(model.text(j, "socket_child_frame", what), j, what);
+            // Only the joint between the meshes' bodies matters: a full-body
+            // model's other joints (ground-pelvis, ...) need not resolve.
+            std::pair<std::string, SimTK::Transform> parentFrame, childFrame;
+            try {
+                parentFrame = model.resolveFrame(model.text(j, "socket_parent_frame", what), j, what);
+                childFrame = model.resolveFrame(model.text(j, "socket_child_frame", what), j, what);
+            } catch (const InputError& e) {
+                if (unresolved.empty()) unresolved = e.what();
+                continue;
+            }
+            auto& [parent, X_P] = parentFrame;
+            auto& [child, X_C] = childFrame;
             if (!((parent == a.body && child == b.body) || (parent == b.body && child == a.body))) continue;
             if (parent == b.body) std::swap(a, b);
             joint = j;
@@ -345,7 +427,8 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
     if (!joint)
         model.fail("has no PinJoint or CustomJoint between bodies '" + a.body + "' and '" + b.body + "' (of contact meshes '" +
                        a.name + "' and '" + b.name + "')",
-                   "Connect the two contact meshes' bodies by the knee joint");
+                   "Connect the two contact meshes' bodies by the knee joint" +
+                       (unresolved.empty() ? std::string() : " (a joint's frames did not resolve: " + unresolved + ")"));
     const ContactMesh& femoral = a;
     const ContactMesh& insert = b;
 
