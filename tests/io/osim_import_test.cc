@@ -92,6 +92,15 @@ OsimImportOptions makeOptions() {
     return o;
 }
 
+// Replaces the first `from` in the file at `path` by `to` (a model edited as a user would).
+void editFile(const std::string& path, const std::string& from, const std::string& to) {
+    std::ifstream in(path);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(path) << text;
+}
+
 TEST(OsimImport, TheImportedStudyPlacesTheImplantAsTheDefaultStudyDoes) {
     const std::string dir = getTestDirectory();
     OsimImportOptions options = makeOptions();
@@ -170,11 +179,7 @@ TEST(OsimImport, ModelTextCannotWriteLinesOfTheStudy) {
     expectInputError([&] { importOsimModel(writeModel(dir + "/joint", evilJoint), dir + "/s.toml", makeOptions()); },
                      {"knee.osim", "joint", "has a name with a control character", "\\u000A"});
     const std::string model = writeModel(dir + "/force");
-    std::ifstream in(model);
-    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string from = "name=\"tf_contact\"";
-    xml.replace(xml.find(from), from.size(), "name=\"tf&quot; ] # \\ plugins = [&quot;x.so&quot;]\"");
-    std::ofstream(model) << xml;
+    editFile(model, "name=\"tf_contact\"", "name=\"tf&quot; ] # \\ plugins = [&quot;x.so&quot;]\"");
     importOsimModel(model, dir + "/s.toml", makeOptions());
     const Study study = readStudy(dir + "/s.toml");
     EXPECT_TRUE(study.plugins.empty());
@@ -188,11 +193,7 @@ TEST(OsimImport, AMeshOutsideTheModelsFolderIsWarnedOf) {
     const std::string model = writeModel(dir + "/model");
     std::filesystem::create_directories(dir + "/elsewhere");
     std::filesystem::rename(dir + "/model/Geometry/fem.stl", dir + "/elsewhere/fem.stl");
-    std::ifstream in(model);
-    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string from = "<mesh_file>fem.stl</mesh_file>";
-    xml.replace(xml.find(from), from.size(), "<mesh_file>../elsewhere/fem.stl</mesh_file>");
-    std::ofstream(model) << xml;
+    editFile(model, "<mesh_file>fem.stl</mesh_file>", "<mesh_file>../elsewhere/fem.stl</mesh_file>");
     const std::string summary = importOsimModel(model, dir + "/s.toml", makeOptions());
     EXPECT_NE(summary.find("\nwarning: Smith2018ContactMesh 'femoral_component' <mesh_file> names "), std::string::npos)
         << summary;
@@ -205,11 +206,7 @@ TEST(OsimImport, AMeshOutsideTheModelsFolderIsWarnedOf) {
 TEST(OsimImport, AnImplausibleModulusIsQuestioned) {
     const std::string dir = getTestDirectory() + "/modulus";
     const std::string model = writeModel(dir);
-    std::ifstream in(model);
-    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string from = "<elastic_modulus>463000000</elastic_modulus>";
-    xml.replace(xml.find(from), from.size(), "<elastic_modulus>46300000</elastic_modulus>");
-    std::ofstream(model) << xml;
+    editFile(model, "<elastic_modulus>463000000</elastic_modulus>", "<elastic_modulus>46300000</elastic_modulus>");
     const std::string summary = importOsimModel(model, dir + "/s.toml", makeOptions());
     EXPECT_NE(summary.find("warning: Smith2018ContactMesh 'insert' has elastic_modulus 46.3 MPa, outside UHMWPE's 300 to 3000"),
               std::string::npos) << summary;
@@ -231,23 +228,16 @@ TEST(OsimImport, AModelInTheJamLayoutImportsAsThePlainOne) {
     const std::string dir = getTestDirectory() + "/jam";
     importOsimModel(writeModel(dir + "/plain"), dir + "/plain.toml", makeOptions());
     const std::string model = writeModel(dir + "/jam");
-    std::ifstream in(model);
-    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    auto replace = [&](const std::string& from, const std::string& to) {
-        ASSERT_NE(xml.find(from), std::string::npos) << from;
-        xml.replace(xml.find(from), from.size(), to);
-    };
-    replace("<BodySet><objects><Body name=\"femur_r\"/>",
+    editFile(model, "<BodySet><objects><Body name=\"femur_r\"/>",
             "<Ground name=\"ground\"/><BodySet name=\"bodyset\"><objects><Body name=\"pelvis\"/><Body name=\"femur_r\"/>");
-    replace("<JointSet><objects>",
+    editFile(model, "<JointSet><objects>",
             "<JointSet name=\"jointset\"><objects>"
             "<PinJoint name=\"ground_pelvis\"><socket_parent_frame>/ground</socket_parent_frame>"
             "<socket_child_frame>/bodyset/pelvis</socket_child_frame></PinJoint>"
             "<PinJoint name=\"hip_r\"><socket_parent_frame>pelvis_offset</socket_parent_frame>"
             "<socket_child_frame>/bodyset/femur_r</socket_child_frame><frames><PhysicalOffsetFrame name=\"pelvis_offset\">"
             "<socket_parent>..</socket_parent></PhysicalOffsetFrame></frames></PinJoint>");
-    replace("<socket_parent>/bodyset/femur_r</socket_parent>", "<socket_parent>../../../bodyset/femur_r</socket_parent>");
-    std::ofstream(model) << xml;
+    editFile(model, "<socket_parent>/bodyset/femur_r</socket_parent>", "<socket_parent>../../../bodyset/femur_r</socket_parent>");
     importOsimModel(model, dir + "/jam.toml", makeOptions());
     auto placementLines = [](const std::string& path) {
         std::ifstream study(path);
