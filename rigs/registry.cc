@@ -76,7 +76,8 @@ const RigType& findRigType(const Study& study) {
     }
     throw InputError(study.source.empty() ? "(study)" : study.source,
                      "field 'rig' = \"" + study.rig + "\" is not a registered rig",
-                     "Registered rigs: " + known + " (kneewear rigs)");
+                     "Registered rigs: " + known +
+                         " (kneewear rigs); a rig of a plug-in loads with --plugin PATH or from KNEEWEAR_PLUGIN_PATH");
 }
 
 namespace {

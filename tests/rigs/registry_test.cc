@@ -171,7 +171,8 @@ TEST(RigRegistry, AnUnknownRigOrStationFieldIsAClearError) {
     Study study;
     study.source = "s.toml";
     study.rig = "stanmore";
-    expectInputError([&] { makeRig(study); }, {"s.toml", "'rig'", "stanmore", "amti", "iso14243-1", "ball-on-plate"});
+    expectInputError([&] { makeRig(study); },
+                     {"s.toml", "'rig'", "stanmore", "amti", "iso14243-1", "ball-on-plate", "--plugin PATH"});
     study.rig = "ball-on-plate";
     study.station = {{"lod_N", 1.0}};
     expectInputError([&] { makeRig(study); }, {"s.toml", "station.lod_N", "load_N"});
