@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <climits>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 
@@ -85,14 +86,13 @@ namespace {
 namespace fs = std::filesystem;
 
 // The plug-in being loaded ("" outside a load), for the guards below: a
-// plug-in's constructors run inside dlopen, where nothing can be caught.
-std::string& updLoadingPlugin() {
-    static std::string path;
-    return path;
-}
+// plug-in's constructors run inside dlopen, where nothing can be caught. A
+// plain array: exit() runs the destructors of statics made after the guard's
+// atexit registration before the guard itself, so a std::string would be gone.
+char g_loadingPlugin[PATH_MAX + 1] = "";
 
 [[noreturn]] void endLoadingPlugin(const char* how) {
-    const std::string message = "kneewear: error: " + shortenForMessage(updLoadingPlugin(), InputError::kMaxWhereLength) +
+    const std::string message = "kneewear: error: " + std::string(g_loadingPlugin) +
                                 ": the rig plug-in " + how +
                                 " while it was being loaded; refused. Fix or remove the plug-in\n";
     const ssize_t ignored = write(STDERR_FILENO, message.data(), message.size());
@@ -101,12 +101,12 @@ std::string& updLoadingPlugin() {
 }
 
 void onExitWhileLoading() {
-    if (!updLoadingPlugin().empty()) endLoadingPlugin("ended the program (exit)");
+    if (g_loadingPlugin[0] != '\0') endLoadingPlugin("ended the program (exit)");
 }
 
 std::terminate_handler g_previousTerminate = nullptr;
 void onTerminateWhileLoading() {
-    if (!updLoadingPlugin().empty()) endLoadingPlugin("threw an exception nothing caught");
+    if (g_loadingPlugin[0] != '\0') endLoadingPlugin("threw an exception nothing caught");
     (g_previousTerminate ? g_previousTerminate : std::abort)();
 }
 
@@ -117,12 +117,12 @@ public:
     explicit LoadingGuard(const std::string& path) {
         static const bool registered = std::atexit(onExitWhileLoading) == 0;
         (void)registered;
-        updLoadingPlugin() = path;
+        std::snprintf(g_loadingPlugin, sizeof g_loadingPlugin, "%s", path.c_str());  // findRigPlugin bounds it by PATH_MAX
         g_previousTerminate = std::set_terminate(onTerminateWhileLoading);
     }
     ~LoadingGuard() {
         std::set_terminate(g_previousTerminate);
-        updLoadingPlugin().clear();
+        g_loadingPlugin[0] = '\0';
     }
     LoadingGuard(const LoadingGuard&) = delete;
     LoadingGuard& operator=(const LoadingGuard&) = delete;
