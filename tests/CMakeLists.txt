@@ -27,7 +27,7 @@ function(kneewear_add_script_test name script work label timeout)
   add_test(NAME ${name}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:kneewear_cli> ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/tmp/${work} ${ARGN})
-  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+  set_tests_properties(${name} PROPERTIES LABELS "${label}" TIMEOUT ${timeout})
 endfunction()
 
 kneewear_add_test(ndebug_guard_test common/ndebug_guard_test.cc)
@@ -126,7 +126,9 @@ kneewear_add_script_test(kneewear_run_low_conformity_iso_invivo_12fr cli/variant
   slow 900 low-conformity iso14243 invivo_like_waveforms.csv --set run.frames_per_cycle=12)
 kneewear_add_script_test(kneewear_run_output_folder_errors cli/output_folder.sh output_folder unit 300)
 kneewear_add_script_test(kneewear_plugin_consent cli/plugin_consent.sh plugin_consent unit 300 $<TARGET_FILE_DIR:test_plugin_registers_nothing>)
-kneewear_add_script_test(kneewear_one_writer cli/one_writer.sh one_writer unit 300)
+# It holds locks and stops sweeps with runs of 100 simulations: under the
+# sanitizers those take minutes, so the sanitizer pass leaves it out.
+kneewear_add_script_test(kneewear_one_writer cli/one_writer.sh one_writer "unit;nosanitizer" 300)
 kneewear_add_script_test(kneewear_bounds cli/bounds.sh bounds unit 300)
 # The default predictions against rigs/expected/ (scripts/regenerate_default_results).
 kneewear_add_script_test(kneewear_default_prediction rigs/default_prediction.sh default_prediction unit 300)
