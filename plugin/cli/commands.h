@@ -73,6 +73,7 @@ struct SweepOptions {
     bool retryFailed = false;  ///< run failed variants again (done ones are always skipped)
     bool skipFigures = false;  ///< no figures of results.csv
     bool allowPlugins = false; ///< --allow-plugins: the variants may load their study's plug-ins
+    std::vector<std::string> plugins;  ///< --plugin: libraries every variant loads
 };
 
 /// `kneewear sweep SWEEP --out DIR`: runs (or submits) the variants still to

@@ -199,6 +199,7 @@ int main(int argc, char** argv) {
     sweep->add_flag("--retry-failed", sweepOptions.retryFailed, "Run failed variants again");
     sweep->add_flag("--no-figures", sweepOptions.skipFigures, "No figures of results.csv");
     sweep->add_flag("--allow-plugins", sweepOptions.allowPlugins, kAllowPluginsHelp);
+    sweep->add_option("--plugin", sweepOptions.plugins, "Rig plug-in every variant loads (as run --plugin); repeatable");
     CLI::App* sweepStatus = sweep->add_subcommand("status", "Counts a sweep folder's variants by state");
     sweepStatus->add_option("dir", sweepDir, "Sweep folder")->required();
     CLI::App* sweepCollect = sweep->add_subcommand("collect", "Writes results.csv and figures of a sweep folder");

@@ -64,11 +64,14 @@ int runSweep(const std::string& sweepPath, const std::string& outDir, const Swee
     if (ec) throw InputError(outDir, "sweep folder cannot be created: " + ec.message(), "Choose a writable --out folder");
     const FolderLock lock(outDir);  // one sweep per folder, for its whole life (Slurm: while it submits)
     const SweepFolder folder(outDir, spec);
+    VariantLaunch launch{getOwnExecutable(), options.allowPlugins, {}};
+    for (const std::string& name : options.plugins)  // found here, so every variant (and task) names one file
+        launch.plugins.push_back(std::filesystem::absolute(findRigPlugin(name, std::filesystem::current_path().string())));
     const std::vector<SweepVariant> todo = folder.findVariantsToRun(options.retryFailed);
     out << "kneewear sweep: " << folder.getVariants().size() << " variants in " << folder.getDirectory() << ", "
         << todo.size() << " to run\n";
     if (options.slurm) {
-        const SlurmSubmission sub = prepareSlurmSubmission(folder, todo, getOwnExecutable(), options.dryRun, options.allowPlugins);
+        const SlurmSubmission sub = prepareSlurmSubmission(folder, todo, launch, options.dryRun);
         if (sub.tasks == 0) {
             out << "kneewear sweep: nothing to submit\n";
             return 0;
@@ -85,7 +88,7 @@ int runSweep(const std::string& sweepPath, const std::string& outDir, const Swee
             << " follows it, kneewear sweep collect " << folder.getDirectory() << " gathers it\n";
         return 0;
     }
-    const int failed = runSweepLocally(folder, todo, options.jobs, getOwnExecutable(), options.allowPlugins);
+    const int failed = runSweepLocally(folder, todo, options.jobs, launch);
     const int signal = getSweepStopSignal();
     const std::string figureError = collect(folder, options.skipFigures, out);
     out << describeSweepStatus(folder);

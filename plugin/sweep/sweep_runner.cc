@@ -243,28 +243,30 @@ std::vector<SweepVariant> SweepFolder::findVariantsToRun(bool retryFailed) const
     return out;
 }
 
-VariantStatus SweepFolder::runVariant(const SweepVariant& v, const std::string& kneewear, int threads,
-                                      bool allowPlugins) const {
+VariantStatus SweepFolder::runVariant(const SweepVariant& v, const VariantLaunch& launch, int threads) const {
     const fs::path dir(m_dir), out = dir / "variants" / v.name, log = dir / "logs" / (v.name + ".log");
     const fs::path marker = dir / "status" / (v.name + ".json");
     fs::remove(marker);
     writeFileAtomically(dir / "status" / (v.name + ".started"),
                         json({{"host", getHostName()}, {"time", std::time(nullptr)}}).dump() + "\n");
-    std::vector<std::string> argv = {kneewear, "run", m_spec.study};
+    std::vector<std::string> argv = {launch.kneewear, "run", m_spec.study};
     for (const std::string& o : v.overrides) argv.insert(argv.end(), {"--set", o});
     argv.insert(argv.end(), {"--out", out.string(), "--threads", std::to_string(threads)});
     if (!m_spec.figures) argv.push_back("--no-figures");
-    if (allowPlugins) argv.push_back("--allow-plugins");
+    if (launch.allowPlugins) argv.push_back("--allow-plugins");
+    for (const std::string& plugin : launch.plugins) argv.insert(argv.end(), {"--plugin", plugin});
     // An unfinished or failed earlier attempt continues from its checkpoint.
     argv.push_back(fs::exists(out / "checkpoint.json") ? "--resume" : "--overwrite");
     const auto start = std::chrono::steady_clock::now();
     const ProcessResult r = runProcess(argv, {log.string(), m_spec.timeLimit, &g_stopSignal});
     VariantStatus s;
     s.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (r.forwardedSignal != 0) {
-        // Stopped, not failed: no marker, so a rerun resumes it from its checkpoint.
+    // Stopped, not failed: no marker, so a rerun resumes it from its checkpoint. The
+    // signal may have reached the variant first (Slurm signals every process of a
+    // cancelled task), so the sweep's own stop counts, forwarded or not.
+    if (const int stop = r.forwardedSignal != 0 ? r.forwardedSignal : g_stopSignal.load(); stop != 0) {
         s.state = VariantState::Unfinished;
-        s.message = std::string("interrupted (") + strsignal(r.forwardedSignal) + ")";
+        s.message = std::string("interrupted (") + strsignal(stop) + ")";
         return s;
     }
     s.state = r.succeeded() ? VariantState::Complete : VariantState::Failed;
@@ -285,7 +287,7 @@ VariantStatus SweepFolder::runVariant(const SweepVariant& v, const std::string& 
 }
 
 int runSweepLocally(const SweepFolder& folder, const std::vector<SweepVariant>& variants, int jobs,
-                    const std::string& kneewear, bool allowPlugins) {
+                    const VariantLaunch& launch) {
     const int processors = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     jobs = std::max(1, std::min(jobs, static_cast<int>(variants.size())));
     const int threads = std::max(1, processors / jobs);
@@ -295,7 +297,7 @@ int runSweepLocally(const SweepFolder& folder, const std::vector<SweepVariant>& 
     const StopOnSignals stopOnSignals;
     auto work = [&] {
         for (size_t i; g_stopSignal == 0 && (i = next++) < variants.size();) {
-            const VariantStatus s = folder.runVariant(variants[i], kneewear, threads, allowPlugins);
+            const VariantStatus s = folder.runVariant(variants[i], launch, threads);
             failed += s.state == VariantState::Failed;
             const std::lock_guard<std::mutex> lock(print);
             std::cout << "kneewear sweep: " << variants[i].name << ' ' << describeState(s.state) << " in "
@@ -310,7 +312,7 @@ int runSweepLocally(const SweepFolder& folder, const std::vector<SweepVariant>& 
 }
 
 SlurmSubmission prepareSlurmSubmission(const SweepFolder& folder, const std::vector<SweepVariant>& variants,
-                                       const std::string& kneewear, bool dryRun, bool allowPlugins) {
+                                       const VariantLaunch& launch, bool dryRun) {
     const fs::path slurm = fs::path(folder.getDirectory()) / "slurm";
     fs::create_directories(slurm);
     SlurmSubmission sub;
@@ -353,11 +355,11 @@ SlurmSubmission prepareSlurmSubmission(const SweepFolder& folder, const std::vec
     fs::permissions(slurm / "task.sh", fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                                            fs::perms::others_read | fs::perms::others_exec);
     fs::remove(slurm / "kneewear");
-    fs::create_symlink(fs::absolute(kneewear), slurm / "kneewear");
+    fs::create_symlink(fs::absolute(launch.kneewear), slurm / "kneewear");
     const std::string number = std::to_string(sub.number);
     writeFileAtomically(slurm / ("submission_" + number + ".json"),
                         json({{"number", sub.number}, {"tasks", tasks}, {"job_id", ""}, {"dry_run", dryRun},
-                              {"allow_plugins", allowPlugins}}).dump(2) + "\n");
+                              {"allow_plugins", launch.allowPlugins}, {"plugins", launch.plugins}}).dump(2) + "\n");
     const SweepSpec::Slurm& o = folder.getSpec().slurm;
     std::string array = "--array=0-" + std::to_string(sub.tasks - 1);
     if (o.throttle > 0) array += "%" + std::to_string(o.throttle);
@@ -390,8 +392,10 @@ std::string submitToSlurm(const SweepFolder& folder, const SlurmSubmission& subm
 int runSlurmTask(const SweepFolder& folder, int number, int task, const std::string& kneewear) {
     const fs::path file = fs::path(folder.getDirectory()) / "slurm" / ("submission_" + std::to_string(number) + ".json");
     const std::vector<std::string> names = readSubmissionTask(file, task);
-    // The submitting command's --allow-plugins (its user's decision, kept in the folder it made).
-    const bool allowPlugins = readJsonFile(file).value("allow_plugins", false);
+    // The submitting command's plug-in options (its user's decision, kept in the folder it made).
+    const json submission = readJsonFile(file);
+    const VariantLaunch launch{kneewear, submission.value("allow_plugins", false),
+                               submission.value("plugins", std::vector<std::string>{})};
     const char* cpus = std::getenv("SLURM_CPUS_PER_TASK");
     const int threads = cpus ? std::max(1, std::atoi(cpus)) : folder.getSpec().slurm.cpusPerTask;
     int failed = 0;
@@ -399,7 +403,7 @@ int runSlurmTask(const SweepFolder& folder, int number, int task, const std::str
     for (const std::string& name : names)
         for (const SweepVariant& v : folder.getVariants())
             if (v.name == name && g_stopSignal == 0) {
-                const VariantStatus s = folder.runVariant(v, kneewear, threads, allowPlugins);
+                const VariantStatus s = folder.runVariant(v, launch, threads);
                 failed += s.state == VariantState::Failed;
                 std::cout << "kneewear sweep: " << name << ' ' << describeState(s.state)
                           << (s.message.empty() ? "" : ": " + s.message) << std::endl;

@@ -26,6 +26,16 @@
 
 namespace kneewear {
 
+/// How a variant's `kneewear run` is started: the executable and the
+/// plug-in options its user gave the sweep, which each variant gets too
+/// (rigs/registry.h: --plugin libraries always load; the study's `plugins`
+/// only with --allow-plugins).
+struct VariantLaunch {
+    std::string kneewear;              ///< the executable (absolute)
+    bool allowPlugins = false;         ///< --allow-plugins
+    std::vector<std::string> plugins;  ///< --plugin libraries (absolute paths)
+};
+
 /// Where a variant is.
 enum class VariantState { Pending, Unfinished, Complete, Failed };
 
@@ -53,10 +63,8 @@ public:
     std::vector<SweepVariant> findVariantsToRun(bool retryFailed) const;
 
     /// Runs one variant to its end (its marker written) with `threads`
-    /// threads per contact evaluation; `kneewear` is the executable.
-    /// `allowPlugins`: the user gave the sweep --allow-plugins, which the
-    /// variant's `kneewear run` gets too (rigs/registry.h loadStudyPlugins).
-    VariantStatus runVariant(const SweepVariant& v, const std::string& kneewear, int threads, bool allowPlugins) const;
+    /// threads per contact evaluation, started as `launch` says.
+    VariantStatus runVariant(const SweepVariant& v, const VariantLaunch& launch, int threads) const;
 
 private:
     std::string m_dir;
@@ -70,11 +78,11 @@ private:
 /// they are waited for and left unfinished (no marker: a rerun resumes
 /// them), no other variant starts, and getSweepStopSignal() tells the signal.
 int runSweepLocally(const SweepFolder& folder, const std::vector<SweepVariant>& variants, int jobs,
-                    const std::string& kneewear, bool allowPlugins);
+                    const VariantLaunch& launch);
 
 /// A Slurm submission of `variants`: writes DIR/slurm/ (task.sh, the link to
-/// `kneewear`, submission_K.json, which records `allowPlugins` for the
-/// tasks) and returns sbatch's argument vector
+/// launch's executable, submission_K.json, which records the launch's
+/// plug-in options for the tasks) and returns sbatch's argument vector
 /// (argv[0] = sbatch's path). Throws std::runtime_error if sbatch is not on
 /// PATH, or if an earlier submission of this folder is still queued or
 /// running (squeue).
@@ -84,7 +92,7 @@ struct SlurmSubmission {
     int tasks = 0;
 };
 SlurmSubmission prepareSlurmSubmission(const SweepFolder& folder, const std::vector<SweepVariant>& variants,
-                                       const std::string& kneewear, bool dryRun, bool allowPlugins);
+                                       const VariantLaunch& launch, bool dryRun);
 /// Runs sbatch and records the job id in the submission's file; returns it.
 std::string submitToSlurm(const SweepFolder& folder, const SlurmSubmission& submission);
 

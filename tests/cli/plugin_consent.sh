@@ -41,6 +41,12 @@ rm -f marker
 expect_rc 1 log_sweep_allowed "$kneewear" sweep sweep.toml --out sw2 --allow-plugins --no-figures
 grep -q "registered no rig" sw2/logs/v0001.log && [ -e marker ] || fail "sweep --allow-plugins: $(cat log_sweep_allowed)"
 rm -f marker
+# sweep --plugin: every variant loads it (issue 41), by its absolute path.
+printf 'study = "base.toml"\n[[variables]]\nfield = "run.cycles_Mc"\nvalues = [0.1]\n' > plain_sweep.toml
+(cd "$plugins" && expect_rc 1 "$work/log_sweep_plugin" "$kneewear" sweep "$work/plain_sweep.toml" --out "$work/sw3" \
+   --plugin libtest_plugin_registers_nothing.so --no-figures) || exit 1
+grep -q "$lib: registered no rig" sw3/logs/v0001.log && [ -e marker ] || fail "sweep --plugin: $(cat sw3/logs/v0001.log)"
+rm -f marker
 # A group-writable copy is refused before it is opened, even with consent.
 mkdir -p shared && cp "$lib" shared/ && chmod g+w shared/libtest_plugin_registers_nothing.so
 expect_rc 2 log_writable "$kneewear" rigs --plugin shared/libtest_plugin_registers_nothing.so

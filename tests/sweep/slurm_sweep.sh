@@ -3,7 +3,9 @@
 # folder whose name has spaces, quotes and ';': a good variant, a long one
 # whose array task is cancelled while it runs (a lost node), a variant with
 # bad input and one that hangs (killed at time_limit_s, 45 s: above the long
-# variant's 5 Mc on one thread of a busy 2-core machine). Then resubmission of
+# variant's 5 Mc on one thread of a busy 2-core machine). The long variant's
+# steps are 0.2 % (not 0.5 %) so that it still runs 3 s after it starts
+# (about 7 s on an idle machine), when its task is cancelled. Then resubmission of
 # only the missing variant, collect, and the same sweep with --jobs 2: the
 # same results.csv, wall times aside. Exit 77 (skipped) without root or Slurm.
 # usage: slurm_sweep.sh KNEEWEAR SOURCE_DIR WORK_DIR
@@ -29,7 +31,7 @@ time_limit_s = 45
 name = "case"
 cases = [
   { label = "good", set = ["wear.factor_mm3_per_Nm=2.59e-7"] },
-  { label = "long, cancelled", set = ["run.cycles_Mc=5"] },
+  { label = "long, cancelled", set = ["run.cycles_Mc=5", "evolution.threshold_percent=0.2"] },
   { label = "bad input", set = ["material.poissons_ratio=0.7"] },
   { label = "hangs", set = ["evolution.method=fixed", "evolution.interval_Mc=0.00001"] },
 ]

@@ -97,7 +97,7 @@ int countLines(const std::string& path, const std::string& part) {
 TEST(SweepRunner, EveryEndIsRecordedAndNoneStopsTheOthers) {
     const std::string fake = writeFake(), dir = makeEmptyFolder("out");
     const SweepFolder folder(dir, makeSpec());
-    EXPECT_EQ(runSweepLocally(folder, folder.getVariants(), 2, fake, false), 3);
+    EXPECT_EQ(runSweepLocally(folder, folder.getVariants(), 2, {fake}), 3);
     const std::vector<SweepVariant>& v = folder.getVariants();
     EXPECT_EQ(folder.findStatus(v[0]).state, VariantState::Complete);
     EXPECT_EQ(folder.findStatus(v[1]).message, "kneewear: error: a deliberate failure");
@@ -126,7 +126,7 @@ TEST(SweepRunner, ARerunSkipsDoneVariantsResumesUnfinishedOnesAndRetriesFailedOn
     const std::string fake = writeFake(), dir = makeEmptyFolder("out");
     {
         const SweepFolder folder(dir, makeSpec());
-        runSweepLocally(folder, folder.getVariants(), 2, fake, false);
+        runSweepLocally(folder, folder.getVariants(), 2, {fake});
     }
     const SweepFolder folder(dir, makeSpec());  // reopened with the same design
     EXPECT_TRUE(folder.findVariantsToRun(false).empty());
@@ -137,10 +137,10 @@ TEST(SweepRunner, ARerunSkipsDoneVariantsResumesUnfinishedOnesAndRetriesFailedOn
     EXPECT_EQ(folder.findStatus(folder.getVariants()[4]).state, VariantState::Unfinished);
     const std::vector<SweepVariant> todo = folder.findVariantsToRun(false);
     ASSERT_EQ(todo.size(), 1u);
-    EXPECT_EQ(runSweepLocally(folder, todo, 2, fake, false), 0);
+    EXPECT_EQ(runSweepLocally(folder, todo, 2, {fake}), 0);
     EXPECT_EQ(countLines(dir + "/calls.log", "v0005 resume"), 1);
     EXPECT_EQ(countLines(dir + "/calls.log", "v0001"), 1);  // never run twice
-    EXPECT_EQ(runSweepLocally(folder, folder.findVariantsToRun(true), 2, fake, false), 3);
+    EXPECT_EQ(runSweepLocally(folder, folder.findVariantsToRun(true), 2, {fake}), 3);
     EXPECT_EQ(countLines(dir + "/calls.log", "v0002"), 2);
 }
 
@@ -157,7 +157,7 @@ TEST(SweepRunner, SlurmFilesCarryNoUserStringAndGiveTheLocalResults) {
     const std::string fake = writeFake();
     const std::string odd = makeEmptyFolder("odd dir; $(touch pwned) 'q\"");
     const SweepFolder slurm(odd, makeSpec("[slurm]\nvariants_per_task = 2\nthrottle = 2\ntime_per_task_min = 5.5\n"));
-    const SlurmSubmission sub = prepareSlurmSubmission(slurm, slurm.getVariants(), fake, true, false);
+    const SlurmSubmission sub = prepareSlurmSubmission(slurm, slurm.getVariants(), {fake}, true);
     EXPECT_EQ(sub.number, 1);
     EXPECT_EQ(sub.tasks, 3);
     const std::string script = readFile(odd + "/slurm/task.sh");
@@ -174,10 +174,10 @@ TEST(SweepRunner, SlurmFilesCarryNoUserStringAndGiveTheLocalResults) {
     EXPECT_EQ(failed, 3);
     EXPECT_FALSE(fs::exists(getTestDirectory() + "/pwned"));
     const SweepFolder local(makeEmptyFolder("local"), makeSpec());
-    runSweepLocally(local, local.getVariants(), 2, fake, false);
+    runSweepLocally(local, local.getVariants(), 2, {fake});
     EXPECT_EQ(dropWallTimes(readFile(collectSweep(slurm))), dropWallTimes(readFile(collectSweep(local))));
     // A second submission takes only what is still to run.
-    const SlurmSubmission again = prepareSlurmSubmission(slurm, slurm.findVariantsToRun(true), fake, true, false);
+    const SlurmSubmission again = prepareSlurmSubmission(slurm, slurm.findVariantsToRun(true), {fake}, true);
     EXPECT_EQ(again.number, 2);
     EXPECT_EQ(again.tasks, 2);
 }
