@@ -10,7 +10,6 @@
 #include <sstream>
 
 #include "common/input_error.h"
-#include "io/study_inputs.h"
 #include "mesh/placement.h"
 #include "run/figures.h"
 
@@ -60,8 +59,9 @@ void writeElementFiles(const Rig& rig, const SimTK::State* pose, const std::stri
 }
 
 // The gap between the rigid and the layer surfaces at the rig's default
-// state (its zero pose); none when they do not face each other.
-std::optional<ZeroPoseGap> calcZeroPoseGapOf(const Rig& rig) {
+// state (its zero pose); none when they do not face each other. `rigidZ`:
+// the rigid body's origin height there (m).
+std::optional<ZeroPoseGap> calcZeroPoseGapOf(const Rig& rig, double* rigidZ) {
     const ElasticFoundationContact& contact = rig.getContact();
     const SimTK::System& system = contact.getLayerBody().getMatterSubsystem().getSystem();
     SimTK::State zero = system.getDefaultState();
@@ -72,6 +72,7 @@ std::optional<ZeroPoseGap> calcZeroPoseGapOf(const Rig& rig) {
     pair.X_GF0 = contact.getRigidBody().getBodyTransform(zero);
     pair.X_GI0 = contact.getLayerBody().getBodyTransform(zero);
     pair.regions = contact.getParameters().regions;
+    *rigidZ = pair.X_GF0.p()[2];
     try {
         return calcZeroPoseGap(pair);
     } catch (const std::invalid_argument&) {
@@ -99,19 +100,19 @@ StudyCheck checkStudy(const Study& study, Rig& rig, const std::vector<std::strin
                                               study.flexionAxis->minFlexion, study.flexionAxis->maxFlexion);
 
     check.regionNames = contact.getParameters().regions.names;
-    if (!study.femoralMesh.empty()) {
-        // A knee study: the gap as its femoral_pose gives it, before any seat.
-        Study given = study;
-        given.seatFemur = false;
-        try {
-            check.zeroPoseGap = calcZeroPoseGap(loadKneeImplant(given));
-            SimTK::Vec3 seat = study.femoralPose.p();
-            seat[2] -= check.zeroPoseGap->least;
-            check.seatTranslation = seat;
-        } catch (const std::invalid_argument&) {  // the surfaces do not face each other: no gap to report
+    double femurZ = 0;
+    check.zeroPoseGap = calcZeroPoseGapOf(rig, &femurZ);
+    if (check.zeroPoseGap && !study.femoralMesh.empty()) {
+        // A knee study (the femur's body frame is F): the gap as its
+        // femoral_pose gives it, before the seat lowered or raised F to femurZ.
+        if (study.seatFemur) {
+            const double raised = study.femoralPose.p()[2] - femurZ;
+            for (double& g : check.zeroPoseGap->perRegion) g += raised;
+            check.zeroPoseGap->least += raised;
         }
-    } else {
-        check.zeroPoseGap = calcZeroPoseGapOf(rig);
+        SimTK::Vec3 seat = study.femoralPose.p();
+        seat[2] -= check.zeroPoseGap->least;
+        check.seatTranslation = seat;
     }
 
     std::optional<SimTK::State> pose;

@@ -38,9 +38,9 @@ struct StudyCheck {
     double thicknessMin = 0, thicknessMedian = 0, thicknessMax = 0;  ///< m
     std::optional<FlexionAxisFit> flexionAxisFit;  ///< when the study fits it
     std::optional<FlexionAxis> givenFlexionAxis;   ///< when the study gives it (femoral file's axes, m)
-    /// The surfaces' gap at the zero pose, per region (machine/knee_implant.h
-    /// calcZeroPoseGap; negative is overlap): a knee study's as its
-    /// femoral_pose gives it (before any seat), another rig's at its default state.
+    /// The surfaces' gap at the rig's zero pose (its default state), per
+    /// region (machine/knee_implant.h calcZeroPoseGap; negative is overlap);
+    /// a seated knee study's as its femoral_pose gave it, before the seat.
     std::optional<ZeroPoseGap> zeroPoseGap;
     std::vector<std::string> regionNames;   ///< of zeroPoseGap.perRegion
     /// The femoral_pose.translation_mm that seat = true would use (m): the

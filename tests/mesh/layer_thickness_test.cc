@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/input_error.h"
+#include "common/test_helpers.h"
 #include "mesh/closed_solid.h"
 #include "mesh/implant_geometry.h"
 #include "mesh/mesh_generators.h"
@@ -86,13 +87,8 @@ TEST(LayerThickness, ALayerWoundInsideOutIsNamed) {
     for (auto& t : flipped) std::swap(t[1], t[2]);
     const SurfaceMesh layer = buildSurfaceMesh(up.vertices, flipped, "inside_out.stl");
     const SurfaceMesh backing = makeFlatBacking(0.05, 0.03, -0.006);
-    try {
-        calcThicknessToBacking(layer, backing);
-        FAIL() << "expected InputError";
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find("inside_out.stl: normals point away from the femur: 64 of the 64"), std::string::npos) << what;
-    }
+    testing::expectInputError([&] { calcThicknessToBacking(layer, backing); },
+                              {"inside_out.stl: normals point away from the femur: 64 of the 64"});
     EXPECT_NO_THROW(calcThicknessToBacking(up, backing));
 }
 
