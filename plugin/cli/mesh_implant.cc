@@ -13,10 +13,8 @@ namespace kneewear::cli {
 
 void writeImplant(const CruciateRetainingImplantSpec& spec, const std::string& outDir, bool overwrite,
                   std::ostream& out) {
-    std::error_code ec;
-    std::filesystem::create_directories(outDir, ec);
-    if (ec) throw InputError(outDir, "output folder cannot be created: " + ec.message(), "Choose a writable --out folder");
     const FolderLock lock(outDir);
+    std::error_code ec;
     const ImplantMeshes m = makeCruciateRetainingImplant(spec);
     // As `kneewear run`: files of an earlier export are replaced only when asked.
     std::string existing;

@@ -7,7 +7,6 @@
 
 #include "cli/commands.h"
 #include "common/folder_lock.h"
-#include "common/input_error.h"
 #include "registry.h"
 #include "run/figures.h"
 #include "sweep/sweep_runner.h"
@@ -59,9 +58,6 @@ void checkPluginConsent(const SweepSpec& spec, bool allowed) {
 int runSweep(const std::string& sweepPath, const std::string& outDir, const SweepOptions& options, std::ostream& out) {
     const SweepSpec spec = readSweep(sweepPath);
     checkPluginConsent(spec, options.allowPlugins);
-    std::error_code ec;
-    std::filesystem::create_directories(outDir, ec);
-    if (ec) throw InputError(outDir, "sweep folder cannot be created: " + ec.message(), "Choose a writable --out folder");
     const FolderLock lock(outDir);  // one sweep per folder, for its whole life (Slurm: while it submits)
     const SweepFolder folder(outDir, spec);
     VariantLaunch launch{getOwnExecutable(), options.allowPlugins, {}};

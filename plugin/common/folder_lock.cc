@@ -6,12 +6,16 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include "common/input_error.h"
 
 namespace kneewear {
 
 FolderLock::FolderLock(const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError(dir, "output folder cannot be created: " + ec.message(), "Choose a writable --out folder");
     const std::string path = dir + "/" + kFileName;
     // O_CLOEXEC: a child (a variant's run, a plotter) must not inherit the lock.
     m_fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);

@@ -15,9 +15,10 @@ public:
     /// The lock file's name inside the folder.
     static constexpr const char* kFileName = ".kneewear.lock";
 
-    /// Locks `dir` (which must exist), writing this process's PID into the
+    /// Locks `dir` (created if missing), writing this process's PID into the
     /// lock file. Throws InputError naming the folder and the holder's PID
-    /// if another process holds it, or if the lock file cannot be made.
+    /// if another process holds it, or if the folder or the lock file cannot
+    /// be made.
     explicit FolderLock(const std::string& dir);
     ~FolderLock();
     FolderLock(const FolderLock&) = delete;
