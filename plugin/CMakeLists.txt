@@ -35,6 +35,10 @@ add_library(kneewear
   io/result_files.cc
   machine/waveform_axis.cc
   machine/quasi_static_equilibrium.cc
+  machine/equilibrium_step.cc
+  machine/equilibrium_line_search.cc
+  machine/equilibrium_fallbacks.cc
+  machine/equilibrium_continuation.cc
   machine/pseudo_transient.cc
   machine/knee_kinematics.cc
   machine/restraint_spring.cc
@@ -74,6 +78,7 @@ install(TARGETS kneewear EXPORT kneewearTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# pseudo_transient.h stays internal: its interface is Eigen's, a private dependency.
+# The solver's kernels stay internal: their interface is Eigen's, a private dependency.
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kneewear
-        FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "pseudo_transient.h" EXCLUDE)
+        FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "pseudo_transient.h" EXCLUDE
+        PATTERN "equilibrium_step.h" EXCLUDE PATTERN "equilibrium_support.h" EXCLUDE)

@@ -96,6 +96,9 @@ kneewear_add_test(restraint_spring_test machine/restraint_spring_test.cc)
 kneewear_add_test(quasi_static_equilibrium_test machine/quasi_static_equilibrium_test.cc)
 kneewear_add_test(pseudo_transient_test machine/pseudo_transient_test.cc)
 target_link_libraries(pseudo_transient_test PRIVATE Eigen3::Eigen)  # the kernel's interface (an internal header)
+kneewear_add_test(equilibrium_step_test machine/equilibrium_step_test.cc)
+target_link_libraries(equilibrium_step_test PRIVATE Eigen3::Eigen)
+kneewear_add_test(equilibrium_line_search_test machine/equilibrium_line_search_test.cc)
 # Plug-ins the registry must refuse: built for another version, registering
 # nothing, a NULL version, a registration that throws an int, exit() in a
 # constructor (tests/rigs/plugins/bad_plugins.cc).

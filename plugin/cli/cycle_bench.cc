@@ -1,7 +1,6 @@
 // `kneewear bench cycle`: cost of one simulated cycle of a knee station (the
 // AMTI or the ISO 14243-1 example study: static pose + 50 quasi-static
-// frames), its contact evaluations per frame with the exact-stiffness solver
-// and the round-1 differences solver side by side, and the cost of one
+// frames), its contact evaluations per frame, and the cost of one
 // contact evaluation, on the default implant geometry with inserts of about
 // 4k, 16k and 64k elements, or on named implant variants at their own sizes,
 // with peak memory, on one thread and on all processors side by side.
@@ -27,7 +26,7 @@ namespace kneewear::cli {
 namespace {
 
 // One cycle (static pose + frames) and one contact evaluation at the frame of
-// peak load, on `threads` threads per evaluation, with the solver `jacobian`.
+// peak load, on `threads` threads per evaluation.
 struct CycleTiming {
     double cycleSeconds = 0, staticSeconds = 0, evaluationSeconds = 0, inContact = 0;
     double evaluationsPerFrame = 0;  ///< contact evaluations of the cycle's frames, per frame
@@ -35,9 +34,8 @@ struct CycleTiming {
     int elements = 0;                ///< insert elements
 };
 
-CycleTiming timeCycle(Study study, int threads, int frames, double secondsPerCase, const std::string& jacobian = "exact") {
+CycleTiming timeCycle(Study study, int threads, int frames, double secondsPerCase) {
     study.threads = threads;
-    study.equilibriumJacobian = jacobian;
     const std::unique_ptr<Rig> rig = makeRig(study);
     CycleTiming t;
     auto start = std::chrono::steady_clock::now();
@@ -127,8 +125,7 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
             << std::setw(12) << "cycle_s_" + std::to_string(threads) << std::setw(12) << "static_s"
             << std::setw(12) << "eval_us_1" << std::setw(12) << "eval_us_" + std::to_string(threads)
             << std::setw(10) << "speedup" << std::setw(16) << "us_per_contact" << std::setw(14)
-            << "peak_rss_MB" << std::setw(11) << "evals_fr" << std::setw(12) << "cycle_s_fd" << std::setw(14)
-            << "evals_fr_fd" << std::setw(10) << "afresh" << '\n';
+            << "peak_rss_MB" << std::setw(11) << "evals_fr" << std::setw(10) << "afresh" << '\n';
     // Each case is the example study with the meshes of the default geometry
     // refined in place, or of a variant, placed as a study places them
     // (flexion axis found from the femoral component), through files in a
@@ -156,8 +153,6 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
                                                   "implant.backing=\"" + dir + "/insert_backing.stl\""});
         const CycleTiming one = timeCycle(study, 1, frames, secondsPerCase);
         const CycleTiming many = timeCycle(study, threads, frames, secondsPerCase);
-        // The round-1 solver (differences), one thread, side by side.
-        const CycleTiming differences = timeCycle(study, 1, frames, secondsPerCase, "differences");
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
         const double peakMb = usage.ru_maxrss / 1024.0;
@@ -178,9 +173,7 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
                                   {"us_per_element_in_contact", one.evaluationSeconds * 1e6 / one.inContact},
                                   {"peak_rss_MB", peakMb},
                                   {"evaluations_per_frame", one.evaluationsPerFrame},
-                                  {"subtrees_searched_afresh_share", one.searchedAfresh},
-                                  {"cycle_seconds_1_thread_differences", differences.cycleSeconds},
-                                  {"evaluations_per_frame_differences", differences.evaluationsPerFrame}}
+                                  {"subtrees_searched_afresh_share", one.searchedAfresh}}
                        .dump()
                 << '\n';
         } else {
@@ -190,9 +183,8 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
                 << one.evaluationSeconds * 1e6 << std::setw(12) << many.evaluationSeconds * 1e6 << std::setw(10)
                 << std::setprecision(2) << speedup << std::setw(16) << std::setprecision(3)
                 << one.evaluationSeconds * 1e6 / one.inContact << std::setw(14) << std::setprecision(1) << peakMb
-                << std::setw(11) << one.evaluationsPerFrame << std::setw(12) << std::setprecision(3)
-                << differences.cycleSeconds << std::setw(14) << std::setprecision(1) << differences.evaluationsPerFrame
-                << std::setw(10) << std::setprecision(2) << one.searchedAfresh << '\n';
+                << std::setw(11) << one.evaluationsPerFrame << std::setw(10) << std::setprecision(2)
+                << one.searchedAfresh << '\n';
         }
     }
     return 0;

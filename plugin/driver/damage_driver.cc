@@ -54,7 +54,7 @@ std::string describeCheckpoint(const std::string& path, int simulations) {
     if (simulations == 0) return "no simulation had completed, so there is no checkpoint";
     return "the last good checkpoint (after simulation " + std::to_string(simulations) + ") is " + path +
            "; fix the cause and run again with --resume (numerical settings such as run.frames_per_cycle, "
-           "run.equilibrium_jacobian and [evolution] may change, e.g. with --set)";
+           "run.cycles_Mc and [evolution] may change, e.g. with --set)";
 }
 
 // Largest damage relative to the layer thickness, minus one: >= 0 where
@@ -144,7 +144,7 @@ DriverResult DamageDriver::run(bool resume,
             if (!other.empty())
                 throw InputError(checkpointPath, "was written by a different run: " + other,
                                  "Resume with the study and input files that wrote it (only run.cycles_Mc, "
-                                 "run.frames_per_cycle, run.equilibrium_jacobian and [evolution] may change), "
+                                 "run.frames_per_cycle and [evolution] may change), "
                                  "or run without --resume");
             const std::string changed = findResumableChanges(c.fingerprint, m_settings.fingerprint);
             if (changed != "{}") c.resumeChanges = appendResumeChange(c.resumeChanges, c.state.simulations + 1, changed);

@@ -101,8 +101,9 @@ std::string describeFingerprintDifference(const std::string& checkpoint, const s
 
 /// Study fields a resume may change, as dotted names: numerical settings
 /// that change how the simulations still to run are computed, never what
-/// already ran (run.cycles_Mc, run.frames_per_cycle, run.equilibrium_jacobian,
-/// evolution.method, evolution.threshold_percent, evolution.interval_Mc).
+/// already ran (run.cycles_Mc, run.frames_per_cycle, evolution.method,
+/// evolution.threshold_percent, evolution.interval_Mc; and
+/// run.equilibrium_jacobian, no longer read, which earlier versions' checkpoints carry).
 const std::vector<std::string>& getResumableFields();
 
 /// The resumable fields that differ between two fingerprints (describeRunFingerprint),

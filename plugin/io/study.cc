@@ -315,7 +315,9 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
     s.totalCycles = run.number("cycles_Mc", 5, 1e-9, 1e6) * 1e6;
     s.framesPerCycle = run.integer("frames_per_cycle", 50, 1, 100000);
     s.dynamic = run.text("forward", "quasi-static", {"quasi-static", "dynamic"}) == "dynamic";
-    s.equilibriumJacobian = run.text("equilibrium_jacobian", "exact", {"exact", "differences"});
+    if (runJ.is_object() && runJ.contains("equilibrium_jacobian"))
+        throw InputError(file, "field 'run.equilibrium_jacobian' is no longer read",
+                         "Remove it: the exact-stiffness solver is the only one (docs/decisions.md)");
     s.detectionThreshold = run.number("detection_threshold_mm", 0.01, 0, 100) * 1e-3;
     run.rejectUnknown();
     if (s.evolution.method == EvolutionRule::Method::Fixed && s.totalCycles / s.evolution.interval > kMaxSimulations)
@@ -385,7 +387,6 @@ std::string describeStudy(const Study& s) {
                {{"cycles_Mc", s.totalCycles / 1e6},
                 {"frames_per_cycle", s.framesPerCycle},
                 {"forward", s.dynamic ? "dynamic" : "quasi-static"},
-                {"equilibrium_jacobian", s.equilibriumJacobian},
                 {"detection_threshold_mm", s.detectionThreshold * 1e3}}}};
     // The constant-k law as it always read (so earlier runs' fingerprints
     // still match); another law with its own fields.

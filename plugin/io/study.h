@@ -96,9 +96,6 @@ struct Study {
     double totalCycles = 5e6;             ///< [run]
     int framesPerCycle = 50;
     bool dynamic = false;                 ///< forward analysis: "dynamic" or "quasi-static"
-    /// Quasi-static solver's stiffness: "exact" or "differences" (the round-1
-    /// solver, for comparison); machine/quasi_static_equilibrium.h.
-    std::string equilibriumJacobian = "exact";
     double detectionThreshold = 1e-5;     ///< m (CMM accuracy 0.01 mm)
 
     /// Threads per contact evaluation (0: one per processor). A run option

@@ -96,8 +96,6 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
                             formatForMessage(kMinUhmwpeModulus * 1e-6) + " to " + formatForMessage(kMaxUhmwpeModulus * 1e-6) +
                             " MPa (the method's linear law: 463): check its unit and source");
     implant.contactThreads = study.threads;
-    implant.equilibriumJacobian =
-        study.equilibriumJacobian == "differences" ? EquilibriumJacobian::Differences : EquilibriumJacobian::Exact;
     // Ground y points to the patient's left: a left knee's medial side is -y.
     const bool medialNegative = getAnatomicalSign(study) < 0;
     implant.medialInI = SimTK::UnitVec3(0, getAnatomicalSign(study), 0);

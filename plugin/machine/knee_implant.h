@@ -21,8 +21,6 @@ struct KneeImplant {
     ContactRegions regions;                   ///< e.g. medial/lateral
     SimTK::UnitVec3 medialInI{0, -1, 0};      ///< towards medial in I: -y for a left knee, +y for a right
     int contactThreads = 0;                   ///< threads per contact evaluation (0: one per processor); speed only
-    /// The stations' quasi-static solver (run.equilibrium_jacobian); speed and robustness only.
-    EquilibriumJacobian equilibriumJacobian = EquilibriumJacobian::Exact;
 
     /// Pose of I in F at the zero pose (the measurement joint's reference).
     SimTK::Transform calcX_FI0() const { return ~X_GF0 * X_GI0; }

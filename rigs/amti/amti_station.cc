@@ -76,7 +76,6 @@ AmtiStation::AmtiStation(AmtiStationSpec spec) : m_spec(std::move(spec)), m_mode
     std::vector<EquilibriumAxis> unknowns;
     EquilibriumSettings settings;
     settings.owner = "AmtiStation";
-    settings.jacobian = m_spec.equilibriumJacobian;
     settings.calcForceScale = [this](const SimTK::State& s) { return calcAppliedLoad(s, AmtiAxis::Si); };
     for (int k = 0; k < kNumAmtiAxes; ++k) {
         const AmtiAxis axis = AmtiAxis(k);

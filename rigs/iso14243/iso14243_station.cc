@@ -75,7 +75,6 @@ Iso14243Station::Iso14243Station(Iso14243StationSpec spec)
     }
     EquilibriumSettings settings;
     settings.owner = "Iso14243Station";
-    settings.jacobian = m_spec.equilibriumJacobian;
     settings.calcForceScale = [this](const SimTK::State& s) { return m_spec.axialForce.calcValue(s.getTime()); };
     settings.seatAxis = Si;
     m.equilibrium = std::make_unique<QuasiStaticEquilibrium>(m.system, *m.contact, std::move(unknowns), settings);

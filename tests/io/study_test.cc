@@ -75,6 +75,9 @@ TEST(Study, JsonReadsLikeToml) {
 TEST(Study, BadFieldsNameTheFieldAndTheFile) {
     const std::string typo = writeTestFile("typo.toml", std::string(kMinimal) + "[wear]\nfactor_mm3_per_N = 1e-7\n");
     expectInputError([&] { readStudy(typo); }, {"typo.toml", "unknown field 'wear.factor_mm3_per_N'", "factor_mm3_per_Nm"});
+    // The round-1 solver's switch is gone: a study that names it hears why.
+    const std::string jacobian = writeTestFile("jacobian.toml", std::string(kMinimal) + "[run]\nequilibrium_jacobian = \"differences\"\n");
+    expectInputError([&] { readStudy(jacobian); }, {"jacobian.toml", "run.equilibrium_jacobian", "no longer read"});
     const std::string type = writeTestFile("type.toml", std::string(kMinimal) + "[run]\ncycles_Mc = \"five\"\n");
     expectInputError([&] { readStudy(type); }, {"type.toml", "run.cycles_Mc", "number"});
     const std::string range = writeTestFile("range.toml", std::string(kMinimal) + "[material]\npoissons_ratio = 0.5\n");
