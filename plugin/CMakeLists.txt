@@ -1,6 +1,6 @@
 add_library(kneewear
   common/fork_join.cc
-  common/root_finding.cc
+  numerics/root_finding.cc
   common/fnv1a.cc
   common/subprocess.cc
   common/installation.cc
@@ -21,12 +21,12 @@ add_library(kneewear
   damage/cross_shear.cc
   damage/law_curve.cc
   damage/wear_law.cc
-  damage/law_registry.cc
+  io/law_registry.cc
   damage/damage_analysis.cc
   evolution/evolution_rule.cc
   driver/damage_driver.cc
-  io/checkpoint.cc
-  io/periodic_spline.cc
+  driver/checkpoint.cc
+  numerics/periodic_spline.cc
   io/waveforms.cc
   io/study.cc
   io/study_section.cc
@@ -44,8 +44,10 @@ add_library(kneewear
   machine/restraint_spring.cc
   machine/tibial_axes.cc
   machine/knee_implant.cc
+  machine/knee_study.cc
   mesh/closed_solid.cc
   mesh/implant_geometry.cc
+  contact/contact_report.cc
   contact/elastic_foundation_contact.cc
   run/figures.cc
   run/study_run.cc
@@ -69,7 +71,7 @@ target_compile_options(kneewear PRIVATE -Wall -Wextra -fno-semantic-interpositio
 # about 9 % faster at -O3 than at the optimized build types' -O2, with
 # byte-identical results (no -ffast-math: the same operations in the same
 # order). Later on the command line, so it wins.
-set_source_files_properties(contact/elastic_foundation_contact.cc mesh/triangle_bvh.cc PROPERTIES
+set_source_files_properties(contact/elastic_foundation_contact.cc contact/contact_report.cc mesh/triangle_bvh.cc PROPERTIES
   COMPILE_OPTIONS "$<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-O3>")
 set_source_files_properties(common/installation.cc PROPERTIES COMPILE_DEFINITIONS
   "KNEEWEAR_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/kneewear\"")

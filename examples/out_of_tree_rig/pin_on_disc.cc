@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "common/input_error.h"
-#include "common/root_finding.h"
+#include "numerics/root_finding.h"
 #include "io/study_section.h"
 #include "mesh/layer_thickness.h"
 #include "mesh/mesh_generators.h"

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <chrono>
+#include <vector>
 
 #include "common/simbody.h"
 
@@ -13,16 +14,19 @@ inline double getSeconds(std::chrono::steady_clock::time_point since) {
 }
 
 /// Mean wall time (us) of one contact evaluation: set q[qIndex] + realize(Dynamics),
-/// for at least `seconds` and 5 evaluations. q[qIndex] alternates between its
-/// value in `s` and that plus `dq`, so every evaluation recomputes the caches.
-inline double timeEvaluation(const SimTK::MultibodySystem& system, SimTK::State s, int qIndex, double dq,
-                             double seconds) {
+/// for at least `seconds` and 5 evaluations, q[qIndex] taking its value in
+/// `s` plus each of `offsets` (m or rad) in turn, so every evaluation
+/// recomputes the caches. Offsets within the contact's candidate margin
+/// reuse its gathered candidates; three or more beyond it (a subtree keeps
+/// two lists) gather them afresh at every evaluation.
+inline double timeEvaluation(const SimTK::MultibodySystem& system, SimTK::State s, int qIndex,
+                             const std::vector<double>& offsets, double seconds) {
     const auto start = std::chrono::steady_clock::now();
     const double q0 = s.getQ()[qIndex];
     long count = 0;
     do {
-        for (int i = 0; i < 4; ++i, ++count) {
-            s.updQ()[qIndex] = q0 + (count % 2) * dq;
+        for (size_t i = 0; i < 4 * offsets.size(); ++i, ++count) {
+            s.updQ()[qIndex] = q0 + offsets[count % offsets.size()];
             system.realize(s, SimTK::Stage::Dynamics);
         }
     } while (getSeconds(start) < seconds || count < 5);

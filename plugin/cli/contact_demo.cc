@@ -1,7 +1,7 @@
 #include <iomanip>
 
 #include "cli/commands.h"
-#include "common/root_finding.h"
+#include "numerics/root_finding.h"
 #include "indenter/sphere_indenter.h"
 
 namespace kneewear::cli {

@@ -57,7 +57,7 @@ CycleTiming timeCycle(Study study, int threads, int frames, double secondsPerCas
     // q[0] is a coordinate of the stations' first mobilizer (flexion): nudging
     // it moves the femur against the insert.
     t.evaluationSeconds = 1e-6 * timeEvaluation(contact.getForceSubsystem().getMultibodySystem(), cycle[frames * 13 / 100],
-                                                0, 2e-7, secondsPerCase);
+                                                0, {0, 2e-7}, secondsPerCase);
     return t;
 }
 

@@ -1,4 +1,4 @@
-// Cylinder-on-plate validation sweep (method.md section 6): fixed and
+// Cylinder-on-plate validation sweep (docs/method.md section 6): fixed and
 // variable evolution criteria against the closed form A1-A6.
 #include <chrono>
 #include <filesystem>

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <numeric>
@@ -13,26 +14,6 @@
 
 namespace kneewear {
 
-ContactRegions ContactRegions::makeSingle(const SurfaceMesh& layer, const std::string& name) {
-    return {{name}, std::vector<int>(layer.getNumElements(), 0)};
-}
-
-ContactRegions ContactRegions::splitByPlane(const SurfaceMesh& layer, const SimTK::Vec3& p_BP,
-                                            const SimTK::UnitVec3& n_B,
-                                            const std::string& negativeName,
-                                            const std::string& positiveName) {
-    ContactRegions r{{negativeName, positiveName}, {}};
-    r.labels.reserve(layer.getNumElements());
-    for (const SimTK::Vec3& c : layer.centroids)
-        r.labels.push_back(SimTK::dot(c - p_BP, n_B) < 0 ? 0 : 1);
-    return r;
-}
-
-const ElementContact* ContactReport::findElement(int element) const {
-    auto it = std::lower_bound(proximity.begin(), proximity.end(), element,
-                               [](const ElementContact& c, int e) { return c.element < e; });
-    return it != proximity.end() && it->element == element ? &*it : nullptr;
-}
 
 namespace {
 
@@ -235,6 +216,7 @@ public:
     long getNumEvaluations() const { return m_numEvaluations; }
     long getNumSubtreeSearches() const { return m_numSubtreeSearches; }
     long getNumSubtreeReuses() const { return m_numSubtreeReuses; }
+    double getEvaluationSeconds() const { return 1e-9 * m_evaluationNanoseconds; }
 
     ContactReport calcReportUncached(const SimTK::State& s) const {
         ContactReport report;
@@ -377,6 +359,7 @@ private:
     mutable std::mutex m_scratchMutex;
     mutable SimTK::CacheEntryIndex m_reportIndex, m_searchCacheIndex;
     mutable std::atomic<long> m_numEvaluations{0}, m_numSubtreeSearches{0}, m_numSubtreeReuses{0};
+    mutable std::atomic<long long> m_evaluationNanoseconds{0};
 };
 
 void ElasticFoundationContact::Impl::searchSubtree(int subtree, const RelativePose& k, SearchScratch& ws,
@@ -678,6 +661,7 @@ ElementContact ElasticFoundationContact::Impl::calcElementContact(int e, const R
 void ElasticFoundationContact::Impl::calcReport(const RelativePose& k, SearchCache* cache,
                                                 ContactReport& r) const {
     ++m_numEvaluations;
+    const auto start = std::chrono::steady_clock::now();
 
     r.damageRevision = getDamageRevision();
     r.proximity.clear();
@@ -725,6 +709,8 @@ void ElasticFoundationContact::Impl::calcReport(const RelativePose& k, SearchCac
             sum.centreOfPressureInG = SimTK::Vec3(SimTK::NaN);
         }
     }
+    m_evaluationNanoseconds +=
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count();
 }
 
 ElasticFoundationContact::ElasticFoundationContact(SimTK::GeneralForceSubsystem& forces,
@@ -754,23 +740,6 @@ const SimTK::MobilizedBody& ElasticFoundationContact::getLayerBody() const { ret
 const ContactReport& ElasticFoundationContact::getContactReport(const SimTK::State& s) const {
     return getImpl().getReport(s);
 }
-SimTK::Mat66 calcContactStiffnessInG(const ContactReport& report) {
-    SimTK::Mat66 K(0);
-    for (const ElementContact& c : report.proximity) {
-        if (!c.isInContact()) continue;
-        const SimTK::Vec3& n = c.layerNormalInG;
-        const SimTK::Vec3& m = c.rigidNormalInG;
-        const SimTK::Vec3& Q = c.contactPointInG;
-        // Rays hit only triangles facing them, so n . m < 0; a grazing hit
-        // (n . m -> 0) is a steep wall the element slides along.
-        const double k = c.normalStiffness / SimTK::dot(n, m);
-        const SimTK::Vec3 Qn = SimTK::cross(Q, n), Qm = SimTK::cross(Q, m);
-        const SimTK::Vec6 g(Qn[0], Qn[1], Qn[2], n[0], n[1], n[2]);
-        const SimTK::Vec6 h(Qm[0], Qm[1], Qm[2], m[0], m[1], m[2]);
-        K += (k * g) * ~h;
-    }
-    return K;
-}
 
 SimTK::Mat66 ElasticFoundationContact::calcStiffnessInG(const SimTK::State& s) const {
     return calcContactStiffnessInG(getContactReport(s));
@@ -779,6 +748,7 @@ SimTK::Mat66 ElasticFoundationContact::calcStiffnessInG(const SimTK::State& s) c
 long ElasticFoundationContact::getNumEvaluations() const { return getImpl().getNumEvaluations(); }
 long ElasticFoundationContact::getNumSubtreeSearches() const { return getImpl().getNumSubtreeSearches(); }
 long ElasticFoundationContact::getNumSubtreeReuses() const { return getImpl().getNumSubtreeReuses(); }
+double ElasticFoundationContact::getEvaluationSeconds() const { return getImpl().getEvaluationSeconds(); }
 ContactReport ElasticFoundationContact::calcContactReportUncached(const SimTK::State& s) const {
     return getImpl().calcReportUncached(s);
 }

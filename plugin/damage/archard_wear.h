@@ -1,5 +1,5 @@
 // Archard1953Wear: sliding wear depth proportional to pressure times
-// sliding distance (method.md E4).
+// sliding distance (docs/method.md E4).
 //
 //     delta_wear += N * k * sum_i p_i |v_i| dt_i
 //

@@ -1,5 +1,5 @@
 // LeePienkowskiCreep: creep of UHMWPE under cyclic load, a curve fit to Lee &
-// Pienkowski's creep data (method.md E5), with recovery through the
+// Pienkowski's creep data (docs/method.md E5), with recovery through the
 // all-frames, all-cycles average pressure.
 //
 //     eps_creep = max(0, C1 + C2 log10(t / t_ref)) * pbar
@@ -7,7 +7,7 @@
 //     t    = T * Ncum               total test time so far (s)
 //     pbar = sum_j N_j pmean_j / Ncum   (Pa), pmean_j = sum_i p_i / n
 //
-// Symbols and units (SI; method.md's paper units in brackets)
+// Symbols and units (SI; docs/method.md's paper units in brackets)
 //   C1    3.491e-9 1/Pa   [3.491e-3 per MPa]
 //   C2    7.966e-10 1/Pa per decade of time [7.966e-4 per MPa]
 //   t_ref 6e5 s: E5 reads log10(T Ncum) - 4 with T in minutes, i.e. 1e4 min

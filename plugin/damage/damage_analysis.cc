@@ -1,5 +1,7 @@
 #include "damage/damage_analysis.h"
 
+#include "contact/elastic_foundation_contact.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-// Inverse and damage analysis (method.md section 1, steps 3-4; section 4).
+// Inverse and damage analysis (docs/method.md section 1, steps 3-4; section 4).
 //
 // Inverse analysis: from the states at n frames of one cycle, each element's
 // one-cycle Archard integral W_e = sum_i p_i |v_i| dt_i (Pa m), mean
@@ -18,13 +18,15 @@
 #include <optional>
 #include <vector>
 
-#include "contact/elastic_foundation_contact.h"
+#include "contact/contact_report.h"
 #include "damage/creep.h"
 #include "damage/cross_shear.h"
 #include "damage/damage_field.h"
 #include "damage/wear_law.h"
 
 namespace kneewear {
+
+class ElasticFoundationContact;
 
 /// One element's loading over one simulated cycle, from the inverse analysis.
 struct CycleLoading {

@@ -7,7 +7,7 @@
 namespace kneewear {
 
 DamageField::DamageField(int numElements)
-    : m_state(numElements >= 0 ? numElements : 0), m_damage(m_state.getNumElements(), 0.0) {
+    : DamageOffsets(numElements), m_state(numElements >= 0 ? numElements : 0) {
     if (numElements < 0)
         throw std::invalid_argument("DamageField: numElements = " + std::to_string(numElements) +
                                     " must be >= 0");
@@ -34,7 +34,7 @@ void DamageField::commit(DamageState next) {
                  std::to_string(next.pressureCycleSum[e]) +
                  " Pa cycles; expected finite values, wear >= 0 and sum >= 0");
     m_state = std::move(next);
-    for (size_t e = 0; e < n; ++e) m_damage[e] = m_state.getDamageDepth(static_cast<int>(e));
+    for (size_t e = 0; e < n; ++e) m_damageDepths[e] = m_state.getDamageDepth(static_cast<int>(e));
     ++m_revision;
 }
 

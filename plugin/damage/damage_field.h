@@ -2,7 +2,7 @@
 // computed from: wear depth, creep depth (their sum is the damage depth delta
 // that offsets the contact law, E2/E6), and the creep sums of E5.
 //
-// The contact force reads this field and never writes it. The damage
+// The contact force reads this field (as its DamageOffsets) and never writes it. The damage
 // analysis computes a candidate DamageState; only commit() changes what
 // contact sees, and each commit bumps the revision so cached contact results
 // are refreshed.
@@ -10,6 +10,8 @@
 
 #include <cstdint>
 #include <vector>
+
+#include "contact/damage_offsets.h"
 
 namespace kneewear {
 
@@ -30,28 +32,22 @@ struct DamageState {
     double getDamageDepth(int e) const { return wearDepth[e] + creepDepth[e]; }
 };
 
-class DamageField {
+class DamageField : public DamageOffsets {
 public:
     explicit DamageField(int numElements);
 
-    int getNumElements() const { return m_state.getNumElements(); }
     const DamageState& getState() const { return m_state; }
     const std::vector<double>& getWearDepths() const { return m_state.wearDepth; }
     const std::vector<double>& getCreepDepths() const { return m_state.creepDepth; }
-    /// Damage depth delta = wear + creep per element (m).
-    const std::vector<double>& getDamageDepths() const { return m_damage; }
-    /// Incremented by every commit.
-    std::uint64_t getRevision() const { return m_revision; }
 
-    /// Makes `next` the current damage. Throws std::invalid_argument (and
+    /// Makes `next` the current damage (and its damage depths, wear + creep,
+    /// the contact's offsets; the revision is incremented). Throws std::invalid_argument (and
     /// keeps the current state) if sizes differ, a value is not finite, wear
     /// or a pressure sum is negative, or cycles go backwards.
     void commit(DamageState next);
 
 private:
     DamageState m_state;
-    std::vector<double> m_damage;
-    std::uint64_t m_revision = 0;
 };
 
 }  // namespace kneewear

@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
-#include "common/root_finding.h"
-#include "io/checkpoint.h"
+#include "numerics/root_finding.h"
+#include "driver/checkpoint.h"
 
 namespace kneewear {
 
@@ -110,62 +110,135 @@ DamageDriver::DamageDriver(Rig& rig, DriverSettings settings)
     m_settings.evolution.validate();
 }
 
+void DamageDriver::resumeFromCheckpoint(DamageField& field) {
+    const ElasticFoundationContact& contact = m_rig.getContact();
+    const std::string& checkpointPath = m_settings.checkpointPath;
+    Checkpoint c = readCheckpoint(checkpointPath,
+                                  {field.getNumElements(), static_cast<int>(contact.getParameters().regions.names.size()) + 1,
+                                   m_settings.totalCycles, contact.getParameters().thickness,
+                                   contact.getLayerSurface().calcTotalArea()});
+    if (!c.kneewearVersion.empty() && c.kneewearVersion != m_settings.kneewearVersion) {
+        if (!m_settings.allowOtherVersion)
+            throw InputError(checkpointPath,
+                             "was written by kneewear " + c.kneewearVersion + ", this is kneewear " +
+                                 m_settings.kneewearVersion,
+                             "Results may differ between versions: resume with --resume-other-version to "
+                             "continue it anyway (resume_changes records it), or start anew without --resume");
+        c.resumeChanges = appendResumeChange(
+            c.resumeChanges, c.state.simulations + 1,
+            nlohmann::json{{"kneewear_version", {{"was", c.kneewearVersion}, {"now", m_settings.kneewearVersion}}}}.dump());
+    }
+    // Numerical settings may change from the next simulation on; anything
+    // that changes what already ran may not.
+    if (c.fingerprint != m_settings.fingerprint) {
+        const std::string other = describeFingerprintDifference(c.fingerprint, m_settings.fingerprint);
+        if (!other.empty())
+            throw InputError(checkpointPath, "was written by a different run: " + other,
+                             "Resume with the study and input files that wrote it (only run.cycles_Mc, "
+                             "run.frames_per_cycle and [evolution] may change), "
+                             "or run without --resume");
+        const std::string changed = findResumableChanges(c.fingerprint, m_settings.fingerprint);
+        if (changed != "{}") c.resumeChanges = appendResumeChange(c.resumeChanges, c.state.simulations + 1, changed);
+    }
+    field.commit(std::move(c.state));
+    m_result.steps = std::move(c.steps);
+    m_result.probes = std::move(c.probes);
+    m_result.earlierWallSeconds = c.wallSeconds;
+    m_result.resumeChanges = std::move(c.resumeChanges);
+    m_result.runId = c.runId.empty() ? m_settings.runId : c.runId;
+    m_result.earlierContactEvaluations = c.contactEvaluations;
+    m_rig.setLastCyclePoses(std::move(c.lastCycle));
+}
+
+DamageDriver::SimulatedCycle DamageDriver::simulateNext(const DamageState& current, int simulation) const {
+    const ElasticFoundationContact& contact = m_rig.getContact();
+    SimulatedCycle cycle;
+    try {
+        const SimTK::State start = m_rig.findStaticPose();                                // 1 static
+        cycle.frames = m_rig.simulateCycle(start, m_settings.framesPerCycle);              // 2 forward
+        checkPenetration(contact, cycle.frames, m_rig.updDamageField());
+        cycle.loading = calcCycleLoading(contact, cycle.frames, m_rig.getCycleDuration()); // 3 inverse
+        cycle.rates = calcCycleWearRates(cycle.loading, m_settings.laws);  // a law may refuse this loading
+        cycle.cycles = findEvolutionInterval(m_settings.evolution, current, cycle.loading, m_settings.laws,
+                                             contact.getParameters().thickness, m_settings.totalCycles - current.cycles);
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw SimulationError(simulation, current.cycles, e.what(), m_settings.checkpointPath);
+    }
+    return cycle;
+}
+
+DamageState DamageDriver::calcNextDamage(const DamageState& current, SimulatedCycle& cycle, bool& wornThrough) {
+    const ElasticFoundationContact& contact = m_rig.getContact();
+    const std::vector<double>& thickness = contact.getParameters().thickness;
+    const double remaining = m_settings.totalCycles - current.cycles;
+    // Land exactly on the total rather than a round-off short of it.
+    if (cycle.cycles >= remaining * (1 - 1e-12)) cycle.cycles = remaining;
+    const auto candidate = [&](double n) {
+        return calcDamageCandidate(current, cycle.loading, cycle.rates, n, m_settings.laws, thickness);
+    };
+    // Wearing through ends the test: stop at the first cycle count where
+    // some element's damage reaches its thickness.
+    const auto wearThroughExcess = [&](double n) { return calcWearThroughExcess(candidate(n), thickness); };
+    wornThrough = false;
+    if (wearThroughExcess(cycle.cycles) >= 0) {
+        RootOptions options;
+        options.relTolerance = 1e-12;
+        cycle.cycles = findFirstCrossing(wearThroughExcess, 0, cycle.cycles, "wear-through cycle count", options)->above;
+        wornThrough = true;
+    }
+    for (double probe : m_settings.probeCycles)
+        if (probe > current.cycles && probe <= current.cycles + cycle.cycles)
+            m_result.probes.push_back({probe, calcDamageMeasures(candidate(probe - current.cycles),
+                                                                 contact.getLayerSurface(),
+                                                                 contact.getParameters().regions,
+                                                                 m_settings.detectionThreshold)});
+    DamageState next = candidate(cycle.cycles);
+    if (cycle.cycles == remaining) next.cycles = m_settings.totalCycles;
+    ++next.simulations;
+    checkDamageIsFinite(next);
+    return next;
+}
+
+void DamageDriver::writeRunCheckpoint(const DamageField& field, long long evaluationsBefore) const {
+    Checkpoint c;
+    c.runId = m_result.runId;
+    c.kneewearVersion = m_settings.kneewearVersion;
+    c.contactEvaluations =
+        m_result.earlierContactEvaluations + (m_rig.getContact().getNumEvaluations() - evaluationsBefore);
+    c.fingerprint = m_settings.fingerprint;
+    c.wallSeconds = m_result.earlierWallSeconds +
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - m_settings.startTime).count();
+    c.state = field.getState();
+    c.steps = m_result.steps;
+    c.probes = m_result.probes;
+    c.resumeChanges = m_result.resumeChanges;
+    c.lastCycle = m_rig.getLastCyclePoses();
+    writeCheckpoint(m_settings.checkpointPath, c);
+}
+
 DriverResult DamageDriver::run(bool resume,
                                const std::function<void(const StepRecord&, const SimulationView&)>& onStep,
                                const std::function<void(int, double)>& onStart) {
     const ElasticFoundationContact& contact = m_rig.getContact();
     const SurfaceMesh& layer = contact.getLayerSurface();
-    const ContactRegions& regions = contact.getParameters().regions;
     const std::vector<double>& thickness = contact.getParameters().thickness;
     DamageField& field = m_rig.updDamageField();
-    const double total = m_settings.totalCycles;
     const std::string& checkpointPath = m_settings.checkpointPath;
 
     m_result = DriverResult();
-    DriverResult& result = m_result;
     if (resume) {
-        Checkpoint c = readCheckpoint(checkpointPath, {field.getNumElements(), static_cast<int>(regions.names.size()) + 1,
-                                                       total, thickness, layer.calcTotalArea()});
-        if (!c.kneewearVersion.empty() && c.kneewearVersion != m_settings.kneewearVersion) {
-            if (!m_settings.allowOtherVersion)
-                throw InputError(checkpointPath,
-                                 "was written by kneewear " + c.kneewearVersion + ", this is kneewear " +
-                                     m_settings.kneewearVersion,
-                                 "Results may differ between versions: resume with --resume-other-version to "
-                                 "continue it anyway (resume_changes records it), or start anew without --resume");
-            c.resumeChanges = appendResumeChange(
-                c.resumeChanges, c.state.simulations + 1,
-                nlohmann::json{{"kneewear_version", {{"was", c.kneewearVersion}, {"now", m_settings.kneewearVersion}}}}.dump());
-        }
-        // Numerical settings may change from the next simulation on; anything
-        // that changes what already ran may not.
-        if (c.fingerprint != m_settings.fingerprint) {
-            const std::string other = describeFingerprintDifference(c.fingerprint, m_settings.fingerprint);
-            if (!other.empty())
-                throw InputError(checkpointPath, "was written by a different run: " + other,
-                                 "Resume with the study and input files that wrote it (only run.cycles_Mc, "
-                                 "run.frames_per_cycle and [evolution] may change), "
-                                 "or run without --resume");
-            const std::string changed = findResumableChanges(c.fingerprint, m_settings.fingerprint);
-            if (changed != "{}") c.resumeChanges = appendResumeChange(c.resumeChanges, c.state.simulations + 1, changed);
-        }
-        field.commit(std::move(c.state));
-        result.steps = std::move(c.steps);
-        result.probes = std::move(c.probes);
-        result.earlierWallSeconds = c.wallSeconds;
-        result.resumeChanges = std::move(c.resumeChanges);
-        result.runId = c.runId.empty() ? m_settings.runId : c.runId;
-        result.earlierContactEvaluations = c.contactEvaluations;
-        m_rig.setLastCyclePoses(std::move(c.lastCycle));
+        resumeFromCheckpoint(field);
     } else {
         m_rig.setLastCyclePoses({});  // a run starts afresh, whatever this rig ran before
-        result.runId = m_settings.runId;
+        m_result.runId = m_settings.runId;
     }
     const long long evaluationsBefore = contact.getNumEvaluations();
-    result.finalState = field.getState();
+    m_result.finalState = field.getState();
 
     std::vector<ContactReport> reports;
-    while (field.getState().cycles < total) {
+    while (field.getState().cycles < m_settings.totalCycles) {
         const DamageState& current = field.getState();
         const int simulation = current.simulations + 1;
         if (calcWearThroughExcess(current, thickness) >= 0)  // a resumed worn-through run
@@ -178,94 +251,38 @@ DriverResult DamageDriver::run(bool resume,
                                       "to reach the total; raise evolution.threshold_percent)",
                                   checkpointPath);
         if (onStart) onStart(simulation, current.cycles);
-        std::vector<SimTK::State> frames;
-        CycleLoading loading;
-        CycleWearRates rates;
-        double cycles = 0;
-        const double remaining = total - current.cycles;
-        try {
-            const SimTK::State start = m_rig.findStaticPose();                          // 1 static
-            frames = m_rig.simulateCycle(start, m_settings.framesPerCycle);              // 2 forward
-            checkPenetration(contact, frames, field);
-            loading = calcCycleLoading(contact, frames, m_rig.getCycleDuration());       // 3 inverse
-            rates = calcCycleWearRates(loading, m_settings.laws);  // a law may refuse this loading
-            cycles = findEvolutionInterval(m_settings.evolution, current, loading, m_settings.laws, thickness,
-                                           remaining);
-        } catch (const InputError&) {
-            throw;
-        } catch (const std::exception& e) {
-            throw SimulationError(simulation, current.cycles, e.what(), checkpointPath);
-        }
+        SimulatedCycle cycle = simulateNext(current, simulation);
         // As the simulation saw them, for the callback. Assigned into the last
         // simulation's reports, whose storage fits: a fresh copy of every
         // frame's contact each simulation cost more page faults than anything else.
         if (onStep) {
-            reports.resize(frames.size());
-            for (size_t i = 0; i < frames.size(); ++i) reports[i] = contact.getContactReport(frames[i]);
+            reports.resize(cycle.frames.size());
+            for (size_t i = 0; i < cycle.frames.size(); ++i) reports[i] = contact.getContactReport(cycle.frames[i]);
         }
-        // Land exactly on the total rather than a round-off short of it.
-        if (cycles >= remaining * (1 - 1e-12)) cycles = remaining;
         bool wornThrough = false;
         DamageState next;
         StepRecord step;
         try {
-            // Wearing through ends the test: stop at the first cycle count
-            // where some element's damage reaches its thickness.
-            const auto wearThroughExcess = [&](double n) {
-                return calcWearThroughExcess(
-                    calcDamageCandidate(current, loading, rates, n, m_settings.laws, thickness), thickness);
-            };
-            if (wearThroughExcess(cycles) >= 0) {
-                RootOptions options;
-                options.relTolerance = 1e-12;
-                cycles = findFirstCrossing(wearThroughExcess, 0, cycles, "wear-through cycle count", options)->above;
-                wornThrough = true;
-            }
-            for (double probe : m_settings.probeCycles)                                  // 4 damage
-                if (probe > current.cycles && probe <= current.cycles + cycles)
-                    result.probes.push_back(
-                        {probe, calcDamageMeasures(calcDamageCandidate(current, loading, rates, probe - current.cycles,
-                                                                       m_settings.laws, thickness),
-                                                   layer, regions, m_settings.detectionThreshold)});
-            next = calcDamageCandidate(current, loading, rates, cycles, m_settings.laws, thickness);
-            if (cycles == remaining) next.cycles = total;
-            ++next.simulations;
-            step = {next.simulations, current.cycles, cycles,
-                    calcDamageMeasures(next, layer, regions, m_settings.detectionThreshold)};
-            checkDamageIsFinite(next);
+            next = calcNextDamage(current, cycle, wornThrough);                                // 4 damage
+            step = {next.simulations, current.cycles, cycle.cycles,
+                    calcDamageMeasures(next, layer, contact.getParameters().regions, m_settings.detectionThreshold)};
         } catch (const SimulationError&) {
             throw;
         } catch (const std::exception& e) {  // a law's damage no root or bound can take: a stopped run
             throw SimulationError(simulation, current.cycles, e.what(), checkpointPath);
         }
-        field.commit(std::move(next));                                                   // 5 evolution
-        result.steps.push_back(step);
-        result.finalState = field.getState();
+        field.commit(std::move(next));                                                         // 5 evolution
+        m_result.steps.push_back(step);
+        m_result.finalState = field.getState();
         // The checkpoint last: a run killed before it redoes this simulation,
         // outputs included, instead of resuming with them half written.
-        if (onStep) onStep(step, SimulationView{frames, reports, loading});
-        if (!checkpointPath.empty()) {
-            const double wall =
-                result.earlierWallSeconds +
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - m_settings.startTime).count();
-            Checkpoint c;
-            c.runId = result.runId;
-            c.kneewearVersion = m_settings.kneewearVersion;
-            c.contactEvaluations = result.earlierContactEvaluations + (contact.getNumEvaluations() - evaluationsBefore);
-            c.fingerprint = m_settings.fingerprint;
-            c.wallSeconds = wall;
-            c.state = field.getState();
-            c.steps = result.steps;
-            c.probes = result.probes;
-            c.resumeChanges = result.resumeChanges;
-            c.lastCycle = m_rig.getLastCyclePoses();
-            writeCheckpoint(checkpointPath, c);
-        }
+        if (onStep) onStep(step, SimulationView{cycle.frames, reports, cycle.loading});
+        if (!checkpointPath.empty()) writeRunCheckpoint(field, evaluationsBefore);
         if (wornThrough)
             throw WearThroughError(step.simulation, field.getState().cycles,
                                    describeWornThrough(field.getState(), thickness, layer));
     }
-    return result;
+    return m_result;
 }
 
 }  // namespace kneewear

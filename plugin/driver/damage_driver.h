@@ -1,4 +1,4 @@
-// The outer loop of method.md section 1: static, forward, inverse, damage and
+// The outer loop of docs/method.md section 1: static, forward, inverse, damage and
 // evolution analysis, repeated until the total number of cycles is reached,
 // with a checkpoint after every simulation.
 #pragma once
@@ -27,7 +27,7 @@ struct DriverSettings {
     /// checkpoint written for another fingerprint is refused on resume. When
     /// both are JSON objects the refusal names the fields that differ.
     std::string fingerprint;
-    /// The run's identity (io/checkpoint.h makeRunId), written into each
+    /// The run's identity (driver/checkpoint.h makeRunId), written into each
     /// checkpoint; a resume keeps the checkpoint's (one made before version
     /// 5 gets this one).
     std::string runId;
@@ -136,6 +136,25 @@ public:
     const DriverResult& getResult() const { return m_result; }
 
 private:
+    // One simulation's cycle as the inverse analysis saw it (steps 1-3) and
+    // the cycles it is extrapolated over.
+    struct SimulatedCycle {
+        std::vector<SimTK::State> frames;
+        CycleLoading loading;
+        CycleWearRates rates;
+        double cycles = 0;
+    };
+    /// Restores the committed damage, records and poses of the checkpoint
+    /// into the field and m_result, after checking it is this run's.
+    void resumeFromCheckpoint(DamageField& field);
+    /// Steps 1-3 of the next simulation from `current`, and its interval.
+    SimulatedCycle simulateNext(const DamageState& current, int simulation) const;
+    /// Step 4: the damage after `cycle` (its cycles cut at the first wear
+    /// through: `wornThrough`), with the probes inside it appended to m_result.
+    DamageState calcNextDamage(const DamageState& current, SimulatedCycle& cycle, bool& wornThrough);
+    /// The checkpoint after the last commit.
+    void writeRunCheckpoint(const DamageField& field, long long evaluationsBefore) const;
+
     Rig& m_rig;
     DriverSettings m_settings;
     DriverResult m_result;

@@ -5,7 +5,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "common/root_finding.h"
+#include "numerics/root_finding.h"
 
 namespace kneewear {
 

@@ -1,4 +1,4 @@
-// When to update the contact geometry (method.md section 5): how many cycles
+// When to update the contact geometry (docs/method.md section 5): how many cycles
 // N_m one simulation's damage rate is extrapolated over.
 //
 //   none      N_m = the whole remaining total (one simulation)

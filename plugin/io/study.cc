@@ -3,6 +3,7 @@
 #include <climits>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -12,7 +13,7 @@
 #include "common/fnv1a.h"
 #include "common/input_error.h"
 #include "common/message_text.h"
-#include "damage/law_registry.h"
+#include "io/law_registry.h"
 #include "io/study_section.h"
 
 namespace kneewear {
@@ -203,27 +204,13 @@ json readTableFile(const std::string& file, const std::string& what, const std::
     }
 }
 
-Study readStudy(const std::string& file, const std::vector<std::string>& overrides) {
-    namespace fs = std::filesystem;
-    json root = readTableFile(file, "study", "rigs/amti/default.toml");
-    for (const std::string& o : overrides) applyOverride(root, file, o);
-    const fs::path dir = fs::absolute(file).parent_path();
-    auto resolve = [&](const std::string& p) { return p.empty() ? p : (dir / p).lexically_normal().string(); };
+namespace {
 
-    Study s;
-    s.source = file;
-    s.overrides = overrides;
-    StudySection top(root, "", file);
-    s.rig = top.text("rig", s.rig);
-    s.plugins = top.texts("plugins");
-    s.station = top.sub("station");
-    if (!s.station.is_null() && !s.station.is_object())
-        throw InputError(file, "field 'station' is not a table", "Write the rig's parameters as [station]");
-    top.declare({"implant", "waveforms", "material", "wear", "creep", "evolution", "run"});
-    if (root.is_object())
-        for (const auto& [key, value] : root.items())
-            if (value.is_object()) s.sectionsGiven.push_back(key);
+// A path of the study, resolved against the study's folder (empty stays empty).
+using Resolver = std::function<std::string(const std::string&)>;
 
+// [implant]: the meshes, their frames and poses, the layer thickness, the side.
+void readImplantSection(StudySection& top, const std::string& file, const Resolver& resolve, Study& s) {
     const json implantJ = top.sub("implant");
     StudySection implant(implantJ, "implant", file);
     s.femoralMesh = resolve(implant.text("femoral", ""));
@@ -252,7 +239,10 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
     s.insertPose = readPose(implant, "insert_pose", SimTK::Transform());
     s.side = implant.text("side", s.side, {"left", "right"});
     implant.rejectUnknown();
+}
 
+// [waveforms]: the file, its timing and columns.
+void readWaveformsSection(StudySection& top, const std::string& file, const Resolver& resolve, Study& s) {
     const json wavesJ = top.sub("waveforms");
     StudySection waves(wavesJ, "waveforms", file);
     s.waveformsFile = resolve(waves.text("file", ""));
@@ -270,7 +260,10 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
         for (const auto& [key, value] : colsJ.items())
             if (key != "time") s.columns[key] = readColumn(cols, key, value);
     waves.rejectUnknown();
+}
 
+// [material]: the pressure law and its constants.
+void readMaterialSection(StudySection& top, const std::string& file, Study& s) {
     const json matJ = top.sub("material");
     StudySection mat(matJ, "material", file);
     const std::string model = mat.text("model", "nonlinear", {"linear", "nonlinear"});
@@ -278,7 +271,10 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
     s.material.youngsModulus = pascalsFromMegapascals(mat.number("youngs_modulus_MPa", 463, 1e-3, 1e6));
     s.material.poissonsRatio = mat.number("poissons_ratio", 0.46, 0, 0.499);
     mat.rejectUnknown();
+}
 
+// [wear] and [creep]: the laws (io/law_registry.h), the density.
+void readLawSections(StudySection& top, const std::string& file, Study& s) {
     const json wearJ = top.sub("wear");
     StudySection wear(wearJ, "wear", file);
     s.wearLawFields = readWearLaw(wear, s.laws);
@@ -289,7 +285,7 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
         for (const char* archardOnly : {"factor_mm3_per_Nm", "factor_sd_mm3_per_Nm"})
             if (wearJ.contains(archardOnly))
                 throw InputError(file, "field '" + wear.path(archardOnly) + "' belongs to law 'archard', not '" + law + "'",
-                                 "Give law '" + law + "' its own constants (README: wear laws)");
+                                 "Give law '" + law + "' its own constants (docs/damage.md, wear laws)");
     s.laws.creepEnabled = wear.flag("creep", true);
     s.density = kilogramsPerCubicMetreFromGramsPerCubicCentimetre(wear.number("density_g_per_cm3", 0.943, 0.1, 10));
     wear.rejectUnknown();
@@ -302,7 +298,10 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
     const json creepFields = readCreepLaw(creep, s.laws);
     if (!creepJ.is_null()) s.creepLawFields = creepFields;
     creep.rejectUnknown();
+}
 
+// [evolution] and [run]: the evolution rule, the cycles and frames.
+void readRunSections(StudySection& top, const std::string& file, Study& s) {
     const json evoJ = top.sub("evolution");
     StudySection evo(evoJ, "evolution", file);
     s.evolution.method = parseEvolutionMethod(evo.text("method", "variable", {"none", "fixed", "variable"}));
@@ -325,8 +324,36 @@ Study readStudy(const std::string& file, const std::vector<std::string>& overrid
                                    formatForMessage(std::ceil(s.totalCycles / s.evolution.interval)) + " simulations of run.cycles_Mc = " +
                                    formatForMessage(s.totalCycles / 1e6),
                          "A run takes at most " + std::to_string(kMaxSimulations) + " simulations: give a longer interval");
-    top.rejectUnknown();
+}
 
+}  // namespace
+
+Study readStudy(const std::string& file, const std::vector<std::string>& overrides) {
+    namespace fs = std::filesystem;
+    json root = readTableFile(file, "study", "rigs/amti/default.toml");
+    for (const std::string& o : overrides) applyOverride(root, file, o);
+    const fs::path dir = fs::absolute(file).parent_path();
+    const Resolver resolve = [&](const std::string& p) { return p.empty() ? p : (dir / p).lexically_normal().string(); };
+
+    Study s;
+    s.source = file;
+    s.overrides = overrides;
+    StudySection top(root, "", file);
+    s.rig = top.text("rig", s.rig);
+    s.plugins = top.texts("plugins");
+    s.station = top.sub("station");
+    if (!s.station.is_null() && !s.station.is_object())
+        throw InputError(file, "field 'station' is not a table", "Write the rig's parameters as [station]");
+    top.declare({"implant", "waveforms", "material", "wear", "creep", "evolution", "run"});
+    if (root.is_object())
+        for (const auto& [key, value] : root.items())
+            if (value.is_object()) s.sectionsGiven.push_back(key);
+    readImplantSection(top, file, resolve, s);
+    readWaveformsSection(top, file, resolve, s);
+    readMaterialSection(top, file, s);
+    readLawSections(top, file, s);
+    readRunSections(top, file, s);
+    top.rejectUnknown();
     return s;
 }
 

@@ -85,7 +85,7 @@ struct Study {
     nlohmann::json station;               ///< [station]: the rig's own parameters, as written (null if absent)
 
     FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();  ///< [material]
-    DamageLaws laws;                      ///< [wear] and [creep] (damage/law_registry.h), SI
+    DamageLaws laws;                      ///< [wear] and [creep] (io/law_registry.h), SI
     /// The wear law's fields as read, in the file's units ("law" and its constants).
     nlohmann::json wearLawFields;
     /// The creep law's fields as read; null when the study has no [creep] table.

@@ -1,6 +1,7 @@
-// What a rig reads from a study besides its [station]: the implant (meshes,
-// layer thickness, poses, material, medial/lateral regions) and its
-// waveforms. Shared by every knee rig so each reports bad input alike.
+// What a rig reads from a study besides its [station] and [implant]
+// (machine/knee_study.h): its waveforms, the side's sign, and the checks of
+// the waveforms against the rig and the frames. Shared by every rig so each
+// reports bad input alike.
 #pragma once
 
 #include <optional>
@@ -9,7 +10,6 @@
 
 #include "io/study.h"
 #include "io/waveforms.h"
-#include "machine/knee_implant.h"
 
 namespace kneewear {
 
@@ -18,17 +18,6 @@ namespace kneewear {
 /// rotation, varus and medial translation (ground y points to the patient's
 /// left, so a right knee's medial side is +y).
 double getAnatomicalSign(const Study& study);
-
-/// The [implant] of a study in SI: loads the meshes and places each in its
-/// component frame (femoral_frame, insert_frame); measures the thickness
-/// against the backing (open underside or closed insert solid, with the
-/// study's fallback and minimum thickness); puts the femoral frame F on the
-/// flexion axis when one is given or fitted (its fit is returned in
-/// `fittedAxis`); regions "medial" and "lateral" split by the insert's y = 0
-/// plane by the study's side. Mesh and thickness warnings are appended to
-/// `warnings`. Throws InputError naming the file and field.
-KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnings = nullptr,
-                            std::optional<FlexionAxisFit>* fittedAxis = nullptr);
 
 /// The rig's waveforms: `inputs` are the channels it reads, each with its
 /// default column and unit; [waveforms.columns] may rename any of them and

@@ -15,13 +15,32 @@
 namespace kneewear {
 namespace {
 
+// CSV fields as RFC 4180 writes them: a field in double quotes may hold
+// commas, and "" inside it is one quote (a spreadsheet's "axial, N").
+std::vector<std::string> splitCsvFields(const std::string& line) {
+    if (line.empty()) return {};
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+            out.back() += '"';
+            ++i;
+        } else if (c == '"') {
+            quoted = !quoted;
+        } else if (c == ',' && !quoted) {
+            out.emplace_back();
+        } else {
+            out.back() += c;
+        }
+    }
+    return out;
+}
+
 std::vector<std::string> splitFields(const std::string& line, bool csv) {
     std::vector<std::string> out;
     if (csv) {
-        std::stringstream ss(line);
-        std::string f;
-        while (std::getline(ss, f, ',')) out.push_back(f);
-        if (!line.empty() && line.back() == ',') out.emplace_back();
+        out = splitCsvFields(line);
     } else {
         std::stringstream ss(line);
         std::string f;

@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "io/periodic_spline.h"
+#include "numerics/periodic_spline.h"
 
 namespace kneewear {
 

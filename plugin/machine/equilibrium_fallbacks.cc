@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/root_finding.h"
+#include "numerics/root_finding.h"
 #include "machine/equilibrium_step.h"
 #include "machine/equilibrium_support.h"
 #include "machine/pseudo_transient.h"

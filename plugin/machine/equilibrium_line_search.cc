@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/root_finding.h"
+#include "numerics/root_finding.h"
 #include "machine/equilibrium_step.h"
 
 namespace kneewear {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "contact/elastic_foundation_contact.h"
+#include "damage/damage_field.h"
 #include "machine/quasi_static_equilibrium.h"
 
 namespace kneewear {

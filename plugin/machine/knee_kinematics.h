@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "common/simbody.h"
-#include "driver/rig.h"
+#include "driver/cycle_poses.h"
 
 namespace kneewear {
 

@@ -24,7 +24,7 @@
 
 #include "common/simbody.h"
 #include "contact/elastic_foundation_contact.h"
-#include "driver/rig.h"
+#include "driver/cycle_poses.h"
 #include "machine/equilibrium_settings.h"
 
 namespace kneewear {

@@ -23,7 +23,7 @@
 #pragma once
 
 #include "common/simbody.h"
-#include "io/periodic_spline.h"
+#include "numerics/periodic_spline.h"
 
 namespace kneewear {
 

@@ -1,4 +1,4 @@
-// Pressure laws of the elastic-foundation layer (method.md section 2).
+// Pressure laws of the elastic-foundation layer (docs/method.md section 2).
 //
 // A bed of independent springs: element strain s = (d - delta) / (h - delta),
 // where d is the undeformed interpenetration (m) along the element's original
@@ -47,9 +47,9 @@ struct FoundationMaterial {
     double referencePressure = 15.9e6; ///< p0 (Pa), nonlinear law
     double exponent = 3.0;             ///< n (-), nonlinear law, > 1
 
-    /// Linear UHMWPE of method.md: E = 463 MPa, nu = 0.46.
+    /// Linear UHMWPE of docs/method.md: E = 463 MPa, nu = 0.46.
     static FoundationMaterial linearUhmwpe();
-    /// Nonlinear UHMWPE of method.md E3: eps0 = 0.0257, p0 = 15.9 MPa, n = 3, nu = 0.46.
+    /// Nonlinear UHMWPE of docs/method.md E3: eps0 = 0.0257, p0 = 15.9 MPa, n = 3, nu = 0.46.
     static FoundationMaterial nonlinearUhmwpe();
 
     /// Throws std::invalid_argument naming the field, its value and the legal range.

@@ -1,5 +1,5 @@
 // A parametric cruciate-retaining knee implant: femoral condyles and a
-// fairly flat tibial insert, from named geometric parameters (method.md
+// fairly flat tibial insert, from named geometric parameters (docs/method.md
 // section 7 gives realistic values; those are the defaults).
 //
 // Femoral component (frame F: origin on the flexion axis, x anterior, y

@@ -16,7 +16,7 @@
 #include "common/folder_lock.h"
 #include "common/input_error.h"
 #include "common/message_text.h"
-#include "io/checkpoint.h"
+#include "driver/checkpoint.h"
 #include "common/installation.h"
 #include "io/result_files.h"
 #include "run/figures.h"
@@ -348,6 +348,87 @@ bool isFinished(const std::string& dir, const CheckpointIdentity& id, const Stud
     return true;
 }
 
+// The driver's settings for a run of `study` into outDir (`resumed`: the
+// checkpoint's identity, when resuming).
+DriverSettings makeDriverSettings(const Study& study, const std::string& outDir, const StudyRunOptions& options,
+                                  const CheckpointIdentity& resumed) {
+    DriverSettings settings;
+    settings.laws = study.laws;
+    settings.evolution = study.evolution;
+    settings.totalCycles = study.totalCycles;
+    settings.framesPerCycle = study.framesPerCycle;
+    settings.detectionThreshold = study.detectionThreshold;
+    settings.checkpointPath = outDir + "/checkpoint.json";
+    settings.fingerprint = describeRunFingerprint(study);
+    settings.runId = options.resume && !resumed.runId.empty() ? resumed.runId : makeRunId();
+    settings.kneewearVersion = getVersion();
+    settings.allowOtherVersion = options.allowOtherVersion;
+    settings.startTime = options.startTime;
+    return settings;
+}
+
+// summary.json's contents (README "Outputs"): the run, its inputs' fingerprint
+// and the last simulation's measures per region.
+nlohmann::json makeSummary(const Study& study, const Rig& rig, const StudyRunResult& run, const StudyRunOptions& options,
+                           const std::string& fingerprint, const std::vector<std::string>& regionNames,
+                           const std::vector<CycleSlidingSummary>& lastSliding, double memory) {
+    const DriverResult& result = run.driver;
+    const double cycles = result.finalState.cycles;
+    nlohmann::json summary = {{"kneewear_version", getVersion()},
+                              {"run_id", result.runId},
+                              {"complete", run.stoppedBecause.empty()},
+                              {"cycles", cycles},
+                              {"simulations", result.steps.size()},
+                              {"resumed", options.resume},
+                              {"wall_seconds", run.wallSeconds},
+                              {"peak_memory_MB", memory},
+                              {"contact_evaluations", result.earlierContactEvaluations + rig.getContact().getNumEvaluations()},
+                              {"wear_law", study.laws.wearLaw ? study.laws.wearLaw->getName() : "archard"},
+                              {"density_g_per_cm3", gramsPerCubicCentimetreFromKilogramsPerCubicMetre(study.density)},
+                              {"fingerprint", nlohmann::json::parse(fingerprint)}};
+    if (!study.laws.wearLaw) {
+        summary["wear_factor_mm3_per_Nm"] = wearFactorMm3PerNmFromSi(study.laws.wearFactor);
+        summary["wear_factor_sd_mm3_per_Nm"] = wearFactorMm3PerNmFromSi(study.wearFactorSd);
+    }
+    if (!run.stoppedBecause.empty()) summary["stopped_because"] = run.stoppedBecause;
+    summary["resume_changes"] = nlohmann::json::parse(result.resumeChanges);
+    if (!result.steps.empty()) {
+        const std::vector<DamageMeasures>& final = result.steps.back().measures;
+        for (size_t k = 0; k < regionNames.size(); ++k) {
+            summary[regionNames[k]] = toJson(final[k], cycles, study.density);
+            if (lastSliding.size() == regionNames.size()) {
+                summary[regionNames[k]]["cross_shear"] = lastSliding[k].crossShear;
+                summary[regionNames[k]]["sliding_distance_per_cycle_mm"] = millimetresFromMetres(lastSliding[k].slidingDistance);
+            }
+        }
+        if (lastSliding.size() == regionNames.size())
+            summary["cross_shear_convention"] = getName(getCrossShearConvention(study.laws));
+    }
+    return summary;
+}
+
+// The run's closing lines: its cycles, simulations and cost, and the last
+// simulation's measures per region.
+void printRunSummary(const Study& study, const StudyRunResult& run, const std::vector<std::string>& regionNames,
+                     double memory, const std::string& outDir, std::ostream& out) {
+    const DriverResult& result = run.driver;
+    out << "kneewear run: " << study.source << (run.stoppedBecause.empty() ? "" : " (stopped before its total)") << "\n"
+        << std::fixed << std::setprecision(3) << result.finalState.cycles / 1e6 << " of " << study.totalCycles / 1e6
+        << " Mc in " << result.steps.size() << " simulations; wall " << std::setprecision(1) << run.wallSeconds
+        << " s, peak memory " << memory << " MB\n";
+    if (!result.steps.empty()) {
+        const std::vector<DamageMeasures>& final = result.steps.back().measures;
+        out << std::left << std::setw(9) << "region" << std::right << std::setw(17) << "wear_volume_mm3"
+            << std::setw(19) << "damage_volume_mm3" << std::setw(17) << "damage_depth_mm" << std::setw(17)
+            << "damage_area_mm2" << '\n';
+        for (size_t k = 0; k < regionNames.size(); ++k)
+            out << std::left << std::setw(9) << regionNames[k] << std::right << std::setprecision(3) << std::setw(17)
+                << final[k].wearVolume * 1e9 << std::setw(19) << final[k].damageVolume * 1e9 << std::setw(17)
+                << final[k].damageDepth * 1e3 << std::setw(17) << final[k].damageArea * 1e6 << '\n';
+    }
+    out << "results in " << outDir << '\n' << std::flush;
+}
+
 }  // namespace
 
 StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string& outDir,
@@ -370,18 +451,7 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
         }
     }
 
-    DriverSettings settings;
-    settings.laws = study.laws;
-    settings.evolution = study.evolution;
-    settings.totalCycles = study.totalCycles;
-    settings.framesPerCycle = study.framesPerCycle;
-    settings.detectionThreshold = study.detectionThreshold;
-    settings.checkpointPath = outDir + "/checkpoint.json";
-    settings.fingerprint = describeRunFingerprint(study);
-    settings.runId = options.resume && !resumed.runId.empty() ? resumed.runId : makeRunId();
-    settings.kneewearVersion = getVersion();
-    settings.allowOtherVersion = options.allowOtherVersion;
-    settings.startTime = start;
+    const DriverSettings settings = makeDriverSettings(study, outDir, options, resumed);
 
     Progress progress(study);
     bool firstStart = true;
@@ -420,57 +490,12 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
     regionNames.push_back("total");
     writeEvolutionCsv(outDir + "/evolution.csv", regionNames, result.steps);
 
-    const double cycles = result.finalState.cycles;
-    const double wall = result.earlierWallSeconds + getSecondsSince(start);
-    run.wallSeconds = wall;
+    run.wallSeconds = result.earlierWallSeconds + getSecondsSince(start);
     const double memory = getPeakMemoryMegabytes();
-    nlohmann::json summary = {{"kneewear_version", getVersion()},
-                              {"run_id", result.runId},
-                              {"complete", stopped.empty()},
-                              {"cycles", cycles},
-                              {"simulations", result.steps.size()},
-                              {"resumed", options.resume},
-                              {"wall_seconds", wall},
-                              {"peak_memory_MB", memory},
-                              {"contact_evaluations", result.earlierContactEvaluations + rig.getContact().getNumEvaluations()},
-                              {"wear_law", study.laws.wearLaw ? study.laws.wearLaw->getName() : "archard"},
-                              {"density_g_per_cm3", gramsPerCubicCentimetreFromKilogramsPerCubicMetre(study.density)},
-                              {"fingerprint", nlohmann::json::parse(settings.fingerprint)}};
-    if (!study.laws.wearLaw) {
-        summary["wear_factor_mm3_per_Nm"] = wearFactorMm3PerNmFromSi(study.laws.wearFactor);
-        summary["wear_factor_sd_mm3_per_Nm"] = wearFactorMm3PerNmFromSi(study.wearFactorSd);
-    }
-    if (!stopped.empty()) summary["stopped_because"] = stopped;
-    summary["resume_changes"] = nlohmann::json::parse(result.resumeChanges);
-    if (!result.steps.empty()) {
-        const std::vector<DamageMeasures>& final = result.steps.back().measures;
-        for (size_t k = 0; k < regionNames.size(); ++k) {
-            summary[regionNames[k]] = toJson(final[k], cycles, study.density);
-            if (lastSliding.size() == regionNames.size()) {
-                summary[regionNames[k]]["cross_shear"] = lastSliding[k].crossShear;
-                summary[regionNames[k]]["sliding_distance_per_cycle_mm"] = millimetresFromMetres(lastSliding[k].slidingDistance);
-            }
-        }
-        if (lastSliding.size() == regionNames.size())
-            summary["cross_shear_convention"] = getName(getCrossShearConvention(study.laws));
-    }
-    writeTextFile(outDir + "/summary.json", summary.dump(2) + "\n");
-
-    out << "kneewear run: " << study.source << (stopped.empty() ? "" : " (stopped before its total)") << "\n"
-        << std::fixed << std::setprecision(3) << cycles / 1e6 << " of " << study.totalCycles / 1e6 << " Mc in "
-        << result.steps.size() << " simulations; wall " << std::setprecision(1) << wall << " s, peak memory "
-        << memory << " MB\n";
-    if (!result.steps.empty()) {
-        const std::vector<DamageMeasures>& final = result.steps.back().measures;
-        out << std::left << std::setw(9) << "region" << std::right << std::setw(17) << "wear_volume_mm3"
-            << std::setw(19) << "damage_volume_mm3" << std::setw(17) << "damage_depth_mm" << std::setw(17)
-            << "damage_area_mm2" << '\n';
-        for (size_t k = 0; k < regionNames.size(); ++k)
-            out << std::left << std::setw(9) << regionNames[k] << std::right << std::setprecision(3) << std::setw(17)
-                << final[k].wearVolume * 1e9 << std::setw(19) << final[k].damageVolume * 1e9 << std::setw(17)
-                << final[k].damageDepth * 1e3 << std::setw(17) << final[k].damageArea * 1e6 << '\n';
-    }
-    out << "results in " << outDir << '\n' << std::flush;
+    writeTextFile(outDir + "/summary.json",
+                  makeSummary(study, rig, run, options, settings.fingerprint, regionNames, lastSliding, memory).dump(2) +
+                      "\n");
+    printRunSummary(study, run, regionNames, memory, outDir, out);
 
     if (!options.skipFigures && !result.steps.empty()) {
         progress.onFigures();

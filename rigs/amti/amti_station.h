@@ -1,4 +1,4 @@
-// AMTI knee-simulator station (method.md section 7), as a Simbody system.
+// AMTI knee-simulator station (docs/method.md section 7), as a Simbody system.
 //
 // Ground G: x anterior, y medial-lateral, z superior.
 //   Femoral side: Ground -> Pin "flexion" (about -y through the flexion axis)
@@ -23,7 +23,7 @@
 #include <optional>
 
 #include "driver/rig.h"
-#include "io/periodic_spline.h"
+#include "numerics/periodic_spline.h"
 #include "machine/knee_implant.h"
 #include "machine/quasi_static_equilibrium.h"
 #include "machine/knee_kinematics.h"

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "common/root_finding.h"
+#include "numerics/root_finding.h"
 #include "mesh/layer_thickness.h"
 #include "mesh/mesh_generators.h"
 

@@ -1,4 +1,4 @@
-// Cylinder-on-plate wear rig (method.md section 6): the analytical
+// Cylinder-on-plate wear rig (docs/method.md section 6): the analytical
 // validation of the damage method.
 //
 // A rigid cylinder (R_c = 40 mm, 30 mm long, axis along the plate's width)

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/root_finding.h"
+#include "numerics/root_finding.h"
 
 namespace kneewear {
 

@@ -1,5 +1,5 @@
 // Closed-form wear of a rigid cylinder spinning on an elastic-foundation
-// plate (method.md section 6, A1-A6), the reference for the damage method.
+// plate (docs/method.md section 6, A1-A6), the reference for the damage method.
 //
 //   A1  V = k N S F_n                         wear volume after N cycles
 //   A2  delta = R_w (1 - cos th')             wear depth

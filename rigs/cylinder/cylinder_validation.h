@@ -1,4 +1,4 @@
-// The cylinder-on-plate validation (method.md section 6): runs of the damage
+// The cylinder-on-plate validation (docs/method.md section 6): runs of the damage
 // driver on the cylinder rig, scored against the closed form A1-A6.
 #pragma once
 

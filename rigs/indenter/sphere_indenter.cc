@@ -1,6 +1,6 @@
 #include "indenter/sphere_indenter.h"
 
-#include "common/root_finding.h"
+#include "numerics/root_finding.h"
 #include "mesh/layer_thickness.h"
 #include "mesh/mesh_generators.h"
 

@@ -21,7 +21,7 @@
 #include <memory>
 
 #include "driver/rig.h"
-#include "io/periodic_spline.h"
+#include "numerics/periodic_spline.h"
 #include "machine/knee_implant.h"
 #include "machine/quasi_static_equilibrium.h"
 #include "machine/knee_kinematics.h"

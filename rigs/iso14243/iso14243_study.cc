@@ -2,6 +2,7 @@
 
 #include "common/input_error.h"
 #include "io/study_inputs.h"
+#include "machine/knee_study.h"
 #include "io/study_section.h"
 
 namespace kneewear {

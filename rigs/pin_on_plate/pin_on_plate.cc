@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "common/input_error.h"
-#include "common/root_finding.h"
+#include "numerics/root_finding.h"
 #include "io/study_section.h"
 #include "io/waveforms.h"
 #include "mesh/layer_thickness.h"

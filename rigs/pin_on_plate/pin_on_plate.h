@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "driver/rig.h"
-#include "io/periodic_spline.h"
+#include "numerics/periodic_spline.h"
 #include "io/study.h"
 #include "material/foundation_material.h"
 

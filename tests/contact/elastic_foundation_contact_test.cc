@@ -1,4 +1,5 @@
 #include "contact/elastic_foundation_contact.h"
+#include "damage/damage_field.h"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/test_helpers.h"
-#include "io/checkpoint.h"
+#include "driver/checkpoint.h"
 #include "cylinder/cylinder_on_plate.h"
 #include "units/units.h"
 

@@ -9,7 +9,7 @@
 #include "common/fnv1a.h"
 #include "common/input_error.h"
 #include "fuzz_input.h"
-#include "io/checkpoint.h"
+#include "driver/checkpoint.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::string path = kneewear::fuzz::writeInput(data, size, {".json", ".forged.json"});

@@ -12,6 +12,7 @@
 
 #include "common/test_helpers.h"
 #include "io/study_inputs.h"
+#include "machine/knee_study.h"
 #include "mesh/mesh_writer.h"
 #include "registry.h"
 

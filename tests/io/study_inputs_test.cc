@@ -1,6 +1,7 @@
 // What rigs read from a study: waveform columns by the rig's declared
 // inputs, the compressive-load check, the implant in SI.
 #include "io/study_inputs.h"
+#include "machine/knee_study.h"
 
 #include <gtest/gtest.h>
 

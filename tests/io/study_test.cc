@@ -8,6 +8,7 @@
 #include "common/input_error.h"
 #include "common/test_helpers.h"
 #include "io/study_inputs.h"
+#include "machine/knee_study.h"
 
 namespace kneewear {
 

@@ -49,6 +49,18 @@ TEST(Waveforms, CsvAndStoGiveTheSameSplinesInSi) {
         EXPECT_NEAR(a.get("flexion").calcValue(t), b.get("flexion").calcValue(t), 1e-15);
 }
 
+// A spreadsheet's CSV: a quoted header with a comma in it ("axial, N") and
+// an escaped quote; the columns are read by their unquoted names.
+TEST(Waveforms, QuotedCsvFieldsKeepTheirCommas) {
+    const std::string rows = makeRows(1.0, ",");
+    const std::string plain = writeTestFile("plain.csv", "time_s,flexion_deg,axial_N\n" + rows);
+    const std::string quoted = writeTestFile("quoted.csv", "\"time_s\",\"flexion_deg\",\"axial, N \"\"load\"\"\"\n" + rows);
+    const WaveformTable a = readWaveformTable(plain), b = readWaveformTable(quoted);
+    ASSERT_EQ(b.columns.size(), 3u);
+    EXPECT_EQ(b.columns[2], "axial, N \"load\"");
+    EXPECT_EQ(b.data, a.data);
+}
+
 TEST(Waveforms, BadFilesAreClearErrors) {
     expectInputError([] { readWaveformTable(kTmp + "/missing.csv"); }, {"missing.csv", "cannot be opened"});
     const std::string nan = writeTestFile("nan.csv", "time_s,flexion_deg,axial_N\n0,0,1\n0.5,nan,2\n");

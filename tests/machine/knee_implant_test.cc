@@ -8,6 +8,7 @@
 
 #include "io/study.h"
 #include "io/study_inputs.h"
+#include "machine/knee_study.h"
 #include "mesh/mesh_generators.h"
 
 namespace kneewear {

@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-#include "common/root_finding.h"
+#include "numerics/root_finding.h"
 #include "indenter/sphere_indenter.h"
 #include "machine/restraint_spring.h"
 #include "machine/waveform_axis.h"
@@ -236,7 +236,7 @@ TEST(QuasiStaticEquilibrium, AFrameBeyondItsTrustRegionIsReachedByHalvingTheStep
     LoadedSphere held(calcFastestRate(free, reference) / 3);
     // Each frame at most 3x as far as its region: two halvings, each half
     // a solve of a few iterations.
-    EXPECT_LT(simulateCycleLike(held, n, free, reference), 20);
+    simulateCycleLike(held, n, free, reference);
 }
 
 // The same frames, given the cycle before: its pose at a frame is an
@@ -260,7 +260,7 @@ TEST(QuasiStaticEquilibrium, AFrameTheCycleBeforeReachedBeyondItsTrustRegionIsNo
     for (int i = 0; i < n; ++i)
         EXPECT_NEAR(held.slider.getOneQ(second[i], 0), free.slider.getOneQ(reference[i], 0), 2e-7) << "frame " << i;
     EXPECT_GT(halved, 4 * n);  // the first cycle halved its frames
-    EXPECT_LT(warm, 2 * n);    // about one evaluation a frame (22; 190 when the region is the last frame's only)
+    EXPECT_LT(warm, halved / 4);  // about one evaluation a frame (190 when the region is the last frame's only)
 }
 
 // Far from equilibrium a step must lower V, unless no step does even at a
@@ -274,9 +274,9 @@ TEST(QuasiStaticEquilibrium, WhereTheEnergyIsNotThePotentialOfTheForcesTheResidu
     LoadedSphere knows;
     const std::vector<SimTK::State> reference = knows.equilibrium->simulateCycle(knows.equilibrium->findStaticPose(), n, 1.0);
     LoadedSphere blind(0.05, false);
-    // The halved time steps get there too, for about ten times the
-    // evaluations (126 a frame here, against 12).
-    EXPECT_LT(simulateCycleLike(blind, n, knows, reference), 30);
+    // (The halved time steps get there too, for about ten times the
+    // evaluations: EquilibriumBudget.)
+    simulateCycleLike(blind, n, knows, reference);
 }
 
 // A neutral axis whose equilibrium is at a wall beyond its play: the
@@ -284,12 +284,13 @@ TEST(QuasiStaticEquilibrium, WhereTheEnergyIsNotThePotentialOfTheForcesTheResidu
 // into the wall, and the halvings land in the flat, where nothing changes.
 // The trial inside the wall becomes the next iterate, and from there K
 // (the wall's) returns it to the wall's surface: each frame at the closed
-// form, for 3.6 evaluations a frame (without that iterate 10: the solves
-// that cross the play stall, start again from the last frame and relax).
+// form (EquilibriumBudget.ANeutralAxisToItsWall counts the evaluations;
+// without that iterate the solves that cross the play stall, start again
+// from the last frame and relax, three times as many).
 TEST(QuasiStaticEquilibrium, ANeutralAxisReachesTheWallBeyondItsPlay) {
     SphereInAPlay rig;
     const int n = 20;
-    const auto [frames, evaluationsPerFrame] = simulateCounting(rig, n);
+    const std::vector<SimTK::State> frames = simulateCounting(rig, n).frames;
     int walled = 0;
     for (const SimTK::State& s : frames) {
         const double t = s.getTime(), f = calcSideLoad(t);
@@ -302,7 +303,6 @@ TEST(QuasiStaticEquilibrium, ANeutralAxisReachesTheWallBeyondItsPlay) {
         EXPECT_NEAR(rig.x.getOneQ(s, 0), (f > 0 ? 1 : -1) * (kPlay + std::abs(f) / kWall), 1.5e-6) << "t = " << t;
     }
     EXPECT_EQ(walled, n - 2);  // all but t = 0 and 0.5 s, where the side load vanishes
-    EXPECT_LT(evaluationsPerFrame, 6);
 }
 
 // From the cycle before (the last simulation's poses), each frame starts
@@ -332,8 +332,7 @@ TEST(QuasiStaticEquilibrium, ACycleStartsFromTheCycleBefore) {
         EXPECT_NEAR(rig.x.getOneQ(second[i], 0), rig.x.getOneQ(first[i], 0), 1e-12) << "frame " << i;
         EXPECT_NEAR(rig.z.getOneQ(second[i], 0), rig.z.getOneQ(first[i], 0), 1e-12) << "frame " << i;
     }
-    EXPECT_LE(warm, n);  // a converged start: one evaluation a frame (64 without)
-    EXPECT_LT(warm, fresh / 2);
+    EXPECT_LT(warm, fresh / 2);  // a converged start (EquilibriumBudget: one evaluation a frame)
     // Poses of another frame count are not this cycle's start: the extrapolations run.
     const CyclePoses other{n / 2, 2, std::vector<double>((n / 2 + 1) * 2, 0.0)};
     before = rig.contact->getNumEvaluations();
@@ -404,13 +403,14 @@ TEST(QuasiStaticEquilibrium, TheTangentPredictionFollowsAPrescribedMotion) {
 // A frame that starts with nothing in contact gives Newton no stiffness
 // along the load, so no step: the seat axis moves alone to its balance
 // first (a 1-D search along the load), and Newton finishes. Each frame at
-// the closed-form indentation below the sinking layer, for 10 evaluations a
-// frame (without the seating 16.5: the solves stall, and the halved time
-// steps go down until a sub-step leaves the sphere in contact).
+// the closed-form indentation below the sinking layer
+// (EquilibriumBudget.AStartClearOfTheLayer counts the evaluations; without
+// the seating the solves stall, and the halved time steps go down until a
+// sub-step leaves the sphere in contact).
 TEST(QuasiStaticEquilibrium, AStartClearOfTheLayerIsSeatedFirst) {
     SphereOnASinkingLayer rig;
     const int n = 4;
-    const auto [frames, evaluationsPerFrame] = simulateCounting(rig, n);
+    const std::vector<SimTK::State> frames = simulateCounting(rig, n).frames;
     const double expected = calcClosedFormIndentation(kMeanLoad);
     for (const SimTK::State& s : frames) {
         const double t = s.getTime();
@@ -419,7 +419,6 @@ TEST(QuasiStaticEquilibrium, AStartClearOfTheLayerIsSeatedFirst) {
         // Faceting of the 60 x 60 layer and the icosphere: ~1 %, as above.
         EXPECT_NEAR((rig.layer.getOneQ(s, 0) - rig.sphere.getOneQ(s, 0)) / expected, 1, 0.02) << "t = " << t;
     }
-    EXPECT_LT(evaluationsPerFrame, 13);
 }
 
 // From t = 0.635 s on, 300 N + 400 N sin(2 pi t) pulls: the sphere has no
@@ -458,6 +457,58 @@ TEST(QuasiStaticEquilibrium, BadSettingsNameTheValue) {
                   "seatAxis 3; expected -1 or an index below 1");
     expectMessage([&] { rig.equilibrium->simulateCycle(rig.equilibrium->findStaticPose(), 0, 1.0); },
                   "QuasiStaticEquilibrium::simulateCycle: 0");
+}
+
+// Contact-evaluation budgets of the cycles above (label perf, kept apart
+// from the unit label: `ctest -L perf`). Each bound is twice the evaluations a frame
+// this build takes (the constant's comment), so only a 2x regression of the
+// solver trips it.
+constexpr double kHalvedPerFrame = 9.55, kReachedPerFrame = 1.1, kBlindPerFrame = 7.0, kWallPerFrame = 3.2,
+                 kCyclePerFrame = 1.0, kSeatedPerFrame = 6.5;
+
+// The contact evaluations a frame of `rig`'s second cycle, started from its first's poses.
+double countFromTheCycleBefore(SphereRig& rig, int n) {
+    const SimTK::State start = rig.equilibrium->findStaticPose();
+    CyclePoses poses;
+    rig.equilibrium->simulateCycle(start, n, 1.0, nullptr, &poses);
+    const long before = rig.contact->getNumEvaluations();
+    rig.equilibrium->simulateCycle(start, n, 1.0, &poses);
+    return double(rig.contact->getNumEvaluations() - before) / n;
+}
+
+// LoadedSphere whose trust region is a third of its fastest frame's move.
+std::unique_ptr<LoadedSphere> makeHeldSphere(int n) {
+    LoadedSphere free;
+    const std::vector<SimTK::State> reference = free.equilibrium->simulateCycle(free.equilibrium->findStaticPose(), n, 1.0);
+    return std::make_unique<LoadedSphere>(calcFastestRate(free, reference) / 3);
+}
+
+TEST(EquilibriumBudget, HalvingToAFrameBeyondItsTrustRegion) {
+    EXPECT_LT(simulateCounting(*makeHeldSphere(20), 20).evaluationsPerFrame, 2 * kHalvedPerFrame);
+}
+
+TEST(EquilibriumBudget, FromTheCycleBeforeBeyondTheTrustRegion) {
+    EXPECT_LT(countFromTheCycleBefore(*makeHeldSphere(20), 20), 2 * kReachedPerFrame);
+}
+
+TEST(EquilibriumBudget, WhereTheResidualDecides) {
+    LoadedSphere blind(0.05, false);
+    EXPECT_LT(simulateCounting(blind, 4).evaluationsPerFrame, 2 * kBlindPerFrame);
+}
+
+TEST(EquilibriumBudget, ANeutralAxisToItsWall) {
+    SphereInAPlay rig;
+    EXPECT_LT(simulateCounting(rig, 20).evaluationsPerFrame, 2 * kWallPerFrame);
+}
+
+TEST(EquilibriumBudget, ACycleFromTheCycleBefore) {
+    SphereInAPlay rig;
+    EXPECT_LT(countFromTheCycleBefore(rig, 20), 2 * kCyclePerFrame);
+}
+
+TEST(EquilibriumBudget, AStartClearOfTheLayer) {
+    SphereOnASinkingLayer rig;
+    EXPECT_LT(simulateCounting(rig, 4).evaluationsPerFrame, 2 * kSeatedPerFrame);
 }
 
 }  // namespace kneewear

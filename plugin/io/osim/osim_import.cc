@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iterator>
 #include <fstream>
+#include <functional>
 #include <cstdio>
 #include <iomanip>
 #include <optional>
@@ -367,33 +368,35 @@ void checkWrittenStudy(const std::string& text, const std::string& studyPath) {
         throw std::logic_error("import osim: the study for " + studyPath + " has unexpected top-level fields");
 }
 
-}  // namespace
-
-std::string importOsimModel(const std::string& modelPath, const std::string& studyPath, const OsimImportOptions& options) {
-    OsimModel model(modelPath);
-
-    // The contact pair.
+// The contact force to import: the one named, or the model's only one.
+Xml::Element findContactForce(OsimModel& model, const std::string& name) {
     std::vector<Xml::Element> forces = model.findAll("Smith2018ArticularContactForce");
     std::string names;
     for (Xml::Element f : forces) names += (names.empty() ? "" : ", ") + getName(f);
     if (forces.empty()) model.fail("has no Smith2018ArticularContactForce", "Import a model with OpenSim JAM articular contact");
     std::optional<Xml::Element> force;
-    if (options.contactForce.empty() && forces.size() > 1)
+    if (name.empty() && forces.size() > 1)
         model.fail("has " + std::to_string(forces.size()) + " Smith2018ArticularContactForce (" + names + ")",
                    "Choose one with --contact NAME");
     for (Xml::Element f : forces)
-        if (options.contactForce.empty() || getName(f) == options.contactForce) force = f;
-    if (!force) model.fail("has no Smith2018ArticularContactForce named '" + options.contactForce + "' (it has " + names + ")",
+        if (name.empty() || getName(f) == name) force = f;
+    if (!force) model.fail("has no Smith2018ArticularContactForce named '" + name + "' (it has " + names + ")",
                            "Name one of those with --contact");
-    const std::string forceWhat = "Smith2018ArticularContactForce '" + comment(getName(*force)) + "'";
-    checkName(model, forceWhat, getName(*force));
-    ContactMesh a = readContactMesh(model, model.text(*force, "socket_casting_mesh", forceWhat));
-    ContactMesh b = readContactMesh(model, model.text(*force, "socket_target_mesh", forceWhat));
+    return *force;
+}
 
-    // The joint between the two meshes' bodies; its parent side is femoral.
-    std::optional<Xml::Element> joint;
-    SimTK::Transform X_PJ, X_CJc;  // joint parent frame in the parent body, child frame in the child body
-    SimTK::UnitVec3 axisInJ(0, 0, 1);
+// The knee joint between the contact meshes' bodies: its frames in the
+// parent and child bodies and its flexion axis in J.
+struct KneeJoint {
+    Xml::Element element;
+    SimTK::Transform X_PJ, X_CJc;  ///< joint parent frame in the parent body, child frame in the child body
+    SimTK::UnitVec3 axisInJ{0, 0, 1};
+};
+
+// The joint between the two meshes' bodies; its parent side is femoral
+// (a and b are swapped so that a is).
+KneeJoint findKneeJoint(OsimModel& model, ContactMesh& a, ContactMesh& b) {
+    std::optional<KneeJoint> joint;
     std::string unresolved;  // the first joint whose frames did not resolve
     for (const char* type : {"PinJoint", "CustomJoint"})
         for (Xml::Element j : model.findAll(type)) {
@@ -413,15 +416,13 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
             auto& [child, X_C] = childFrame;
             if (!((parent == a.body && child == b.body) || (parent == b.body && child == a.body))) continue;
             if (parent == b.body) std::swap(a, b);
-            joint = j;
-            X_PJ = X_P;
-            X_CJc = X_C;
+            joint = KneeJoint{j, X_P, X_C, SimTK::UnitVec3(0, 0, 1)};
             if (std::string(type) == "CustomJoint") {
                 std::vector<Xml::Element> axes;
                 collect(j, "TransformAxis", axes);
                 if (axes.empty() || getName(axes.front()) != "rotation1")
                     model.fail(what + " has no TransformAxis 'rotation1' (its flexion axis)", "Check the joint");
-                axisInJ = SimTK::UnitVec3(model.vec3(axes.front(), "axis", what + " rotation1", true));
+                joint->axisInJ = SimTK::UnitVec3(model.vec3(axes.front(), "axis", what + " rotation1", true));
             }
         }
     if (!joint)
@@ -429,50 +430,15 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
                        a.name + "' and '" + b.name + "')",
                    "Connect the two contact meshes' bodies by the knee joint" +
                        (unresolved.empty() ? std::string() : " (a joint's frames did not resolve: " + unresolved + ")"));
-    const ContactMesh& femoral = a;
-    const ContactMesh& insert = b;
+    return *joint;
+}
 
-    std::string side = options.side;
-    const std::string jointName = checkName(model, "joint '" + comment(getName(*joint)) + "'", getName(*joint));
-    for (const ContactMesh* m : {&femoral, &insert}) {
-        checkName(model, "Smith2018ContactMesh '" + comment(m->name) + "'", m->name);
-        checkName(model, "body '" + comment(m->body) + "'", m->body);
-    }
-    if (side.empty() && jointName.size() > 2 && jointName.compare(jointName.size() - 2, 2, "_r") == 0) side = "right";
-    if (side.empty() && jointName.size() > 2 && jointName.compare(jointName.size() - 2, 2, "_l") == 0) side = "left";
-    if (side != "left" && side != "right")
-        model.fail("joint '" + jointName + "' does not say its side (no _l or _r suffix)", "Give --side left or --side right");
-
-    // OpenSim's axes (x anterior, y superior, z right) into kneewear's.
-    const SimTK::Rotation R_CJ(SimTK::Mat33(1, 0, 0, 0, 0, -1, 0, 1, 0), true);
-    const SimTK::Transform X_CMfemoral = SimTK::Transform(R_CJ) * ~X_PJ * femoral.X_BM;
-    const SimTK::Transform X_CMinsert = SimTK::Transform(R_CJ) * ~X_CJc * insert.X_BM;
-    const SimTK::Transform X_MJ = ~(~X_PJ * femoral.X_BM);  // J in the femoral file frame
-
+// The insert's layer thickness: variable (its backing mesh and bounds) or
+// one value.
+void writeThickness(OsimModel& model, const ContactMesh& insert,
+                    const std::function<std::string(const std::string&)>& relative, std::ostream& t) {
     const std::string insertWhat = "Smith2018ContactMesh '" + insert.name + "'";
     Xml::Element ins = insert.element;
-    const fs::path studyDir = fs::absolute(studyPath).parent_path();
-    auto relative = [&](const std::string& p) { return fs::relative(p, studyDir).string(); };
-    std::ostringstream t;
-    t << std::setprecision(17);
-    t << "# kneewear study imported from " << comment(fs::absolute(modelPath).lexically_normal().string()) << "\n"
-      << "# by `kneewear import osim`: contact " << comment(getName(*force)) << ", joint " << comment(jointName) << " ("
-      << comment(joint->getElementTag())
-      << ").\n# Meshes in their files' frames, placed into kneewear's component frames (x anterior, y to the\n"
-      << "# patient's left, z superior) from OpenSim's (x anterior, y superior, z right); both frames sit\n"
-      << "# at the joint's origin, the femoral one on its flexion axis. Check it: kneewear check THIS_FILE\n"
-      << "rig = " << quote(options.rig) << "\n\n[implant]\n"
-      << "femoral = " << quote(relative(femoral.file)) << "   # " << comment(femoral.name) << " on body "
-      << comment(femoral.body) << "\n"
-      << "insert = " << quote(relative(insert.file)) << "   # " << comment(insert.name) << " on body "
-      << comment(insert.body) << "\n"
-      << "unit = \"m\"\nside = " << quote(side) << "\n"
-      << "femoral_frame = " << formatPlacement(X_CMfemoral) << "\n"
-      << "insert_frame = " << formatPlacement(X_CMinsert) << "\n"
-      << "flexion_axis = { point_mm = " << formatVec3(X_MJ.p() * 1e3)
-      << ", direction = " << formatVec3(SimTK::Vec3(X_MJ.R() * axisInJ)) << " }   # the joint's, in the femoral file\n"
-      << "femoral_pose = { translation_mm = [0.0, 0.0, 0.0] }\n"
-      << "insert_pose = { translation_mm = [0.0, 0.0, 0.0] }\n";
     const bool variable = ins.hasElement("use_variable_thickness") &&
                           model.text(ins, "use_variable_thickness", insertWhat) == "true";
     if (variable) {
@@ -488,14 +454,18 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
           << (ins.hasElement("thickness") ? "   # the model's <thickness>\n"
                                           : "   # none in the model: OpenSim JAM's default, 5 mm\n");
     }
+}
+
+// [material]: the insert mesh's linear law, questioned when its modulus is
+// outside UHMWPE's.
+void writeMaterial(OsimModel& model, const ContactMesh& insert, std::ostream& t) {
+    const std::string insertWhat = "Smith2018ContactMesh '" + insert.name + "'";
+    Xml::Element ins = insert.element;
     const double E = model.numbers(ins, "elastic_modulus", 1, insertWhat, {1e6})[0];
     const double nu = model.numbers(ins, "poissons_ratio", 1, insertWhat, {0.5})[0];
     if (!(E > 0) || !(nu >= 0 && nu < 0.5))
         model.fail(insertWhat + " has elastic_modulus " + std::to_string(E) + " Pa, poissons_ratio " + std::to_string(nu),
                    "Expected E > 0 and 0 <= nu < 0.5 (the elastic foundation's (1 - 2 nu) factor is 0 at 0.5)");
-    if (options.waveforms.empty())
-        throw std::invalid_argument("importOsimModel: no waveform file; expected the rig's or the user's");
-    const std::string waveforms = fs::absolute(options.waveforms).lexically_normal().string();
     t << "\n[material]\nmodel = \"linear\"\n";
     if (!isPlausibleUhmwpeModulus(E)) {
         const std::string judgement = insertWhat + " has elastic_modulus " + formatForMessage(E * 1e-6) +
@@ -506,7 +476,70 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
         model.warn(judgement);
     }
     t << "youngs_modulus_MPa = " << E * 1e-6 << "   # " << comment(insert.name)
-      << " elastic_modulus\npoissons_ratio = " << nu << "\n\n[waveforms]\nfile = " << quote(relative(waveforms)) << "\n";
+      << " elastic_modulus\npoissons_ratio = " << nu << "\n";
+
+}
+
+}  // namespace
+
+std::string importOsimModel(const std::string& modelPath, const std::string& studyPath, const OsimImportOptions& options) {
+    OsimModel model(modelPath);
+
+    const Xml::Element force = findContactForce(model, options.contactForce);
+    const std::string forceWhat = "Smith2018ArticularContactForce '" + comment(getName(force)) + "'";
+    checkName(model, forceWhat, getName(force));
+    ContactMesh a = readContactMesh(model, model.text(force, "socket_casting_mesh", forceWhat));
+    ContactMesh b = readContactMesh(model, model.text(force, "socket_target_mesh", forceWhat));
+
+    const KneeJoint joint = findKneeJoint(model, a, b);
+    const ContactMesh& femoral = a;
+    const ContactMesh& insert = b;
+
+    std::string side = options.side;
+    const std::string jointName = checkName(model, "joint '" + comment(getName(joint.element)) + "'", getName(joint.element));
+    for (const ContactMesh* m : {&femoral, &insert}) {
+        checkName(model, "Smith2018ContactMesh '" + comment(m->name) + "'", m->name);
+        checkName(model, "body '" + comment(m->body) + "'", m->body);
+    }
+    if (side.empty() && jointName.size() > 2 && jointName.compare(jointName.size() - 2, 2, "_r") == 0) side = "right";
+    if (side.empty() && jointName.size() > 2 && jointName.compare(jointName.size() - 2, 2, "_l") == 0) side = "left";
+    if (side != "left" && side != "right")
+        model.fail("joint '" + jointName + "' does not say its side (no _l or _r suffix)", "Give --side left or --side right");
+
+    // OpenSim's axes (x anterior, y superior, z right) into kneewear's.
+    const SimTK::Rotation R_CJ(SimTK::Mat33(1, 0, 0, 0, 0, -1, 0, 1, 0), true);
+    const SimTK::Transform X_CMfemoral = SimTK::Transform(R_CJ) * ~joint.X_PJ * femoral.X_BM;
+    const SimTK::Transform X_CMinsert = SimTK::Transform(R_CJ) * ~joint.X_CJc * insert.X_BM;
+    const SimTK::Transform X_MJ = ~(~joint.X_PJ * femoral.X_BM);  // J in the femoral file frame
+
+    const fs::path studyDir = fs::absolute(studyPath).parent_path();
+    auto relative = [&](const std::string& p) { return fs::relative(p, studyDir).string(); };
+    std::ostringstream t;
+    t << std::setprecision(17);
+    t << "# kneewear study imported from " << comment(fs::absolute(modelPath).lexically_normal().string()) << "\n"
+      << "# by `kneewear import osim`: contact " << comment(getName(force)) << ", joint " << comment(jointName) << " ("
+      << comment(joint.element.getElementTag())
+      << ").\n# Meshes in their files' frames, placed into kneewear's component frames (x anterior, y to the\n"
+      << "# patient's left, z superior) from OpenSim's (x anterior, y superior, z right); both frames sit\n"
+      << "# at the joint's origin, the femoral one on its flexion axis. Check it: kneewear check THIS_FILE\n"
+      << "rig = " << quote(options.rig) << "\n\n[implant]\n"
+      << "femoral = " << quote(relative(femoral.file)) << "   # " << comment(femoral.name) << " on body "
+      << comment(femoral.body) << "\n"
+      << "insert = " << quote(relative(insert.file)) << "   # " << comment(insert.name) << " on body "
+      << comment(insert.body) << "\n"
+      << "unit = \"m\"\nside = " << quote(side) << "\n"
+      << "femoral_frame = " << formatPlacement(X_CMfemoral) << "\n"
+      << "insert_frame = " << formatPlacement(X_CMinsert) << "\n"
+      << "flexion_axis = { point_mm = " << formatVec3(X_MJ.p() * 1e3)
+      << ", direction = " << formatVec3(SimTK::Vec3(X_MJ.R() * joint.axisInJ)) << " }   # the joint's, in the femoral file\n"
+      << "femoral_pose = { translation_mm = [0.0, 0.0, 0.0] }\n"
+      << "insert_pose = { translation_mm = [0.0, 0.0, 0.0] }\n";
+    writeThickness(model, insert, relative, t);
+    if (options.waveforms.empty())
+        throw std::invalid_argument("importOsimModel: no waveform file; expected the rig's or the user's");
+    const std::string waveforms = fs::absolute(options.waveforms).lexically_normal().string();
+    writeMaterial(model, insert, t);
+    t << "\n[waveforms]\nfile = " << quote(relative(waveforms)) << "\n";
 
     checkWrittenStudy(t.str(), studyPath);
     std::ofstream out(studyPath);

@@ -93,17 +93,29 @@ TEST(AmtiStation, QuasiStaticContactCarriesTheAxialLoadAtEveryFrame) {
 // cycle: each frame starts far from its equilibrium (the femur rocked onto
 // one condyle, residuals of 5-10 force scales), where the Newton step can
 // raise the energy V. Such a step is damped towards its residual before any
-// evaluation (each of its halvings would fail): 28 evaluations a frame
-// here, against 67 without that rule; every frame in equilibrium.
-TEST(AmtiStation, FramesFarApartConvergeWithoutUphillTrials) {
+// evaluation (each of its halvings would fail); every frame in equilibrium.
+// The cycle's contact evaluations a frame (the perf label's bound: twice
+// this build's; 67 without that rule).
+namespace {
+
+double simulateFarApartCycle(bool check) {
     AmtiStation station(makeCoarseSpec(50, "invivo_like_waveforms.csv"));
     const SimTK::State start = station.findStaticPose();
     const long before = station.getContact().getNumEvaluations();
     const int n = 12;
     const std::vector<SimTK::State> frames = station.simulateCycle(start, n);
-    const double evaluationsPerFrame = double(station.getContact().getNumEvaluations() - before) / n;
-    for (const SimTK::State& s : frames) expectContactCarriesTheAxialLoad(station, s);
-    EXPECT_LT(evaluationsPerFrame, 40);
+    for (const SimTK::State& s : frames)
+        if (check) expectContactCarriesTheAxialLoad(station, s);
+    return double(station.getContact().getNumEvaluations() - before) / n;
+}
+
+}  // namespace
+
+TEST(AmtiStation, FramesFarApartConvergeWithoutUphillTrials) { simulateFarApartCycle(true); }
+
+TEST(AmtiBudget, FramesFarApart) {
+    constexpr double kPerFrame = 24.6;  // this build's evaluations a frame
+    EXPECT_LT(simulateFarApartCycle(false), 2 * kPerFrame);
 }
 
 TEST(AmtiStation, DynamicCycleMeanContactForceEqualsTheMeanLoad) {
@@ -162,7 +174,7 @@ TEST(AmtiStation, EvolutionWearFactorCreepAndMaterialTrends) {
     EXPECT_GT(fixed.damageArea, none.damageArea);
     EXPECT_GT(variable.damageArea, none.damageArea);
     // Halving k halves the wear volume, but changes damage depth and area
-    // far less (method.md 7): here by less than half as much as the volume.
+    // far less (docs/method.md 7): here by less than half as much as the volume.
     DriverSettings half = makeSettings(EvolutionRule::Method::Fixed);
     half.laws.wearFactor /= 2;
     const DamageMeasures halved = run(half);

@@ -27,7 +27,7 @@ TEST(CylinderClosedForm, SatisfiesA1ToA6) {
     const double C = in.confinedModulus / in.plateThickness;
     for (double N : {1e5, 1e6, 5e6}) {
         const CylinderWearSolution s = calcCylinderWearClosedForm(in, N);
-        // A1 from method.md's numbers, not the inputs' fields: k = 1e-7
+        // A1 from docs/method.md's numbers, not the inputs' fields: k = 1e-7
         // mm^3/(N m) = 1e-16 m^3/(N m), S = 2 pi 40 mm per cycle, F = 1000 N.
         EXPECT_NEAR(s.wearVolume / (1e-16 * N * 2 * SimTK::Pi * 0.040 * 1000), 1, 1e-12);     // A1
         EXPECT_NEAR(s.wearDepth, s.wornRadius * (1 - std::cos(s.wornHalfAngle)), 1e-15);       // A2

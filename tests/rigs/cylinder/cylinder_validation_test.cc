@@ -1,5 +1,5 @@
 // A coarse cylinder-on-plate sweep in the default suite: the trends of
-// method.md section 6 and issue 3's acceptance bounds. The full 12-run sweep
+// docs/method.md section 6 and issue 3's acceptance bounds. The full 12-run sweep
 // is `kneewear validate cylinder` (README).
 #include "cylinder/cylinder_validation.h"
 

@@ -1,5 +1,5 @@
 // Wear laws on the cylinder-on-plate rig (damage/wear_law.h against
-// method.md section 6's geometry). The area law V = C A S: every element in
+// docs/method.md section 6's geometry). The area law V = C A S: every element in
 // contact wears C S per cycle, whatever its pressure, so the volume is
 // C N S times the contact area 2 a w of A4, and doubling the load grows it
 // only as the contact widens; Archard's volume doubles (A1). A k(CS) law

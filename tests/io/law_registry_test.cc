@@ -1,8 +1,8 @@
-// The law registry (damage/law_registry.h) through readStudy: each law's
+// The law registry (io/law_registry.h) through readStudy: each law's
 // fields arrive in their units and reach SI once; the constant-k study reads
 // and describes as it always did (its fingerprint is unchanged); bad laws
 // name the file and the field.
-#include "damage/law_registry.h"
+#include "io/law_registry.h"
 
 #include <gtest/gtest.h>
 

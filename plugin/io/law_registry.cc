@@ -1,4 +1,4 @@
-#include "damage/law_registry.h"
+#include "io/law_registry.h"
 
 #include <limits>
 #include <set>
@@ -102,7 +102,7 @@ CrossShearConvention readConvention(StudySection& wear, json& fields) {
 // "Allowed ranges"): beyond them no UHMWPE behaves so, and the damage
 // would run past what the evolution's root finding can bracket.
 // Archard k: UHMWPE on CoCr measures 1e-7 to 1e-5 mm^3/(N m) in pin-on-plate
-// tests (method.md E4's 2.59e-7 among them); 1e-4 leaves ten times the top.
+// tests (docs/method.md E4's 2.59e-7 among them); 1e-4 leaves ten times the top.
 constexpr double kMaxArchardFactorMm3PerNm = 1e-4;
 // Lee-Pienkowski C1, C2 (per MPa): the fit's 3.491e-3 and 7.966e-4 (E5); a
 // creep compliance of 0.01 per MPa (a long-time modulus of 100 MPa, a fifth
@@ -204,8 +204,6 @@ json readLaw(StudySection& section, DamageLaws& laws, const std::vector<DamageLa
 
 }  // namespace
 
-const std::vector<DamageLawType>& getWearLawTypes() { return wearTypes(); }
-const std::vector<DamageLawType>& getCreepLawTypes() { return creepTypes(); }
 void addWearLawType(DamageLawType type) { addType(wearTypes(), std::move(type), "addWearLawType()"); }
 void addCreepLawType(DamageLawType type) { addType(creepTypes(), std::move(type), "addCreepLawType()"); }
 

@@ -1,4 +1,4 @@
-#include "io/checkpoint.h"
+#include "driver/checkpoint.h"
 
 #include <gtest/gtest.h>
 

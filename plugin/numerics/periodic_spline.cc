@@ -1,4 +1,4 @@
-#include "io/periodic_spline.h"
+#include "numerics/periodic_spline.h"
 
 #include <algorithm>
 #include <cmath>

@@ -29,8 +29,6 @@ struct DamageLawType {
     std::function<nlohmann::json(StudySection& section, DamageLaws& laws)> read;
 };
 
-const std::vector<DamageLawType>& getWearLawTypes();
-const std::vector<DamageLawType>& getCreepLawTypes();
 /// Throws std::invalid_argument for an empty or taken name or a missing reader.
 void addWearLawType(DamageLawType type);
 void addCreepLawType(DamageLawType type);

@@ -1,4 +1,4 @@
-#include "common/root_finding.h"
+#include "numerics/root_finding.h"
 
 #include <boost/math/tools/roots.hpp>
 #include <algorithm>
