@@ -88,6 +88,7 @@ add_test(NAME vtp_reads_back_in_vtk
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(vtp_reads_back_in_vtk PROPERTIES LABELS unit ENVIRONMENT "KNEEWEAR_TEST_ROOT=${CMAKE_CURRENT_BINARY_DIR}/tmp/vtp_reads_back_in_vtk")
 kneewear_add_test(elastic_foundation_contact_test contact/elastic_foundation_contact_test.cc)
+kneewear_add_test(element_response_test contact/element_response_test.cc)
 # The test's counting operator new and delete (malloc and free) trip GCC's
 # -Wmismatched-new-delete where they are inlined: a false positive.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

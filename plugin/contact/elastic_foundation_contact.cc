@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "common/fork_join.h"
+#include "contact/element_response.h"
 #include "mesh/triangle_bvh.h"
 
 namespace kneewear {
@@ -612,49 +613,17 @@ ElementContact ElasticFoundationContact::Impl::calcElementContact(int e, const R
     c.deflection = -hit.t;
     const double h = m_params.thickness[e];
     const double delta = m_params.damage ? m_params.damage->getDamageDepths()[e] : 0.0;
-    const double d = c.deflection;
     const SimTK::Vec3 n_G = k.X_GB.R() * SimTK::Vec3(m_layer.normals[e]);
     c.contactPointInG = k.X_GB * m_layer.centroids[e] + hit.t * n_G;
     c.layerNormalInG = n_G;
-    // Slip is tangent to the rigid surface: in contact the layer is pressed
-    // into the rigid shape, so the interface is the rigid surface.
-    const SimTK::Vec3 nRigid_G = k.X_GA.R() * SimTK::Vec3(m_rigid.normals[hit.triangle]);
-    c.rigidNormalInG = nRigid_G;
-    if (d <= delta) return c;
-
-    const FoundationMaterial& mat = m_params.material;
-    const double strain = calcLayerStrain(d, delta, h);
-    const double pElastic = calcPressureFromLayerStrain(mat, strain);
-    double p = pElastic;
+    c.rigidNormalInG = k.X_GA.R() * SimTK::Vec3(m_rigid.normals[hit.triangle]);
+    if (c.deflection <= delta) return c;
     const SimTK::Vec3& p_GQ = c.contactPointInG;
     const SimTK::Vec3 v_GQA = k.V_GA[1] + SimTK::cross(k.V_GA[0], p_GQ - k.X_GA.p());
     const SimTK::Vec3 v_GQB = k.V_GB[1] + SimTK::cross(k.V_GB[0], p_GQ - k.X_GB.p());
-    const SimTK::Vec3 v_rel = v_GQA - v_GQB;
-    const double v_n = SimTK::dot(v_rel, n_G);
-    const SimTK::Vec3 v_t = v_rel - SimTK::dot(v_rel, nRigid_G) * nRigid_G;
-    // dp/dd = (dp/ds) / (h - delta), dp/ds = E_t(p) / c (the confined law);
-    // damping scales it as it scales p.
-    double slope = calcTangentModulus(mat, p) /
-                   (calcConfinementFactor(mat.poissonsRatio) * (h - delta));
-    if (m_params.dampingCoefficient > 0) {
-        const double scale = 1 - m_params.dampingCoefficient * v_n;
-        p = std::max(0.0, p * scale);
-        slope *= scale;
-    }
-    if (p <= 0) return c;
-    c.normalStiffness = slope * m_layer.areas[e];
-
-    const double area = m_layer.areas[e];
-    SimTK::Vec3 F = -p * area * n_G;
-    const double speed = v_t.norm();
-    if (m_params.frictionCoefficient > 0 && speed > 0)
-        F += (m_params.frictionCoefficient * p * area *
-              std::tanh(speed / m_params.frictionTransitionSpeed) / speed) *
-             v_t;
-    c.pressure = p;
-    c.slipVelocityInB = ~k.X_GB.R() * v_t;
-    c.forceOnLayerInG = F;
-    c.strainEnergy = calcStrainEnergyDensityAtPressure(mat, pElastic) * area * (h - delta);
+    const ElementLaw law{m_params.material, m_params.dampingCoefficient, m_params.frictionCoefficient,
+                         m_params.frictionTransitionSpeed};
+    calcElementResponse(law, m_layer.areas[e], h, delta, v_GQA - v_GQB, ~k.X_GB.R(), c);
     return c;
 }
 
