@@ -19,28 +19,21 @@ namespace kneewear {
 namespace {
 
 // Layer subtrees the threads share out, each a traversal from the rigid
-// tree's root: about one per 800 elements, and at least four per thread so
-// that largest-first spreads the contact evenly. Against 64 for every mesh
-// (`kneewear bench cycle`, least of four, one/two threads): a flat-on-flat
-// cycle 0.211/0.136 -> 0.204/0.128 s (16 subtrees; one evaluation at the
-// peak-load frame on two threads 149 -> 119 us), the coarse insert's
-// 0.075/0.045 -> 0.044/0.029 s (8), the fine one's the same (75); 200, 400
-// and 1600 elements a subtree were no better.
+// tree's root: about one per 800 elements (each traversal from the root
+// costs; too few leave a thread idle), and at least four per thread so that
+// largest-first spreads the contact evenly (docs/decisions.md: a fixed 64).
 int calcNumLayerSubtrees(int numElements, int numThreads) {
     return std::max(numElements / 800, 4 * numThreads);
 }
 
 // Below this many elements in reach (at the previous evaluation) one thread
 // is faster: the hand-off and the second cache outweigh the split work
-// (`kneewear bench contact`: at 26 elements in contact two threads were
-// slower, at 108 faster).
+// (docs/benchmarks.md, the smallest sphere).
 constexpr int kMinElementsInReachForThreads = 64;
 
 // Rays per leaf of the layer tree. A gather's cost is mostly the dual
-// traversal's pair visits, not the ray tests in the leaves: with leaves of 4
-// rays and 4 triangles a flat-on-flat cycle took 0.30 s, with 12 and 12
-// 0.23 s, the default's 0.097 and 0.093 s (`kneewear bench cycle`, least of
-// five; 8, 16, 24 and 32 were no better).
+// traversal's pair visits, not the ray tests in the leaves, so leaves hold
+// more than a few (docs/decisions.md: leaves of 4).
 constexpr int kMaxSegmentsPerLeaf = 12;
 
 // How far (m) A may move relative to B, at any point of a layer subtree's
