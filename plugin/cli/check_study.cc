@@ -58,6 +58,15 @@ int runCheckReport(const std::string& studyPath, const std::vector<std::string>&
                 out << "femoral_pose.seat = true would place the femoral frame at translation_mm = [" << (*t)[0] * 1e3
                     << ", " << (*t)[1] * 1e3 << ", " << (*t)[2] * 1e3 << "]\n";
         }
+        if (const auto& m = check.insertMounting) {
+            const double deg = 180 / SimTK::Pi;
+            out << "insert on the machine: tibial axes " << m->axesAboveSurface * 1e3
+                << " mm above its articular surface";
+            if (m->sagittalTilt)
+                out << ", underside tilted " << *m->sagittalTilt * deg << " deg sagittal, " << *m->frontalTilt * deg
+                    << " deg frontal";
+            out << '\n';
+        }
         if (check.staticPoseError.empty()) {
             out << "static pose: contact force " << check.totalForce << " N\n";
             for (const RegionCheck& r : check.regions)

@@ -80,7 +80,44 @@ std::optional<ZeroPoseGap> calcZeroPoseGapOf(const Rig& rig, double* rigidZ) {
     }
 }
 
+// Warnings of a mounting a simulator would not have.
+void warnOfMounting(const InsertMounting& m, std::vector<std::string>& warnings) {
+    const double deg = 180 / SimTK::Pi;
+    for (const auto& [tilt, plane] : {std::pair{m.sagittalTilt, "sagittal"}, std::pair{m.frontalTilt, "frontal"}})
+        if (tilt && std::abs(*tilt) * deg > kMaxInsertTiltDeg)
+            warnings.push_back("the insert's underside is tilted " + formatNumber(*tilt * deg) + " deg (" + plane +
+                               ") from the machine's horizontal: a simulator mounts its tray square; if the tilt "
+                               "is the model's surgical alignment carried over, set insert_frame so the underside "
+                               "lies flat (or give it in insert_pose on purpose)");
+    if (std::abs(m.axesAboveSurface) > kMaxAxesFromSurface)
+        warnings.push_back("the tibial axes (IE, VV) meet " + formatNumber(m.axesAboveSurface * 1e3) +
+                           " mm above the insert's articular surface (negative: below): the insert turns about a "
+                           "point far from its contact, which a simulator's axes are not; move the insert frame's "
+                           "origin (insert_frame.origin_mm) to where the machine's axes meet");
+}
+
 }  // namespace
+
+InsertMounting calcInsertMounting(const SurfaceMesh& insertInI, const SurfaceMesh& undersideInI,
+                                  const SimTK::Transform& X_GI0) {
+    InsertMounting m;
+    SimTK::Vec3 down(0);  // area-weighted normal of the faces that face down, in G
+    for (int e = 0; e < undersideInI.getNumElements(); ++e) {
+        const SimTK::Vec3 n_G = X_GI0.R() * SimTK::Vec3(undersideInI.normals[e]);
+        if (n_G[2] < -0.9) down += undersideInI.areas[e] * n_G;
+    }
+    if (down.norm() > 0) {
+        m.sagittalTilt = std::atan2(down[0], -down[2]);
+        m.frontalTilt = std::atan2(down[1], -down[2]);
+    }
+    std::vector<double> z;
+    for (const SimTK::Vec3& c : insertInI.centroids) z.push_back((X_GI0 * c)[2]);
+    if (!z.empty()) {
+        std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+        m.axesAboveSurface = X_GI0.p()[2] - z[z.size() / 2];
+    }
+    return m;
+}
 
 StudyCheck checkStudy(const Study& study, Rig& rig, const std::vector<std::string>& makeWarnings,
                       const std::string& outDir, bool skipFigure, std::chrono::steady_clock::time_point start) {
@@ -113,6 +150,17 @@ StudyCheck checkStudy(const Study& study, Rig& rig, const std::vector<std::strin
         SimTK::Vec3 seat = study.femoralPose.p();
         seat[2] -= check.zeroPoseGap->least;
         check.seatTranslation = seat;
+    }
+    if (!study.insertMesh.empty()) {
+        const SimTK::System& system = contact.getLayerBody().getMatterSubsystem().getSystem();
+        SimTK::State zero = system.getDefaultState();
+        system.realize(zero, SimTK::Stage::Position);
+        const SurfaceMesh underside =
+            study.backingMesh.empty() || study.thickness ? SurfaceMesh{}
+                                                         : loadPlacedSurfaceMesh(study.backingMesh, study.insertPlacement);
+        check.insertMounting =
+            calcInsertMounting(contact.getLayerSurface(), underside, contact.getLayerBody().getBodyTransform(zero));
+        warnOfMounting(*check.insertMounting, check.warnings);
     }
 
     std::optional<SimTK::State> pose;
@@ -175,6 +223,12 @@ std::string describeStudyCheck(const StudyCheck& c) {
         j["zero_pose_gap_mm"] = gaps;
     }
     if (const auto& t = c.seatTranslation) j["seat_translation_mm"] = {(*t)[0] * 1e3, (*t)[1] * 1e3, (*t)[2] * 1e3};
+    if (const auto& m = c.insertMounting) {
+        const double deg = 180 / SimTK::Pi;
+        j["insert_mounting"] = {{"sagittal_tilt_deg", m->sagittalTilt ? json(*m->sagittalTilt * deg) : json(nullptr)},
+                                {"frontal_tilt_deg", m->frontalTilt ? json(*m->frontalTilt * deg) : json(nullptr)},
+                                {"tibial_axes_above_surface_mm", m->axesAboveSurface * 1e3}};
+    }
     if (const auto& a = c.givenFlexionAxis) {
         const SimTK::Vec3 p = a->point * 1e3, d = a->direction;
         j["flexion_axis"] = {{"given", true},

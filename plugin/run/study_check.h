@@ -31,6 +31,26 @@ struct RegionCheck {
     int numInContact = 0;
 };
 
+/// The insert on the machine at its zero pose. Tilts (rad) of the
+/// underside's mean downward normal from the machine's -z: sagittal about
+/// y (positive: the underside's normal leans anterior, a posterior slope of
+/// the articular surface), frontal about x. The tibial axes (IE, VV) meet at
+/// the insert frame's origin; `axesAboveSurface` (m) is that origin's height
+/// above the articular surface's median height.
+struct InsertMounting {
+    std::optional<double> sagittalTilt, frontalTilt;  ///< none without an underside facing down
+    double axesAboveSurface = 0;
+};
+
+/// Limits beyond which check warns: a tilt over 1 deg, axes over 25 mm
+/// from the articular surface.
+constexpr double kMaxInsertTiltDeg = 1.0, kMaxAxesFromSurface = 0.025;  // deg, m
+
+/// The mounting of `insertInI` (articular surface) and `undersideInI` (the
+/// backing or closed solid; empty: none) placed at X_GI0.
+InsertMounting calcInsertMounting(const SurfaceMesh& insertInI, const SurfaceMesh& undersideInI,
+                                  const SimTK::Transform& X_GI0);
+
 struct StudyCheck {
     std::vector<RegionCheck> regions;       ///< the rig's regions, static pose
     double totalForce = 0;                  ///< N
@@ -46,6 +66,10 @@ struct StudyCheck {
     /// The femoral_pose.translation_mm that seat = true would use (m): the
     /// study's, its z lowered by the least gap. Knee rigs (they read [implant]).
     std::optional<SimTK::Vec3> seatTranslation;
+    /// How the insert sits on the machine (knee studies): its underside's
+    /// tilt from the machine's horizontal and the tibial axes' height above
+    /// its articular surface (calcInsertMounting).
+    std::optional<InsertMounting> insertMounting;
     std::vector<std::string> warnings;
     double wallSeconds = 0;
 };

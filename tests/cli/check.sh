@@ -61,4 +61,22 @@ none, given = (json.load(open(f)) for f in sys.argv[1:])
 assert "nowhere.toml" in none["error"], none
 assert given["flexion_axis"]["given"] and given["flexion_axis"]["direction"] == [0.0, 1.0, 0.0], given["flexion_axis"]
 PY
+# How the insert sits on the machine: the default square, its axes 8-9 mm
+# below the articular surface; tilted 3 deg on its fixture (insert_pose)
+# and lowered 40 mm in its frame (insert_frame.origin_mm), both are warned of.
+"$kneewear" check --json --no-figures --out tilted --set 'implant.insert_pose={ rotation_deg = [0.0, 3.0, 0.0] }' \
+  --set 'implant.insert_frame={ origin_mm = [0.0, 0.0, 40.0] }' > tilted.json || true
+python3 - default.json tilted.json <<'PY'
+import json, sys
+d, t = (json.load(open(f)) for f in sys.argv[1:])
+m = d["insert_mounting"]
+assert abs(m["sagittal_tilt_deg"]) < 1e-9 and abs(m["frontal_tilt_deg"]) < 1e-9, m
+assert -10 < m["tibial_axes_above_surface_mm"] < -6, m
+assert not [w for w in d["warnings"] if "insert" in w], d["warnings"]
+m = t["insert_mounting"]
+assert abs(m["sagittal_tilt_deg"] - 3) < 1e-6 or abs(m["sagittal_tilt_deg"] + 3) < 1e-6, m
+assert 25 < m["tibial_axes_above_surface_mm"] < 40, m
+assert any("tilted" in w and "sagittal" in w for w in t["warnings"]), t["warnings"]
+assert any("tibial axes" in w for w in t["warnings"]), t["warnings"]
+PY
 echo "check.sh: ok"

@@ -252,6 +252,67 @@ TEST(OsimImport, AModelInTheJamLayoutImportsAsThePlainOne) {
     EXPECT_EQ(placementLines(dir + "/jam.toml"), placementLines(dir + "/plain.toml"));
 }
 
+// A CustomJoint whose default coordinates move the tibia 8 mm along y and
+// -9.6 mm along z of the joint's parent frame (and whose default flexion of
+// 0.3 rad the machine replaces): the child offset frame is moved back by
+// as much, so applied defaults put the insert where the PinJoint model has
+// it, and unapplied ones 12.5 mm away.
+TEST(OsimImport, ACustomJointsDefaultCoordinatesPlaceTheInsert) {
+    const std::string dir = getTestDirectory() + "/custom";
+    importOsimModel(writeModel(dir + "/pin"), dir + "/pin.toml", makeOptions());
+    const std::string model = writeModel(dir + "/custom");
+    const SimTK::Vec3 p_d(0, 0.008, -0.0096);  // the defaults' translation in the parent joint frame (m)
+    const SimTK::Vec3 childP = kChildP + makeTransform(kChildA, kChildP).R() * p_d;
+    editFile(model, "<translation>" + xyz(kChildP) + "</translation>", "<translation>" + xyz(childP) + "</translation>");
+    const auto axis = [](const std::string& name, const std::string& coordinate, const std::string& direction) {
+        const std::string function = coordinate.empty()
+                                         ? "<Constant name=\"function\"><value>0</value></Constant>"
+                                         : "<LinearFunction name=\"function\"><coefficients> 1 0</coefficients></LinearFunction>";
+        return "<TransformAxis name=\"" + name + "\"><coordinates>" + coordinate + "</coordinates><axis>" + direction +
+               "</axis>" + function + "</TransformAxis>";
+    };
+    editFile(model, "<PinJoint name=\"knee_r\">",
+             "<CustomJoint name=\"knee_r\"><coordinates>"
+             "<Coordinate name=\"knee_flex_r\"><default_value>0.3</default_value></Coordinate>"
+             "<Coordinate name=\"knee_ty_r\"><default_value>0.008</default_value></Coordinate>"
+             "<Coordinate name=\"knee_tz_r\"><default_value>-0.0096</default_value></Coordinate></coordinates>"
+             "<SpatialTransform>" + axis("rotation1", "knee_flex_r", "0 0 1") + axis("rotation2", "", "1 0 0") +
+                 axis("rotation3", "", "0 1 0") + axis("translation1", "", "1 0 0") +
+                 axis("translation2", "knee_ty_r", "0 1 0") + axis("translation3", "knee_tz_r", "0 0 1") +
+                 "</SpatialTransform>");
+    editFile(model, "</PinJoint>", "</CustomJoint>");
+    importOsimModel(model, dir + "/custom.toml", makeOptions());
+    const KneeImplant pin = loadKneeImplant(readStudy(dir + "/pin.toml"));
+    const KneeImplant custom = loadKneeImplant(readStudy(dir + "/custom.toml"));
+    double insert = 0, femoral = 0;
+    for (int e = 0; e < pin.insertInI.getNumElements(); ++e)
+        insert = std::max(insert, (pin.insertInI.centroids[e] - custom.insertInI.centroids[e]).norm());
+    for (int e = 0; e < pin.femoralInF.getNumElements(); ++e)
+        femoral = std::max(femoral, (pin.femoralInF.centroids[e] - custom.femoralInF.centroids[e]).norm());
+    EXPECT_LT(insert, 1e-7);  // float metres in the files
+    EXPECT_LT(femoral, 1e-7);
+    std::ifstream text(dir + "/custom.toml");
+    const std::string study((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());
+    EXPECT_NE(study.find("translation2 8 mm; translation3 -9.6 mm;"), std::string::npos) << study;
+    EXPECT_NE(study.find("(flexion) 17.1887 deg not applied"), std::string::npos) << study;
+    EXPECT_NE(study.find("seat = true"), std::string::npos);
+}
+
+// A TransformAxis whose function kneewear cannot evaluate is refused by name.
+TEST(OsimImport, AKneeAxisItCannotEvaluateIsRefused) {
+    const std::string dir = getTestDirectory() + "/spline";
+    const std::string model = writeModel(dir);
+    editFile(model, "<PinJoint name=\"knee_r\">",
+             "<CustomJoint name=\"knee_r\"><coordinates><Coordinate name=\"knee_flex_r\"/></coordinates><SpatialTransform>"
+             "<TransformAxis name=\"rotation1\"><coordinates>knee_flex_r</coordinates><axis>0 0 1</axis>"
+             "<LinearFunction name=\"function\"><coefficients> 1 0</coefficients></LinearFunction></TransformAxis>"
+             "<TransformAxis name=\"translation1\"><coordinates>knee_flex_r</coordinates><axis>1 0 0</axis>"
+             "<SimmSpline name=\"function\"><x>0 1</x><y>0 1</y></SimmSpline></TransformAxis></SpatialTransform>");
+    editFile(model, "</PinJoint>", "</CustomJoint>");
+    expectInputError([&] { importOsimModel(model, dir + "/s.toml", makeOptions()); },
+                     {"knee.osim", "translation1", "SimmSpline", "LinearFunction and Constant"});
+}
+
 // Issue 36.11: an .osim nested deeper than any model is refused before the
 // XML reader (which recurses per level) sees it.
 TEST(OsimImport, AModelNestedTooDeepIsRefusedUnread) {

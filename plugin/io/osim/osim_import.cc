@@ -391,7 +391,72 @@ struct KneeJoint {
     Xml::Element element;
     SimTK::Transform X_PJ, X_CJc;  ///< joint parent frame in the parent body, child frame in the child body
     SimTK::UnitVec3 axisInJ{0, 0, 1};
+    SimTK::Transform X_JJc;        ///< the child frame in the parent's at the default coordinates, flexion zero
+    std::string defaults;          ///< what of the default coordinates was applied, for the study's comments
 };
+
+// A CustomJoint's TransformAxis value at its coordinate's default value:
+// LinearFunction (slope, intercept) or Constant; others are refused.
+double evaluateTransformAxis(OsimModel& model, Xml::Element joint, Xml::Element axis, const std::string& what) {
+    std::string coordinate;
+    if (axis.hasElement("coordinates")) {
+        std::istringstream names(axis.getRequiredElementValue("coordinates"));
+        names >> coordinate;
+    }
+    double q = 0;
+    if (!coordinate.empty()) {
+        std::vector<Xml::Element> coordinates;
+        collect(joint, "Coordinate", coordinates);
+        const auto found = std::find_if(coordinates.begin(), coordinates.end(),
+                                        [&](Xml::Element e) { return getName(e) == coordinate; });
+        if (found == coordinates.end())
+            model.fail(what + " names coordinate '" + comment(coordinate) + "', which the joint does not have",
+                       "Check the joint's <coordinates>");
+        q = model.numbers(*found, "default_value", 1, what + " coordinate '" + comment(coordinate) + "'", {0.0})[0];
+    }
+    for (Xml::element_iterator f = axis.element_begin(); f != axis.element_end(); ++f) {
+        const std::string type = f->getElementTag();
+        if (type == "LinearFunction") {
+            const std::vector<double> k = model.numbers(*f, "coefficients", 2, what + " LinearFunction");
+            return k[0] * q + k[1];
+        }
+        if (type == "Constant") return model.numbers(*f, "value", 1, what + " Constant")[0];
+        if (type.find("Function") != std::string::npos || type == "SimmSpline" || type == "NaturalCubicSpline" ||
+            type == "GCVSpline" || type == "PiecewiseLinearFunction")
+            model.fail(what + " is a " + type + " of its coordinate",
+                       "kneewear reads a knee joint's LinearFunction and Constant axes; give the axis one of those");
+    }
+    return q;  // no function: the coordinate itself
+}
+
+// The child frame in the parent frame at the joint's default coordinates,
+// flexion (rotation1) held at zero: the machine drives it. OpenSim's
+// CustomJoint turns about rotation1-3 in sequence, each about its axis in
+// the frame the ones before have turned, and translates along
+// translation1-3 in the parent frame.
+SimTK::Transform calcDefaultJointPose(OsimModel& model, Xml::Element joint, const std::vector<Xml::Element>& axes,
+                                      const std::string& what, std::string& applied) {
+    SimTK::Rotation R;
+    SimTK::Vec3 p(0);
+    std::ostringstream said;
+    for (Xml::Element axis : axes) {
+        const std::string name = getName(axis), axisWhat = what + " TransformAxis '" + comment(name) + "'";
+        const SimTK::UnitVec3 direction(model.vec3(axis, "axis", axisWhat, true));
+        const double value = evaluateTransformAxis(model, joint, axis, axisWhat);
+        if (value == 0) continue;
+        if (name == "rotation1") {
+            said << " " << name << " (flexion) " << value * 180 / SimTK::Pi << " deg not applied;";
+        } else if (name.rfind("rotation", 0) == 0) {
+            R = R * SimTK::Rotation(value, direction);
+            said << " " << name << " " << value * 180 / SimTK::Pi << " deg;";
+        } else if (name.rfind("translation", 0) == 0) {
+            p += value * SimTK::Vec3(direction);
+            said << " " << name << " " << value * 1e3 << " mm;";
+        }
+    }
+    applied = said.str();
+    return {R, p};
+}
 
 // The joint between the two meshes' bodies; its parent side is femoral
 // (a and b are swapped so that a is).
@@ -416,13 +481,14 @@ KneeJoint findKneeJoint(OsimModel& model, ContactMesh& a, ContactMesh& b) {
             auto& [child, X_C] = childFrame;
             if (!((parent == a.body && child == b.body) || (parent == b.body && child == a.body))) continue;
             if (parent == b.body) std::swap(a, b);
-            joint = KneeJoint{j, X_P, X_C, SimTK::UnitVec3(0, 0, 1)};
+            joint = KneeJoint{j, X_P, X_C, SimTK::UnitVec3(0, 0, 1), SimTK::Transform(), ""};
             if (std::string(type) == "CustomJoint") {
                 std::vector<Xml::Element> axes;
                 collect(j, "TransformAxis", axes);
                 if (axes.empty() || getName(axes.front()) != "rotation1")
                     model.fail(what + " has no TransformAxis 'rotation1' (its flexion axis)", "Check the joint");
                 joint->axisInJ = SimTK::UnitVec3(model.vec3(axes.front(), "axis", what + " rotation1", true));
+                joint->X_JJc = calcDefaultJointPose(model, j, axes, what, joint->defaults);
             }
         }
     if (!joint)
@@ -509,7 +575,7 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
     // OpenSim's axes (x anterior, y superior, z right) into kneewear's.
     const SimTK::Rotation R_CJ(SimTK::Mat33(1, 0, 0, 0, 0, -1, 0, 1, 0), true);
     const SimTK::Transform X_CMfemoral = SimTK::Transform(R_CJ) * ~joint.X_PJ * femoral.X_BM;
-    const SimTK::Transform X_CMinsert = SimTK::Transform(R_CJ) * ~joint.X_CJc * insert.X_BM;
+    const SimTK::Transform X_CMinsert = SimTK::Transform(R_CJ) * joint.X_JJc * ~joint.X_CJc * insert.X_BM;
     const SimTK::Transform X_MJ = ~(~joint.X_PJ * femoral.X_BM);  // J in the femoral file frame
 
     const fs::path studyDir = fs::absolute(studyPath).parent_path();
@@ -521,7 +587,11 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
       << comment(joint.element.getElementTag())
       << ").\n# Meshes in their files' frames, placed into kneewear's component frames (x anterior, y to the\n"
       << "# patient's left, z superior) from OpenSim's (x anterior, y superior, z right); both frames sit\n"
-      << "# at the joint's origin, the femoral one on its flexion axis. Check it: kneewear check THIS_FILE\n"
+      << "# at the joint's origin, the femoral one on its flexion axis; the insert where the joint's\n"
+      << "# default coordinates put it (" << (joint.defaults.empty() ? std::string(" all zero;") : comment(joint.defaults))
+      << " translations in the joint's parent frame), the femur seated on it. kneewear check THIS_FILE\n"
+      << "# reports how the insert sits on the machine (its tilt, the tibial axes' height) and warns\n"
+      << "# of what a simulator would not have, such as the model's surgical alignment.\n"
       << "rig = " << quote(options.rig) << "\n\n[implant]\n"
       << "femoral = " << quote(relative(femoral.file)) << "   # " << comment(femoral.name) << " on body "
       << comment(femoral.body) << "\n"
@@ -532,7 +602,7 @@ std::string importOsimModel(const std::string& modelPath, const std::string& stu
       << "insert_frame = " << formatPlacement(X_CMinsert) << "\n"
       << "flexion_axis = { point_mm = " << formatVec3(X_MJ.p() * 1e3)
       << ", direction = " << formatVec3(SimTK::Vec3(X_MJ.R() * joint.axisInJ)) << " }   # the joint's, in the femoral file\n"
-      << "femoral_pose = { translation_mm = [0.0, 0.0, 0.0] }\n"
+      << "femoral_pose = { seat = true }   # the femur just touching the insert at the zero pose\n"
       << "insert_pose = { translation_mm = [0.0, 0.0, 0.0] }\n";
     writeThickness(model, insert, relative, t);
     if (options.waveforms.empty())
