@@ -118,7 +118,8 @@ Study::FlexionAxisInput readFlexionAxis(StudySection& implant) {
     return in;
 }
 
-Study::Column readColumn(StudySection& cols, const std::string& key, const json& value) {
+Study::Column readColumn(StudySection& cols, const std::string& key, const json& value,
+                         const std::function<std::string(const std::string&)>& resolve) {
     Study::Column c;
     if (!value.is_object()) {
         c.column = cols.text(key, "");
@@ -130,6 +131,7 @@ Study::Column readColumn(StudySection& cols, const std::string& key, const json&
     c.unit = s.text("unit", "", {"", "deg", "rad", "mm", "m", "N", "N m"});
     c.scale = s.number("scale", 1, -1e6, 1e6);
     c.offset = s.number("offset", 0, -1e9, 1e9);
+    c.file = resolve(s.text("file", ""));
     s.rejectUnknown();
     return c;
 }
@@ -258,7 +260,7 @@ void readWaveformsSection(StudySection& top, const std::string& file, const Reso
     s.timing.timeColumn = cols.text("time", s.timing.timeColumn);
     if (colsJ.is_object())
         for (const auto& [key, value] : colsJ.items())
-            if (key != "time") s.columns[key] = readColumn(cols, key, value);
+            if (key != "time") s.columns[key] = readColumn(cols, key, value, resolve);
     waves.rejectUnknown();
 }
 
@@ -441,6 +443,11 @@ std::string describeStudy(const Study& s) {
                                              ? json(c.column)
                                              : json{{"column", c.column}, {"unit", c.unit}, {"scale", c.scale},
                                                     {"offset", c.offset}};
+    for (const auto& [key, c] : s.columns)
+        if (!c.file.empty()) {
+            if (j["waveforms"]["columns"][key].is_string()) j["waveforms"]["columns"][key] = json{{"column", c.column}};
+            j["waveforms"]["columns"][key]["file"] = c.file;
+        }
     if (!s.station.is_null()) j["station"] = s.station;
     if (!s.overrides.empty()) j["overrides"] = s.overrides;
     return j.dump();
@@ -477,6 +484,8 @@ std::string describeRunFingerprint(const Study& s) {
              {"implant.backing", &s.backingMesh}, {"waveforms.file", &s.waveformsFile}})
         if (!path->empty() && !(field == std::string("implant.backing") && s.thickness))
             contents[field] = calcFileFnv1aHex(*path);
+    for (const auto& [key, c] : s.columns)
+        if (!c.file.empty()) contents["waveforms.columns." + key + ".file"] = calcFileFnv1aHex(c.file);
     return json{{"study", json::parse(describeStudy(s))}, {"input_contents_fnv1a", contents}}.dump();
 }
 

@@ -73,11 +73,15 @@ struct Study {
     std::string waveformsFile;
     WaveformTiming timing;                ///< time column, cycle (s), time unit, phase shift, closing span
     /// A [waveforms.columns] entry: a column name, or a table with its unit,
-    /// scale and offset.
+    /// scale, offset and file.
     struct Column {
         std::string column;
         std::string unit;                 ///< "" for the rig's default (or the .sto's inDegrees)
         double scale = 1, offset = 0;     ///< value = scale x cell + offset, in `unit`
+        /// The table the column is in (resolved; "": waveforms.file), e.g.
+        /// the loads in one file and the kinematics in another. Each file has
+        /// the time column and the timing of [waveforms].
+        std::string file;
     };
     /// [waveforms.columns] other than time: the rig's input name -> the
     /// file's column, as written (the rig checks the names).

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,10 +17,22 @@ double getAnatomicalSign(const Study& study) { return study.side == "right" ? 1.
 
 Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> inputs,
                              std::vector<std::string>* warnings) {
-    checkStudyInputFile(study, "waveforms.file", study.waveformsFile);
-    const WaveformTable table = readWaveformTable(study.waveformsFile);
+    // Each channel's file: waveforms.file, unless its column names another.
+    std::map<std::string, std::string> fileOf;
+    for (const WaveformChannel& c : inputs) fileOf[c.name] = study.waveformsFile;
+    for (const auto& [key, given] : study.columns)
+        if (!given.file.empty() && fileOf.count(key)) fileOf[key] = given.file;
+    std::map<std::string, WaveformTable> tables;
+    for (const auto& [name, file] : fileOf)
+        if (!tables.count(file)) {
+            checkStudyInputFile(study, file == study.waveformsFile ? "waveforms.file" : "waveforms.columns." + name + ".file",
+                                file);
+            tables.emplace(file, readWaveformTable(file));
+        }
+    // A .sto's inDegrees sets its angle channels' units, unless the study gives them.
     for (WaveformChannel& c : inputs)
-        if (table.inDegrees && getWaveformQuantity(c.unit) == "angle") c.unit = *table.inDegrees ? "deg" : "rad";
+        if (const WaveformTable& t = tables.at(fileOf[c.name]); t.inDegrees && getWaveformQuantity(c.unit) == "angle")
+            c.unit = *t.inDegrees ? "deg" : "rad";
     for (const auto& entry : study.columns) {
         const std::string& key = entry.first;  // C++17 lambdas cannot capture structured bindings
         const Study::Column& given = entry.second;
@@ -42,10 +56,22 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
     }
     for (WaveformChannel& c : inputs)
         if (c.sided) c.scale *= getAnatomicalSign(study), c.offset *= getAnatomicalSign(study);
-    Waveforms waveforms(table, study.timing, inputs, warnings);
-    checkFrameSampling(study, waveforms, warnings);
-    checkPlausibleRanges(study, waveforms, warnings);
-    return waveforms;
+    std::optional<Waveforms> waveforms;
+    for (const auto& [file, table] : tables) {
+        std::vector<WaveformChannel> channels;
+        for (const WaveformChannel& c : inputs)
+            if (fileOf[c.name] == file) channels.push_back(c);
+        const Waveforms part(table, study.timing, channels, warnings);
+        if (waveforms) waveforms->merge(part);
+        else waveforms = part;
+    }
+    if (!waveforms) {  // a rig that reads no channel still has its file's timing checked
+        checkStudyInputFile(study, "waveforms.file", study.waveformsFile);
+        waveforms = Waveforms(readWaveformTable(study.waveformsFile), study.timing, {}, warnings);
+    }
+    checkFrameSampling(study, *waveforms, warnings);
+    checkPlausibleRanges(study, *waveforms, warnings);
+    return *waveforms;
 }
 
 void checkCompressive(const Waveforms& waveforms, const std::string& name) {

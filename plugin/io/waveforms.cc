@@ -266,6 +266,19 @@ Waveforms::Waveforms(const WaveformTable& table, const WaveformTiming& timing,
     }
 }
 
+void Waveforms::merge(const Waveforms& other) {
+    if (other.m_period != m_period)
+        throw std::invalid_argument("Waveforms::merge(): " + other.m_source + " has another period than " + m_source);
+    for (const auto& [name, spline] : other.m_splines) {
+        if (m_splines.count(name))
+            throw std::invalid_argument("Waveforms::merge(): channel '" + name + "' is in " + m_source + " and " +
+                                        other.m_source);
+        m_splines.emplace(name, spline);
+        m_columns.emplace(name, other.m_columns.at(name));
+    }
+    m_source += " + " + other.m_source;
+}
+
 const std::string& Waveforms::getColumn(const std::string& name) const {
     get(name);  // names a missing channel
     return m_columns.at(name);

@@ -87,6 +87,10 @@ public:
     Waveforms(const WaveformTable& table, const WaveformTiming& timing, const std::vector<WaveformChannel>& channels,
               std::vector<std::string>* notes = nullptr);
 
+    /// Adds `other`'s channels (another file's, of the same period).
+    /// Throws std::invalid_argument for a channel both have or another period.
+    void merge(const Waveforms& other);
+
     const PeriodicSpline& get(const std::string& name) const;
     /// The channels' names, sorted.
     std::vector<std::string> getNames() const;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -105,7 +107,7 @@ TEST(StudyInputs, ImplausibleChannelRangesAreWarnedOf) {
     readStudyWaveforms(makeStudy(makeTable(axial)), kInputs, &warnings);
     for (const std::string& w : warnings) EXPECT_EQ(w.find("beyond the plausible"), std::string::npos) << w;
     Study big = makeStudy(makeTable(axial));
-    big.columns["axial"] = {"axial_N", "", 20, 0};  // 20-40 kN
+    big.columns["axial"] = {"axial_N", "", 20, 0, ""};  // 20-40 kN
     readStudyWaveforms(big, kInputs, &warnings);
     const auto has = [&](const std::string& text) {
         return std::any_of(warnings.begin(), warnings.end(), [&](const std::string& w) { return w.find(text) != std::string::npos; });
@@ -113,10 +115,41 @@ TEST(StudyInputs, ImplausibleChannelRangesAreWarnedOf) {
     EXPECT_TRUE(has("column 'axial_N' of ")) << warnings.back();
     EXPECT_TRUE(has(" to 40000 N, beyond the plausible 0 to 10000 N")) << warnings.back();
     Study radians = makeStudy(makeTable([](double) { return 1000; }));
-    radians.columns["flexion"] = {"flexion_deg", "", 0.01, 0};  // 0 to 0.54 deg
+    radians.columns["flexion"] = {"flexion_deg", "", 0.01, 0, ""};  // 0 to 0.54 deg
     warnings.clear();
     readStudyWaveforms(radians, kInputs, &warnings);
     EXPECT_TRUE(has("less than 1 deg over a cycle: radians read as degrees?")) << (warnings.empty() ? "" : warnings.back());
+}
+
+// Kinematics in one file, loads in another (as a lab exports them): the
+// same splines as from the one file, and the second file's contents in the
+// run's fingerprint, so a resume after it changed is refused.
+TEST(StudyInputs, ColumnsCanComeFromAFileOfTheirOwn) {
+    const std::string source = KNEEWEAR_SOURCE_DIR "/rigs/amti/default_waveforms.csv";
+    std::ifstream in(source);
+    std::string kinematics, loads;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        const size_t last = line.rfind(',');
+        kinematics += line.substr(0, last) + "\n";
+        loads += line.substr(0, line.find(',')) + "," + line.substr(last + 1) + "\n";
+    }
+    const std::string kinematicsFile = writeTestFile("kinematics.csv", kinematics);
+    const std::string loadsFile = writeTestFile("loads.csv", "\"time_s\",\"Fz (N)\"\n" + loads.substr(loads.find('\n') + 1));
+    Study one = readStudy(KNEEWEAR_SOURCE_DIR "/rigs/amti/default.toml");
+    Study two = one;
+    two.waveformsFile = kinematicsFile;
+    two.columns["axial"] = {"Fz (N)", "N", 1, 0, loadsFile};
+    const std::vector<WaveformChannel> inputs = {
+        {"flexion", "flexion_deg", "deg"}, {"ap", "ap_mm", "mm"}, {"ie", "ie_deg", "deg"}, {"axial", "axial_N", "N"}};
+    const Waveforms a = readStudyWaveforms(one, inputs), b = readStudyWaveforms(two, inputs);
+    for (const char* name : {"flexion", "ap", "ie", "axial"})
+        for (double t = 0; t < 1; t += 0.0371) EXPECT_EQ(a.get(name).calcValue(t), b.get(name).calcValue(t)) << name;
+    EXPECT_EQ(b.getColumn("axial"), "Fz (N)");
+    const std::string before = describeRunFingerprint(two);
+    EXPECT_NE(before.find("waveforms.columns.axial.file"), std::string::npos);
+    writeTestFile("loads.csv", "time_s,Fz (N)\n0,100\n0.5,200\n1,100\n");
+    EXPECT_NE(describeRunFingerprint(two), before);
 }
 
 TEST(StudyInputs, TheImplantOfTheDefaultStudyIsInSiWithBothRegions) {
@@ -143,9 +176,9 @@ TEST(StudyInputs, InDegreesSetsAngleUnitsAndColumnUnitsMustMatchTheQuantity) {
     s.rig = "test-rig";
     s.waveformsFile = writeTestFile("knee.sto", "knee\ninDegrees=no\nendheader\n" + rows);
     EXPECT_NEAR(readStudyWaveforms(s, kInputs).get("flexion").calcValue(0.5), 0.25, 1e-12);
-    s.columns["flexion"] = {"flexion_deg", "deg", 1, 0};
+    s.columns["flexion"] = {"flexion_deg", "deg", 1, 0, ""};
     EXPECT_NEAR(readStudyWaveforms(s, kInputs).get("flexion").calcValue(0.5), 0.25 * SimTK::Pi / 180, 1e-12);
-    s.columns["flexion"] = {"flexion_deg", "mm", 1, 0};
+    s.columns["flexion"] = {"flexion_deg", "mm", 1, 0, ""};
     expectInputError([&] { readStudyWaveforms(s, kInputs); },
                      {"sto.toml", "waveforms.columns.flexion.unit", "\"mm\" is a length unit", "in angle units (default rad)"});
 }
