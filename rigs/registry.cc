@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -161,6 +162,21 @@ std::string readPluginVersion(const std::string& path, const char* (*version)())
 
 }  // namespace
 
+namespace {
+
+// Rig name -> the plug-in library that registered it.
+std::map<std::string, std::string>& updRigLibraries() {
+    static std::map<std::string, std::string> libraries;
+    return libraries;
+}
+
+}  // namespace
+
+std::string getRigLibrary(const std::string& name) {
+    const auto it = updRigLibraries().find(name);
+    return it == updRigLibraries().end() ? "" : it->second;
+}
+
 std::vector<std::string> loadRigPlugin(const std::string& path) {
     static std::set<std::string> loaded;
     std::error_code ec;
@@ -195,7 +211,13 @@ std::vector<std::string> loadRigPlugin(const std::string& path) {
     }
     loaded.insert(key);
     std::vector<std::string> names;
-    for (size_t i = before; i < getRigTypes().size(); ++i) names.push_back(getRigTypes()[i].name);
+    for (size_t i = before; i < getRigTypes().size(); ++i) {
+        RigType& t = updRigTypes()[i];
+        updRigLibraries()[t.name] = key;
+        if (!t.exampleStudy.empty() && fs::path(t.exampleStudy).is_relative())
+            t.exampleStudy = (fs::path(key).parent_path() / t.exampleStudy).lexically_normal().string();
+        names.push_back(t.name);
+    }
     if (names.empty()) throw InputError(path, "registered no rig", "Call kneewear::addRigType() in its registration");
     return names;
 }

@@ -21,7 +21,10 @@ namespace kneewear {
 struct RigType {
     std::string name;          ///< the study's `rig` value, e.g. "amti"
     std::string description;   ///< one line for `kneewear rigs`
-    std::string exampleStudy;  ///< a documented example study (path; the built-in rigs' are in getDataDirectory()), "" if none
+    /// A documented example study (path; the built-in rigs' are in
+    /// getDataDirectory(); a plug-in's may be relative to its library, so an
+    /// installed plug-in finds the study it ships), "" if none.
+    std::string exampleStudy;
     /// Builds the rig of a study; throws InputError naming the file and field.
     /// Mesh and input warnings are appended to `warnings`.
     std::function<std::unique_ptr<Rig>(const Study& study, std::vector<std::string>* warnings)> make;
@@ -31,6 +34,11 @@ struct RigType {
     /// table (the knee rigs).
     std::vector<std::string> sections;
 };
+
+/// The plug-in library that registered rig `name` (canonical path; "" for a
+/// built-in rig), whose contents a run's fingerprint hashes: a rebuilt
+/// plug-in may compute other physics.
+std::string getRigLibrary(const std::string& name);
 
 /// Whether `type` reads the study table `table` ("implant", "waveforms", ...):
 /// it is in its `sections`, or `sections` is empty (every table).

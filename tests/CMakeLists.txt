@@ -122,6 +122,9 @@ foreach(kind ${bad_plugins})
   target_compile_definitions(test_plugin_${kind} PRIVATE KNEEWEAR_TEST_${define}
     KNEEWEAR_TEST_THIS_VERSION="${PROJECT_VERSION}")
 endforeach()
+# A working plug-in (the AMTI station as rig "amti-alias"), for the command's tests.
+add_library(test_plugin_alias MODULE rigs/plugins/alias_plugin.cc)
+target_link_libraries(test_plugin_alias PRIVATE kneewear_rigs)
 kneewear_add_test(registry_test rigs/registry_test.cc)
 foreach(kind ${bad_plugins})
   add_dependencies(registry_test test_plugin_${kind})

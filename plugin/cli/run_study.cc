@@ -18,7 +18,10 @@ int runStudy(const std::string& studyPath, const std::vector<std::string>& overr
     std::vector<std::string> warnings;
     const std::unique_ptr<Rig> rig = makeRig(study, &warnings);
     for (const std::string& w : warnings) std::cerr << "kneewear: warning: " << w << '\n';
-    const StudyRunResult run = runStudyPipeline(study, *rig, outDir, options, out);
+    StudyRunOptions fingerprinted = options;
+    if (const std::string library = getRigLibrary(study.rig); !library.empty())
+        fingerprinted.fingerprintedFiles["rig_plugin"] = library;
+    const StudyRunResult run = runStudyPipeline(study, *rig, outDir, fingerprinted, out);
     if (!run.isComplete()) {
         if (!run.figureError.empty()) std::cerr << "kneewear: error: " << run.figureError << '\n';
         throw std::runtime_error(run.stoppedBecause);

@@ -477,7 +477,7 @@ void checkStudyInputFile(const Study& study, const std::string& field, const std
                      "Paths in a study resolve against the study's own folder (" + folder + ")");
 }
 
-std::string describeRunFingerprint(const Study& s) {
+std::string describeRunFingerprint(const Study& s, const std::map<std::string, std::string>& otherInputs) {
     json contents = json::object();
     for (const auto& [field, path] : std::initializer_list<std::pair<const char*, const std::string*>>{
              {"implant.femoral", &s.femoralMesh}, {"implant.insert", &s.insertMesh},
@@ -486,6 +486,7 @@ std::string describeRunFingerprint(const Study& s) {
             contents[field] = calcFileFnv1aHex(*path);
     for (const auto& [key, c] : s.columns)
         if (!c.file.empty()) contents["waveforms.columns." + key + ".file"] = calcFileFnv1aHex(c.file);
+    for (const auto& [key, path] : otherInputs) contents[key] = calcFileFnv1aHex(path);
     return json{{"study", json::parse(describeStudy(s))}, {"input_contents_fnv1a", contents}}.dump();
 }
 

@@ -130,6 +130,6 @@ void checkStudyInputFile(const Study& study, const std::string& field, const std
 /// input file's contents, keyed by its field ("implant.insert",
 /// "waveforms.file"), so a resume notices an edited file, not only a renamed
 /// one. Throws InputError naming a file that cannot be read.
-std::string describeRunFingerprint(const Study& study);
+std::string describeRunFingerprint(const Study& study, const std::map<std::string, std::string>& otherInputs = {});
 
 }  // namespace kneewear

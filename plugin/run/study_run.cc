@@ -332,7 +332,8 @@ CheckpointIdentity checkResume(const Study& study, const std::string& dir) {
 // Whether the folder's run already reached its total, as its complete
 // summary.json of the same run says. A finished run resumed with another
 // study or edited inputs is refused as the driver refuses any resume.
-bool isFinished(const std::string& dir, const CheckpointIdentity& id, const Study& study) {
+bool isFinished(const std::string& dir, const CheckpointIdentity& id, const Study& study,
+                const std::map<std::string, std::string>& fingerprintedFiles) {
     std::ifstream in(dir + "/summary.json");
     if (!in || id.runId.empty() || id.cycles < study.totalCycles * (1 - 1e-12)) return false;
     try {
@@ -341,7 +342,8 @@ bool isFinished(const std::string& dir, const CheckpointIdentity& id, const Stud
     } catch (const nlohmann::json::exception&) {
         return false;
     }
-    const std::string other = describeFingerprintDifference(id.fingerprint, describeRunFingerprint(study));
+    const std::string other =
+        describeFingerprintDifference(id.fingerprint, describeRunFingerprint(study, fingerprintedFiles));
     if (!other.empty())
         throw InputError(dir + "/checkpoint.json", "was written by a different run: " + other,
                          "Resume with the study and input files that wrote it, or run without --resume");
@@ -359,7 +361,7 @@ DriverSettings makeDriverSettings(const Study& study, const std::string& outDir,
     settings.framesPerCycle = study.framesPerCycle;
     settings.detectionThreshold = study.detectionThreshold;
     settings.checkpointPath = outDir + "/checkpoint.json";
-    settings.fingerprint = describeRunFingerprint(study);
+    settings.fingerprint = describeRunFingerprint(study, options.fingerprintedFiles);
     settings.runId = options.resume && !resumed.runId.empty() ? resumed.runId : makeRunId();
     settings.kneewearVersion = getVersion();
     settings.allowOtherVersion = options.allowOtherVersion;
@@ -441,7 +443,7 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
     CheckpointIdentity resumed;
     if (options.resume) {
         resumed = checkResume(study, outDir);
-        if (isFinished(outDir, resumed, study)) {
+        if (isFinished(outDir, resumed, study, options.fingerprintedFiles)) {
             out << "kneewear run: " << outDir << " holds run " << resumed.runId << ", complete at "
                 << resumed.cycles / 1e6 << " Mc in " << resumed.simulations
                 << " simulations; nothing to resume, its results are unchanged\n";

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <chrono>
+#include <map>
 #include <ostream>
 #include <string>
 
@@ -29,6 +30,9 @@ struct StudyRunOptions {
     bool overwrite = false;    ///< remove an earlier run's result files first; without it such a folder is refused
     bool skipFigures = false;  ///< write no PNG figures
     bool allowOtherVersion = false;  ///< resume a checkpoint another kneewear version wrote (DriverSettings)
+    /// Files besides the study's whose contents the run's fingerprint hashes,
+    /// by name (e.g. "rig_plugin": the plug-in library of the study's rig).
+    std::map<std::string, std::string> fingerprintedFiles;
     /// When the run started (its wall time counts from here: mesh loading included).
     std::chrono::steady_clock::time_point startTime = std::chrono::steady_clock::now();
 };

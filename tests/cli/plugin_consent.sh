@@ -59,6 +59,22 @@ for kind in exits throws_int null_version; do
 done
 grep -q "ended the program (exit) while it was being loaded" log_exits || fail "exit(): $(cat log_exits)"
 
+# A run's fingerprint hashes the plug-in library of its rig (issue 41): a
+# rebuilt plug-in may compute other physics, so a resume with it is refused.
+cp "$plugins/libtest_plugin_alias.so" alias.so
+expect_rc 0 log_alias "$kneewear" run "$src/rigs/amti/default.toml" --set rig=amti-alias --set run.cycles_Mc=0.02 \
+  --plugin ./alias.so --out alias_run --no-figures
+grep -q '"rig_plugin"' alias_run/summary.json || fail "the plug-in is not in the fingerprint: $(cat log_alias)"
+expect_rc 0 log_alias_resume "$kneewear" run "$src/rigs/amti/default.toml" --set rig=amti-alias --set run.cycles_Mc=0.03 \
+  --plugin ./alias.so --out alias_run --no-figures --resume
+printf 'rebuilt' >> alias.so
+expect_rc 2 log_alias_rebuilt "$kneewear" run "$src/rigs/amti/default.toml" --set rig=amti-alias --set run.cycles_Mc=0.04 \
+  --plugin ./alias.so --out alias_run --no-figures --resume
+grep -q "input_contents_fnv1a.rig_plugin" log_alias_rebuilt || fail "a rebuilt plug-in resumed: $(cat log_alias_rebuilt)"
+# The plug-in's example study, given relative to the library, is listed beside it.
+expect_rc 0 log_alias_rigs "$kneewear" rigs --plugin ./alias.so
+grep -q "example: $work/alias_example.toml" log_alias_rigs || fail "the example study: $(cat log_alias_rigs)"
+
 # 1. A model name with a line break cannot write study lines: refused, nothing written.
 mkdir -p model/Geometry
 cp "$src/meshes/default/femoral_component.stl" model/Geometry/fem.stl
