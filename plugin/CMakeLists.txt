@@ -55,6 +55,7 @@ add_library(kneewear
   sweep/sweep_design.cc
   sweep/sweep_runner.cc
   calibration/wear_calibration.cc
+  measure/worn_surface.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC

@@ -89,6 +89,7 @@ add_test(NAME vtp_reads_back_in_vtk
 set_tests_properties(vtp_reads_back_in_vtk PROPERTIES LABELS unit ENVIRONMENT "KNEEWEAR_TEST_ROOT=${CMAKE_CURRENT_BINARY_DIR}/tmp/vtp_reads_back_in_vtk")
 kneewear_add_test(elastic_foundation_contact_test contact/elastic_foundation_contact_test.cc)
 kneewear_add_test(element_response_test contact/element_response_test.cc)
+kneewear_add_test(worn_surface_test measure/worn_surface_test.cc)
 # The test's counting operator new and delete (malloc and free) trip GCC's
 # -Wmismatched-new-delete where they are inlined: a false positive.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -144,6 +145,7 @@ kneewear_add_script_test(kneewear_run_survives_sigkill cli/kill_resume.sh kill_r
 kneewear_add_script_test(kneewear_run_low_conformity_iso_invivo_12fr cli/variant_run.sh low_conformity_iso_invivo_12fr
   slow 900 low-conformity iso14243 invivo_like_waveforms.csv --set run.frames_per_cycle=12)
 kneewear_add_script_test(kneewear_run_output_folder_errors cli/output_folder.sh output_folder unit 300)
+kneewear_add_script_test(kneewear_export_worn cli/export_worn.sh export_worn unit 300)
 kneewear_add_script_test(kneewear_plugin_consent cli/plugin_consent.sh plugin_consent unit 300 $<TARGET_FILE_DIR:test_plugin_registers_nothing>)
 # It holds locks and stops sweeps with runs of 100 simulations: under the
 # sanitizers those take minutes, so the sanitizer pass leaves it out.

@@ -7,6 +7,7 @@ add_executable(kneewear_cli
   run_study.cc
   check_study.cc
   import_osim.cc
+  export_worn.cc
   mesh_implant.cc
   list_rigs.cc
   cycle_bench.cc

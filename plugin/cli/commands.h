@@ -65,6 +65,14 @@ int runCheck(const std::string& studyPath, const std::vector<std::string>& overr
 int runImportOsim(const std::string& modelPath, const std::string& studyPath, OsimImportOptions options,
                   std::ostream& out);
 
+/// `kneewear export worn RUN_DIR`: the insert's articular surface after the
+/// run (its checkpoint) with `part` ("damage", "wear", "creep") taken off by
+/// vertex or element by element (measure/worn_surface.h), written to
+/// `outPath` (.stl, .ply, .obj) in the insert file's frame and unit.
+/// `studyPath` (and `overrides`) must be the run's: InputError otherwise.
+int runExportWorn(const std::string& runDir, const std::string& studyPath, const std::vector<std::string>& overrides,
+                  const std::string& part, bool byElement, const std::string& outPath, std::ostream& out);
+
 /// `kneewear sweep` options.
 struct SweepOptions {
     int jobs = 1;              ///< local: concurrent variants

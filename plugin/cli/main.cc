@@ -133,6 +133,33 @@ void addImportCommand(CLI::App& app, Action& action) {
     });
 }
 
+void addExportCommand(CLI::App& app, Action& action) {
+    CLI::App* exportCommand = app.add_subcommand("export", "Writes what a run predicts in another tool's format");
+    exportCommand->require_subcommand(1);
+    CLI::App* worn = exportCommand->add_subcommand(
+        "worn", "The insert's articular surface after a run, in the insert file's frame and unit (.stl, .ply, .obj)");
+    struct Options {
+        std::string runDir, study = kneewear::getDataDirectory() + "/rigs/amti/default.toml", out, part = "damage";
+        std::vector<std::string> overrides;
+        bool byElement = false;
+    };
+    auto o = std::make_shared<Options>();
+    worn->add_option("run", o->runDir, "The run's folder (its checkpoint.json)")->required();
+    worn->add_option("--study", o->study, "The study the run used (default: the AMTI default study)");
+    worn->add_option("--set", o->overrides, "SECTION.FIELD=VALUE, as the run had them; repeatable")->allow_extra_args(false);
+    worn->add_option("--out", o->out, "The surface to write (.stl, .ply or .obj)")->required();
+    worn->add_option("--part", o->part, "What is taken off: damage (wear + creep), wear or creep")
+        ->check(CLI::IsMember({"damage", "wear", "creep"}));
+    worn->add_flag("--by-element", o->byElement,
+                   "Each element on its own vertices at its own depth (exact depths, a torn surface) instead of the "
+                   "area-weighted depth at each vertex");
+    worn->callback([o, &action] {
+        action = [o] {
+            return kneewear::cli::runExportWorn(o->runDir, o->study, o->overrides, o->part, o->byElement, o->out, std::cout);
+        };
+    });
+}
+
 void addRigsCommand(CLI::App& app, Action& action) {
     CLI::App* rigs = app.add_subcommand("rigs", "Lists the simulator machines a study can name (its `rig` field)");
     auto plugins = std::make_shared<std::vector<std::string>>();
@@ -312,7 +339,7 @@ int main(int argc, char** argv) {
     app.footer("Exit codes: 0 success; 1 the run failed (simulation failure, insert worn through, figures not "
                "made); 2 bad input or usage.");
     Action action;
-    for (void (*add)(CLI::App&, Action&) : {addRunCommand, addCheckCommand, addImportCommand, addRigsCommand,
+    for (void (*add)(CLI::App&, Action&) : {addRunCommand, addCheckCommand, addImportCommand, addExportCommand, addRigsCommand,
                                             addMeshCommand, addDemoCommand, addBenchCommand, addValidateCommand,
                                             addCalibrateCommand, addSweepCommand})
         add(app, action);
