@@ -40,6 +40,9 @@ endfunction()
 # The layer order of plugin/LAYERS: no include points upward.
 add_test(NAME layer_order COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers ${PROJECT_SOURCE_DIR})
 set_tests_properties(layer_order PROPERTIES LABELS unit)
+# No function in plugin/ or rigs/ over 120 lines.
+add_test(NAME function_length COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_function_length ${PROJECT_SOURCE_DIR})
+set_tests_properties(function_length PROPERTIES LABELS unit)
 kneewear_add_test(ndebug_guard_test common/ndebug_guard_test.cc)
 kneewear_add_test(fork_join_test common/fork_join_test.cc)
 kneewear_add_test(root_finding_test numerics/root_finding_test.cc)
