@@ -32,11 +32,12 @@ int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 std::vector<std::string> getCycleBenchRigNames();
 
 /// Per-cycle and per-evaluation cost of a knee station (`rig`: one of
-/// getCycleBenchRigNames(), its example study) for the default geometry at
-/// inserts of about 4k, 16k and 64k elements, or for the named implant
-/// variants (`variants` not empty), with peak memory.
+/// getCycleBenchRigNames() once `plugins` are loaded, its example study) for
+/// the default geometry at inserts of about 4k, 16k and 64k elements, or for
+/// the named implant variants (`variants` not empty), with peak memory.
+/// InputError naming the rig and the ones it can time otherwise.
 int runCycleBench(bool json, double secondsPerCase, const std::vector<std::string>& variants, const std::string& rig,
-                  std::ostream& out);
+                  const std::vector<std::string>& plugins, std::ostream& out);
 
 /// `kneewear run`: reads the study, loads its and `plugins`' rig plug-ins,
 /// makes the rig and runs the pipeline (run/study_run.h) into `outDir`.

@@ -18,6 +18,7 @@
 
 #include "cli/bench_timing.h"
 #include "cli/commands.h"
+#include "common/input_error.h"
 #include "common/fork_join.h"
 #include "common/installation.h"
 #include "registry.h"
@@ -99,7 +100,15 @@ std::vector<std::string> getCycleBenchRigNames() {
 }
 
 int runCycleBench(bool json, double secondsPerCase, const std::vector<std::string>& variants, const std::string& rig,
-                  std::ostream& out) {
+                  const std::vector<std::string>& plugins, std::ostream& out) {
+    for (const std::string& path : plugins) loadRigPlugin(path);
+    if (const std::vector<std::string> names = getCycleBenchRigNames();
+        std::find(names.begin(), names.end(), rig) == names.end()) {
+        std::string known;
+        for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+        throw InputError("--rig", "'" + rig + "' is not a knee station with an example study",
+                         "Name one of: " + known + " (a plug-in's rig after --plugin LIB)");
+    }
     Study named;
     named.rig = rig;
     const std::string studyPath = findRigType(named).exampleStudy;

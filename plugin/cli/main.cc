@@ -209,7 +209,7 @@ void addBenchCommand(CLI::App& app, Action& action) {
         bool json = false;
         double seconds = 0.5;
         int repeats = 3;
-        std::vector<std::string> variants;
+        std::vector<std::string> variants, plugins;
         std::string rig = "amti";
     };
     auto o = std::make_shared<Options>();
@@ -233,10 +233,12 @@ void addBenchCommand(CLI::App& app, Action& action) {
                       "Named implant variants at their own mesh sizes instead of the default geometry's three sizes "
                       "(repeatable; kneewear mesh implant --help)")
         ->check(CLI::IsMember(kneewear::getImplantVariantNames()));
-    cycle->add_option("--rig", o->rig, "The knee station whose example study is timed")
-        ->check(CLI::IsMember(kneewear::cli::getCycleBenchRigNames()));
+    cycle->add_option("--rig", o->rig, "The knee station whose example study is timed (a built-in one, or a plug-in's)");
+    cycle->add_option("--plugin", o->plugins, "Rig plug-in to load first; repeatable");
     cycle->callback([o, &action] {
-        action = [o] { return kneewear::cli::runCycleBench(o->json, o->seconds, o->variants, o->rig, std::cout); };
+        action = [o] {
+            return kneewear::cli::runCycleBench(o->json, o->seconds, o->variants, o->rig, o->plugins, std::cout);
+        };
     });
 }
 
