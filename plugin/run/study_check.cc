@@ -58,14 +58,19 @@ void writeElementFiles(const Rig& rig, const SimTK::State* pose, const std::stri
     if (!insert || !femoral) throw InputError(dir, "cannot write the check's element files", "Check the folder");
 }
 
-// The gap between the rigid and the layer surfaces at the rig's default
-// state (its zero pose); none when they do not face each other. `rigidZ`:
-// the rigid body's origin height there (m).
-std::optional<ZeroPoseGap> calcZeroPoseGapOf(const Rig& rig, double* rigidZ) {
-    const ElasticFoundationContact& contact = rig.getContact();
-    const SimTK::System& system = contact.getLayerBody().getMatterSubsystem().getSystem();
+// The rig's default state (its zero pose), realized to Position.
+SimTK::State makeZeroPose(const Rig& rig) {
+    const SimTK::System& system = rig.getContact().getLayerBody().getMatterSubsystem().getSystem();
     SimTK::State zero = system.getDefaultState();
     system.realize(zero, SimTK::Stage::Position);
+    return zero;
+}
+
+// The gap between the rigid and the layer surfaces at the zero pose `zero`;
+// none when they do not face each other. `rigidZ`: the rigid body's origin
+// height there (m).
+std::optional<ZeroPoseGap> calcZeroPoseGapOf(const Rig& rig, const SimTK::State& zero, double* rigidZ) {
+    const ElasticFoundationContact& contact = rig.getContact();
     KneeImplant pair;
     pair.femoralInF = contact.getRigidSurface();
     pair.insertInI = contact.getLayerSurface();
@@ -138,7 +143,8 @@ StudyCheck checkStudy(const Study& study, Rig& rig, const std::vector<std::strin
 
     check.regionNames = contact.getParameters().regions.names;
     double femurZ = 0;
-    check.zeroPoseGap = calcZeroPoseGapOf(rig, &femurZ);
+    const SimTK::State zero = makeZeroPose(rig);
+    check.zeroPoseGap = calcZeroPoseGapOf(rig, zero, &femurZ);
     if (check.zeroPoseGap && !study.femoralMesh.empty()) {
         // A knee study (the femur's body frame is F): the gap as its
         // femoral_pose gives it, before the seat lowered or raised F to femurZ.
@@ -152,9 +158,6 @@ StudyCheck checkStudy(const Study& study, Rig& rig, const std::vector<std::strin
         check.seatTranslation = seat;
     }
     if (!study.insertMesh.empty()) {
-        const SimTK::System& system = contact.getLayerBody().getMatterSubsystem().getSystem();
-        SimTK::State zero = system.getDefaultState();
-        system.realize(zero, SimTK::Stage::Position);
         const SurfaceMesh underside =
             study.backingMesh.empty() || study.thickness ? SurfaceMesh{}
                                                          : loadPlacedSurfaceMesh(study.backingMesh, study.insertPlacement);
