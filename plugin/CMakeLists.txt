@@ -41,6 +41,7 @@ add_library(kneewear
   machine/equilibrium_continuation.cc
   machine/pseudo_transient.cc
   machine/knee_kinematics.cc
+  machine/relative_kinematics.cc
   machine/restraint_spring.cc
   machine/tibial_axes.cc
   machine/knee_implant.cc
@@ -51,6 +52,7 @@ add_library(kneewear
   contact/elastic_foundation_contact.cc
   run/figures.cc
   run/study_run.cc
+  run/kinematics_comparison.cc
   run/study_check.cc
   sweep/sweep_design.cc
   sweep/sweep_runner.cc

@@ -8,7 +8,11 @@ DIR/damage_map.png (the insert's damage depth seen from above, i.e. from +z of
 the insert frame (x anterior), condyles labelled medial and lateral from the
 study's side (a left knee is medial at -y), each condyle's maximum marked) and
 DIR/cross_shear_map.png (the last simulated cycle's cross-shear per element,
-damage/cross_shear.h, with each condyle's work-weighted mean). Runs with Debian's
+damage/cross_shear.h, with each condyle's work-weighted mean) and, when the
+study gave measured kinematics (waveforms.femur_in_insert),
+DIR/kinematics_vs_measured.png (each kinematic channel over the cycle:
+measured, and predicted at the first and the last simulation, with the RMS
+differences summary.json holds). Runs with Debian's
 /usr/bin/python3 (python3-matplotlib, numpy).
 """
 import csv
@@ -136,6 +140,37 @@ def main(out):
         ax.margins(0.08)
         fig.tight_layout()
         fig.savefig(f"{out}/cross_shear_map.png", dpi=120)
+    plot_kinematics(out, summary)
+
+
+def read_frames(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {name: np.array([float(r[name]) for r in rows]) for name in rows[0]}
+
+
+def plot_kinematics(out, summary):
+    compared = summary.get("measured_kinematics")
+    if not compared:
+        return
+    runs = [(key, compared[key]) for key in ("first_simulation", "last_simulation") if key in compared]
+    frames = {key: read_frames(f"{out}/simulation_{c['simulation']:03d}.csv") for key, c in runs}
+    compared_names = runs[-1][1]["predicted_minus_measured"]
+    names = [n for n in frames[runs[0][0]] if n in compared_names]  # the frame file's order
+    fig, axes = plt.subplots(2, 3, figsize=(11, 6), sharex=True)
+    for ax, name in zip(axes.flat, names):
+        first = frames[runs[0][0]]
+        ax.plot(first["time"], first[f"measured_{name}"], "k--", label="measured")
+        for (key, c), colour in zip(runs, ("C0", "C1")):
+            f = frames[key]
+            rms = c["predicted_minus_measured"][name]["rms"]
+            ax.plot(f["time"], f[name], color=colour,
+                    label=f"simulation {c['simulation']} ({c['start_cycles'] / 1e6:.2f} Mc), RMS {rms:.3g}")
+        ax.set(title=name, xlabel="time (s)")
+        ax.legend(fontsize=7)
+    fig.suptitle("Predicted against measured kinematics (femur in insert)")
+    fig.tight_layout()
+    fig.savefig(f"{out}/kinematics_vs_measured.png", dpi=120)
 
 
 if __name__ == "__main__":

@@ -82,6 +82,7 @@ kneewear_add_budget_tests(amti_station_test)
 kneewear_add_test(amti_study_test rigs/amti/amti_study_test.cc)
 kneewear_add_test(amti_placement_test rigs/amti/amti_placement_test.cc slow)
 kneewear_add_test(study_run_test run/study_run_test.cc)
+kneewear_add_test(kinematics_comparison_test run/kinematics_comparison_test.cc)
 
 # The .vtp files must open in a real VTK reader (python3-vtk9). The test
 # reruns ResultFiles.* under its own root folder, so the discovered copy of
@@ -130,6 +131,7 @@ endforeach()
 add_library(test_plugin_alias MODULE rigs/plugins/alias_plugin.cc)
 target_link_libraries(test_plugin_alias PRIVATE kneewear_rigs)
 kneewear_add_test(registry_test rigs/registry_test.cc)
+kneewear_add_test(rig_relative_kinematics_test rigs/relative_kinematics_test.cc)
 foreach(kind ${bad_plugins})
   add_dependencies(registry_test test_plugin_${kind})
   string(TOUPPER ${kind} define)
@@ -139,6 +141,7 @@ kneewear_add_test(iso14243_station_test rigs/iso14243/iso14243_station_test.cc s
 kneewear_add_test(study_inputs_test io/study_inputs_test.cc)
 kneewear_add_test(osim_import_test io/osim_import_test.cc)
 kneewear_add_test(knee_kinematics_test machine/knee_kinematics_test.cc)
+kneewear_add_test(relative_kinematics_test machine/relative_kinematics_test.cc)
 kneewear_add_test(knee_implant_test machine/knee_implant_test.cc)
 
 # SIGKILL partway through `kneewear run`, then --resume: the same result files.
@@ -149,6 +152,7 @@ kneewear_add_script_test(kneewear_run_low_conformity_iso_invivo_12fr cli/variant
   slow 900 low-conformity iso14243 invivo_like_waveforms.csv --set run.frames_per_cycle=12)
 kneewear_add_script_test(kneewear_run_output_folder_errors cli/output_folder.sh output_folder unit 300)
 kneewear_add_script_test(kneewear_export_worn cli/export_worn.sh export_worn unit 300)
+kneewear_add_script_test(kneewear_relative_kinematics cli/relative_kinematics.sh relative_kinematics unit 300)
 kneewear_add_script_test(kneewear_plugin_consent cli/plugin_consent.sh plugin_consent unit 300 $<TARGET_FILE_DIR:test_plugin_registers_nothing>)
 # It holds locks and stops sweeps with runs of 100 simulations: under the
 # sanitizers those take minutes, so the sanitizer pass leaves it out.

@@ -261,6 +261,17 @@ void readWaveformsSection(StudySection& top, const std::string& file, const Reso
     if (colsJ.is_object())
         for (const auto& [key, value] : colsJ.items())
             if (key != "time") s.columns[key] = readColumn(cols, key, value, resolve);
+    if (const json relJ = waves.sub("femur_in_insert"); !relJ.is_null()) {
+        StudySection rel(relJ, "waveforms.femur_in_insert", file);
+        Study::FemurInInsert f;
+        f.sequence = rel.text("sequence", f.sequence, {"grood_suntay", "xyz"});
+        const json relColsJ = rel.sub("columns");
+        StudySection relCols(relColsJ, "waveforms.femur_in_insert.columns", file);
+        if (relColsJ.is_object())
+            for (const auto& [key, value] : relColsJ.items()) f.columns[key] = readColumn(relCols, key, value, resolve);
+        rel.rejectUnknown();
+        s.femurInInsert = std::move(f);
+    }
     waves.rejectUnknown();
 }
 
@@ -376,6 +387,20 @@ json describePlacement(const MeshPlacement& m) {
 
 json describeVec3(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
 
+// Each column as written: its name, or a table when it has a unit, a scale,
+// an offset or a file of its own.
+void describeColumns(const std::map<std::string, Study::Column>& columns, json& out) {
+    for (const auto& [key, c] : columns) {
+        json& j = out[key];
+        j = c.unit.empty() && c.scale == 1 && c.offset == 0
+                ? json(c.column)
+                : json{{"column", c.column}, {"unit", c.unit}, {"scale", c.scale}, {"offset", c.offset}};
+        if (c.file.empty()) continue;
+        if (j.is_string()) j = json{{"column", c.column}};
+        j["file"] = c.file;
+    }
+}
+
 }  // namespace
 
 std::string describeStudy(const Study& s) {
@@ -438,16 +463,12 @@ std::string describeStudy(const Study& s) {
                    : json{{"point_mm", describeVec3(a->givenInM.point * 1e3)},
                           {"direction", describeVec3(SimTK::Vec3(a->givenInM.direction))}};
     }
-    for (const auto& [key, c] : s.columns)
-        j["waveforms"]["columns"][key] = c.unit.empty() && c.scale == 1 && c.offset == 0
-                                             ? json(c.column)
-                                             : json{{"column", c.column}, {"unit", c.unit}, {"scale", c.scale},
-                                                    {"offset", c.offset}};
-    for (const auto& [key, c] : s.columns)
-        if (!c.file.empty()) {
-            if (j["waveforms"]["columns"][key].is_string()) j["waveforms"]["columns"][key] = json{{"column", c.column}};
-            j["waveforms"]["columns"][key]["file"] = c.file;
-        }
+    describeColumns(s.columns, j["waveforms"]["columns"]);
+    if (s.femurInInsert) {
+        json& f = j["waveforms"]["femur_in_insert"];
+        f["sequence"] = s.femurInInsert->sequence;
+        describeColumns(s.femurInInsert->columns, f["columns"]);
+    }
     if (!s.station.is_null()) j["station"] = s.station;
     if (!s.overrides.empty()) j["overrides"] = s.overrides;
     return j.dump();
@@ -486,6 +507,9 @@ std::string describeRunFingerprint(const Study& s, const std::map<std::string, s
             contents[field] = calcFileFnv1aHex(*path);
     for (const auto& [key, c] : s.columns)
         if (!c.file.empty()) contents["waveforms.columns." + key + ".file"] = calcFileFnv1aHex(c.file);
+    if (s.femurInInsert)
+        for (const auto& [key, c] : s.femurInInsert->columns)
+            if (!c.file.empty()) contents["waveforms.femur_in_insert.columns." + key + ".file"] = calcFileFnv1aHex(c.file);
     for (const auto& [key, path] : otherInputs) contents[key] = calcFileFnv1aHex(path);
     return json{{"study", json::parse(describeStudy(s))}, {"input_contents_fnv1a", contents}}.dump();
 }

@@ -86,6 +86,16 @@ struct Study {
     /// [waveforms.columns] other than time: the rig's input name -> the
     /// file's column, as written (the rig checks the names).
     std::map<std::string, Column> columns;
+    /// [waveforms.femur_in_insert]: the femoral component's measured pose in
+    /// the insert (fluoroscopy) in place of the machine's motion columns,
+    /// converted to the station's axes (machine/relative_kinematics.h). Its
+    /// columns rx, ry, rz (deg) and tx, ty, tz (mm) default to rx_deg, ...,
+    /// tz_mm; each may be a table as in [waveforms.columns].
+    struct FemurInInsert {
+        std::string sequence = "grood_suntay";  ///< "grood_suntay" or "xyz"
+        std::map<std::string, Column> columns;  ///< as written (readFemurInInsertWaveforms checks the names)
+    };
+    std::optional<FemurInInsert> femurInInsert;
     nlohmann::json station;               ///< [station]: the rig's own parameters, as written (null if absent)
 
     FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();  ///< [material]

@@ -15,38 +15,45 @@ namespace kneewear {
 
 double getAnatomicalSign(const Study& study) { return study.side == "right" ? 1.0 : -1.0; }
 
-Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> inputs,
-                             std::vector<std::string>* warnings) {
+namespace {
+
+// The channels `inputs` as `columns` (the study's table at `field`, e.g.
+// "waveforms.columns") map them: each from its file, unit, scale and offset;
+// sided channels turned to the machine's axes. Empty when `inputs` is.
+// `reader` and the keys it reads besides the channels (`knownBesides`) name
+// it in the message for an unknown key.
+std::optional<Waveforms> readColumnGroup(const Study& study, std::vector<WaveformChannel> inputs,
+                                         const std::map<std::string, Study::Column>& columns, const std::string& field,
+                                         const std::string& reader, const std::string& knownBesides,
+                                         std::vector<std::string>* warnings) {
     // Each channel's file: waveforms.file, unless its column names another.
     std::map<std::string, std::string> fileOf;
     for (const WaveformChannel& c : inputs) fileOf[c.name] = study.waveformsFile;
-    for (const auto& [key, given] : study.columns)
+    for (const auto& [key, given] : columns)
         if (!given.file.empty() && fileOf.count(key)) fileOf[key] = given.file;
     std::map<std::string, WaveformTable> tables;
     for (const auto& [name, file] : fileOf)
         if (!tables.count(file)) {
-            checkStudyInputFile(study, file == study.waveformsFile ? "waveforms.file" : "waveforms.columns." + name + ".file",
-                                file);
+            checkStudyInputFile(study, file == study.waveformsFile ? "waveforms.file" : field + "." + name + ".file", file);
             tables.emplace(file, readWaveformTable(file));
         }
     // A .sto's inDegrees sets its angle channels' units, unless the study gives them.
     for (WaveformChannel& c : inputs)
         if (const WaveformTable& t = tables.at(fileOf[c.name]); t.inDegrees && getWaveformQuantity(c.unit) == "angle")
             c.unit = *t.inDegrees ? "deg" : "rad";
-    for (const auto& entry : study.columns) {
+    for (const auto& entry : columns) {
         const std::string& key = entry.first;  // C++17 lambdas cannot capture structured bindings
         const Study::Column& given = entry.second;
         auto it = std::find_if(inputs.begin(), inputs.end(), [&](const WaveformChannel& c) { return c.name == key; });
         if (it == inputs.end()) {
-            std::string known = "time";
-            for (const WaveformChannel& c : inputs) known += ", " + c.name;
-            throw InputError(study.source, "unknown field 'waveforms.columns." + key + "' for rig '" + study.rig + "'",
-                             "This rig reads: " + known);
+            std::string known = knownBesides;
+            for (const WaveformChannel& c : inputs) known += (known.empty() ? "" : ", ") + c.name;
+            throw InputError(study.source, "unknown field '" + field + "." + key + "' for " + reader, "It reads: " + known);
         }
         if (!given.unit.empty() && getWaveformQuantity(given.unit) != getWaveformQuantity(it->unit))
             throw InputError(study.source,
-                             "field 'waveforms.columns." + key + ".unit' = \"" + given.unit + "\" is a " +
-                                 getWaveformQuantity(given.unit) + " unit; the rig reads '" + key + "' in " +
+                             "field '" + field + "." + key + ".unit' = \"" + given.unit + "\" is a " +
+                                 getWaveformQuantity(given.unit) + " unit; " + reader + " reads '" + key + "' in " +
                                  getWaveformQuantity(it->unit) + " units (default " + it->unit + ")",
                              "Give a unit of " + getWaveformQuantity(it->unit));
         it->column = given.column;
@@ -65,6 +72,16 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
         if (waveforms) waveforms->merge(part);
         else waveforms = part;
     }
+    return waveforms;
+}
+
+}  // namespace
+
+Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> inputs,
+                             std::vector<std::string>* warnings) {
+    std::optional<Waveforms> waveforms =
+        readColumnGroup(study, std::move(inputs), study.columns, "waveforms.columns", "rig '" + study.rig + "'",
+                        "time", warnings);
     if (!waveforms) {  // a rig that reads no channel still has its file's timing checked
         checkStudyInputFile(study, "waveforms.file", study.waveformsFile);
         waveforms = Waveforms(readWaveformTable(study.waveformsFile), study.timing, {}, warnings);
@@ -72,6 +89,18 @@ Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> in
     checkFrameSampling(study, *waveforms, warnings);
     checkPlausibleRanges(study, *waveforms, warnings);
     return *waveforms;
+}
+
+Waveforms readFemurInInsertWaveforms(const Study& study, std::vector<std::string>* warnings) {
+    if (!study.femurInInsert) throw std::logic_error("readFemurInInsertWaveforms: the study has no waveforms.femur_in_insert");
+    std::vector<WaveformChannel> inputs;
+    for (const char* name : {"rx", "ry", "rz"}) inputs.push_back({name, std::string(name) + "_deg", "deg"});
+    for (const char* name : {"tx", "ty", "tz"}) inputs.push_back({name, std::string(name) + "_mm", "mm"});
+    const Waveforms waveforms = *readColumnGroup(study, std::move(inputs), study.femurInInsert->columns,
+                                                 "waveforms.femur_in_insert.columns", "waveforms.femur_in_insert", "",
+                                                 warnings);
+    checkFrameSampling(study, waveforms, warnings);
+    return waveforms;
 }
 
 void checkCompressive(const Waveforms& waveforms, const std::string& name) {
@@ -128,13 +157,15 @@ constexpr PlausibleRange kPlausibleRanges[] = {
     {"vv_torque", -100, 100, "N m", 1},
 };
 
-void checkPlausibleRanges(const Study& study, const Waveforms& waveforms, std::vector<std::string>* warnings) {
+void checkPlausibleRanges(const Study& study, const Waveforms& waveforms, std::vector<std::string>* warnings,
+                          const std::string& fields) {
     if (!warnings) return;
     const std::string where = study.source.empty() ? "(study)" : study.source;
     for (const std::string& name : waveforms.getNames())
         for (const PlausibleRange& r : kPlausibleRanges) {
             if (name != r.name) continue;
             const SampledWaveform w = sampleWaveform(waveforms.get(name), waveforms.getPeriod(), 2000);
+            const std::string field = fields.empty() ? "waveforms.columns." + name : fields;
             std::ostringstream msg;
             msg << where << ": column '" << waveforms.getColumn(name) << "' of " << waveforms.getSource() << " (the rig's '"
                 << name << "') spans " << formatForMessage(w.lo * r.toUnit) << " to " << formatForMessage(w.hi * r.toUnit)
@@ -142,10 +173,10 @@ void checkPlausibleRanges(const Study& study, const Waveforms& waveforms, std::v
             if (w.lo < r.lo || w.hi > r.hi)
                 warnings->push_back(msg.str() + ", beyond the plausible " + formatForMessage(r.lo * r.toUnit) + " to " +
                                     formatForMessage(r.hi * r.toUnit) + ' ' + r.unit +
-                                    " of a knee simulator: check its unit and scale (waveforms.columns." + name + ")");
+                                    " of a knee simulator: check its unit and scale (" + field + ")");
             else if (name == "flexion" && w.hi - w.lo < kDeg)
-                warnings->push_back(msg.str() + ", less than 1 deg over a cycle: radians read as degrees? (waveforms.columns." +
-                                    name + ".unit)");
+                warnings->push_back(msg.str() + ", less than 1 deg over a cycle: radians read as degrees? (" +
+                                    (fields.empty() ? field + ".unit" : fields) + ")");
         }
 }
 

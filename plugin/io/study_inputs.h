@@ -31,6 +31,14 @@ double getAnatomicalSign(const Study& study);
 Waveforms readStudyWaveforms(const Study& study, std::vector<WaveformChannel> inputs,
                              std::vector<std::string>* warnings = nullptr);
 
+/// The study's waveforms.femur_in_insert channels rx, ry, rz (rad) and tx,
+/// ty, tz (m) as its columns map them (default columns rx_deg, ..., tz_mm;
+/// units, scales, offsets and files as in readStudyWaveforms; no side turns
+/// them: they are in the implant's frames), with the study's timing and
+/// checkFrameSampling. Throws InputError as readStudyWaveforms does, and
+/// std::logic_error when the study has no femur_in_insert.
+Waveforms readFemurInInsertWaveforms(const Study& study, std::vector<std::string>* warnings = nullptr);
+
 /// Throws InputError when channel `name` (a compressive force, N) is <= 0
 /// anywhere in the cycle, spline overshoot of a too-coarse table included:
 /// the contact cannot pull.
@@ -41,8 +49,11 @@ void checkCompressive(const Waveforms& waveforms, const std::string& name);
 /// beyond what a knee simulator plausibly runs (flexion -30 to 150 deg, IE
 /// and VV +-45 deg, AP, ML and SI +-50 mm, axial 0 to 10 kN, other forces
 /// +-10 kN, torques +-100 N m), and of a flexion spanning under 1 deg: a
-/// mixed-up unit or scale. readStudyWaveforms calls it.
-void checkPlausibleRanges(const Study& study, const Waveforms& waveforms, std::vector<std::string>* warnings);
+/// mixed-up unit or scale. Each warning names the study fields to check:
+/// `fields`, or by default the channel's waveforms.columns entry.
+/// readStudyWaveforms calls it.
+void checkPlausibleRanges(const Study& study, const Waveforms& waveforms, std::vector<std::string>* warnings,
+                          const std::string& fields = "");
 
 /// The inverse analysis sees the waveforms only at its n frames
 /// t_i = i T / n. Rule, for every channel against the cycle sampled at 2000

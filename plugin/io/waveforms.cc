@@ -279,6 +279,15 @@ void Waveforms::merge(const Waveforms& other) {
     m_source += " + " + other.m_source;
 }
 
+void Waveforms::add(const std::string& name, const std::string& column, PeriodicSpline spline) {
+    if (spline.getPeriod() != m_period || m_splines.count(name))
+        throw std::invalid_argument("Waveforms::add(): channel '" + name + "' " +
+                                    (m_splines.count(name) ? "is already in " + m_source
+                                                           : "has another period than " + m_source));
+    m_splines.emplace(name, std::move(spline));
+    m_columns.emplace(name, column);
+}
+
 const std::string& Waveforms::getColumn(const std::string& name) const {
     get(name);  // names a missing channel
     return m_columns.at(name);

@@ -87,9 +87,17 @@ public:
     Waveforms(const WaveformTable& table, const WaveformTiming& timing, const std::vector<WaveformChannel>& channels,
               std::vector<std::string>* notes = nullptr);
 
+    /// No channels yet, of `period` (s), from `source` (for messages); add() fills it.
+    Waveforms(double period, std::string source) : m_period(period), m_source(std::move(source)) {}
+
     /// Adds `other`'s channels (another file's, of the same period).
     /// Throws std::invalid_argument for a channel both have or another period.
     void merge(const Waveforms& other);
+
+    /// Adds channel `name` (SI), described in messages as `column` (e.g. a
+    /// channel converted from others). Throws std::invalid_argument for a
+    /// channel it has or another period.
+    void add(const std::string& name, const std::string& column, PeriodicSpline spline);
 
     const PeriodicSpline& get(const std::string& name) const;
     /// The channels' names, sorted.

@@ -12,16 +12,25 @@
 
 namespace kneewear {
 
+class MeasuredKinematics;  // machine/relative_kinematics.h
+
 struct KneeImplant {
     SurfaceMesh femoralInF;                   ///< rigid surface, femoral frame F (m)
     SurfaceMesh insertInI;                    ///< layer surface, insert frame I (m)
     std::vector<double> thickness;            ///< h_e (m) per insert element
     SimTK::Transform X_GF0;                   ///< pose of F in G at zero flexion (flexion axis through its origin)
     SimTK::Transform X_GI0;                   ///< pose of I in G with every tibial axis at zero
+    /// Pose of the femoral component frame C (the femoral file as
+    /// femoral_frame places it) in F: identity unless a flexion axis moves F.
+    SimTK::Transform X_FC;
     FoundationMaterial material = FoundationMaterial::nonlinearUhmwpe();
     ContactRegions regions;                   ///< e.g. medial/lateral
     SimTK::UnitVec3 medialInI{0, -1, 0};      ///< towards medial in I: -y for a left knee, +y for a right
     int contactThreads = 0;                   ///< threads per contact evaluation (0: one per processor); speed only
+    /// The femur's measured motion in the insert (a study's
+    /// waveforms.femur_in_insert), reported beside the predicted one; null
+    /// when the study gives the machine's motions.
+    std::shared_ptr<const MeasuredKinematics> measuredKinematics;
 
     /// Pose of I in F at the zero pose (the measurement joint's reference).
     SimTK::Transform calcX_FI0() const { return ~X_GF0 * X_GI0; }

@@ -15,6 +15,13 @@ KneeKinematics calcKneeKinematics(const SimTK::Transform& X_GF, const SimTK::Tra
     return {-a[2], -a[1], -a[0], d[0], d[1], d[2]};
 }
 
+SimTK::Transform calcX_IF(const KneeKinematics& k, const SimTK::Transform& X_FI0) {
+    const SimTK::Transform X_IF0 = ~X_FI0;
+    const SimTK::Rotation turned(SimTK::BodyRotationSequence, -k.internalExternal, SimTK::ZAxis, -k.varusValgus,
+                                 SimTK::XAxis, -k.flexion, SimTK::YAxis);
+    return {X_IF0.R() * turned, X_IF0.p() - SimTK::Vec3(k.anteriorPosterior, k.medialLateral, k.superiorInferior)};
+}
+
 std::vector<FrameOutput> getFrameOutputs(const KneeKinematics& k, double anatomicalSign) {
     const double deg = 180 / SimTK::Pi, s = anatomicalSign;
     return {{"flexion_deg", k.flexion * deg}, {"ap_mm", k.anteriorPosterior * 1e3},

@@ -27,6 +27,9 @@ struct KneeKinematics {
 KneeKinematics calcKneeKinematics(const SimTK::Transform& X_GF, const SimTK::Transform& X_GI,
                                   const SimTK::Transform& X_FI0);
 
+/// The pose of F in I at kinematics `k` (the inverse of calcKneeKinematics).
+SimTK::Transform calcX_IF(const KneeKinematics& k, const SimTK::Transform& X_FI0);
+
 /// The kinematics as frame outputs, in the units of their names and
 /// anatomical signs: flexion_deg (flexion), ap_mm (tibia anterior), ie_deg
 /// (tibial internal rotation), vv_deg (varus), ml_mm (tibia medial), si_mm

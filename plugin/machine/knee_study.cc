@@ -84,6 +84,7 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
                              "Check the femoral placement (femoral_frame) and the axis");
         }
         implant.femoralInF = transformSurfaceMesh(implant.femoralInF, ~X_CF);
+        implant.X_FC = ~X_CF;
     }
     implant.X_GF0 = study.femoralPose;
     implant.X_GI0 = study.insertPose;
@@ -110,6 +111,80 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
         }
     }
     return implant;
+}
+
+}  // namespace kneewear
+
+namespace kneewear {
+namespace {
+
+// Samples of the converted motion a cycle: enough that the spline through
+// them matches the relative waveforms' to well under the solver's tolerance.
+constexpr int kRelativeSamples = 500;
+
+// A sampled angle made continuous (no 2 pi jumps between neighbours).
+void unwrapAngles(std::vector<double>& a) {
+    for (size_t i = 1; i < a.size(); ++i) a[i] -= 2 * SimTK::Pi * std::round((a[i] - a[i - 1]) / (2 * SimTK::Pi));
+}
+
+bool isMotionChannel(const std::string& name) {
+    for (const char* m : {"flexion", "ap", "ml", "si", "ie", "vv"})
+        if (name == m) return true;
+    return false;
+}
+
+}  // namespace
+
+KneeWaveforms readKneeWaveforms(const Study& study, const KneeImplant& implant, std::vector<WaveformChannel> inputs,
+                                std::vector<std::string>* warnings) {
+    if (!study.femurInInsert) return {readStudyWaveforms(study, std::move(inputs), warnings), nullptr};
+    std::vector<std::string> motions;
+    std::vector<WaveformChannel> others;
+    for (WaveformChannel& c : inputs) {
+        if (!isMotionChannel(c.name)) {
+            others.push_back(std::move(c));
+            continue;
+        }
+        if (study.columns.count(c.name))
+            throw InputError(study.source,
+                             "field 'waveforms.columns." + c.name + "' gives the " + c.name +
+                                 " motion that waveforms.femur_in_insert gives (converted to the station's axes)",
+                             "Drop one: the machine's column, or the femur's pose in the insert");
+        motions.push_back(c.name);
+    }
+    Waveforms waveforms = readStudyWaveforms(study, std::move(others), warnings);
+    const Waveforms relative = readFemurInInsertWaveforms(study, warnings);
+    const RelativePoseSequence sequence = parseRelativePoseSequence(study.femurInInsert->sequence);
+    const double T = relative.getPeriod();
+    const SimTK::Transform X_FI0 = implant.calcX_FI0();
+    std::vector<double> times(kRelativeSamples), flexion(kRelativeSamples);
+    std::array<std::vector<double>, kNumTibialAxes> tibial;
+    std::vector<KneeKinematics> measured(kRelativeSamples);
+    for (int i = 0; i < kRelativeSamples; ++i) {
+        const double t = times[i] = T * i / kRelativeSamples;
+        const auto at = [&](const char* name) { return relative.get(name).calcValue(t); };
+        const SimTK::Transform X_IC =
+            calcX_IC(sequence, {SimTK::Vec3(at("rx"), at("ry"), at("rz")), SimTK::Vec3(at("tx"), at("ty"), at("tz"))});
+        const StationCoordinates q = calcStationCoordinates(implant, X_IC);
+        flexion[i] = q.flexion;
+        for (int k = 0; k < kNumTibialAxes; ++k) tibial[k].push_back(q.tibial[k]);
+        measured[i] = calcKneeKinematics(X_IC * ~implant.X_FC, SimTK::Transform(), X_FI0);
+    }
+    unwrapAngles(flexion);
+    for (int k = 0; k < kNumTibialAxes; ++k)
+        if (isRotational(TibialAxis(k))) unwrapAngles(tibial[k]);
+    Waveforms converted(T, "waveforms.femur_in_insert (converted to the station's axes)");
+    for (const std::string& name : motions) {
+        int k = 0;
+        while (name != "flexion" && name != getName(TibialAxis(k))) ++k;
+        converted.add(name, name + " from waveforms.femur_in_insert",
+                      PeriodicSpline(times, name == "flexion" ? flexion : tibial[k], T));
+    }
+    checkPlausibleRanges(study, converted, warnings,
+                         "the units, scales and signs of waveforms.femur_in_insert.columns: knee flexion is ry < 0 "
+                         "about the femur's y, which points to the patient's left");
+    waveforms.merge(converted);
+    return {std::move(waveforms), std::make_shared<const MeasuredKinematics>(times, measured, T)};
 }
 
 }  // namespace kneewear

@@ -20,6 +20,7 @@
 #include "common/installation.h"
 #include "io/result_files.h"
 #include "run/figures.h"
+#include "run/kinematics_comparison.h"
 
 namespace kneewear {
 namespace {
@@ -56,7 +57,7 @@ void checkOutputFolder(const std::string& dir) {
 bool isRunOutput(const std::string& name) {
     static const std::regex owned(
         R"((simulation_[0-9]{3,}(\.sto|\.csv|_insert\.vtp))|insert\.pvd|summary\.json|evolution\.csv|)"
-        R"(checkpoint\.json(\.tmp)?|wear_volume\.png|depth_area\.png|damage_map\.png)");
+        R"(checkpoint\.json(\.tmp)?|wear_volume\.png|depth_area\.png|damage_map\.png|kinematics_vs_measured\.png)");
     return std::regex_match(name, owned);
 }
 
@@ -409,10 +410,27 @@ nlohmann::json makeSummary(const Study& study, const Rig& rig, const StudyRunRes
     return summary;
 }
 
+// summary.json's measured_kinematics (null without measured kinematics):
+// the predicted against the measured at the first and the last simulation,
+// read from their frame files (a resumed run has both in its folder).
+nlohmann::json compareRunKinematics(const std::string& outDir, const std::vector<StepRecord>& steps) {
+    nlohmann::json out;
+    if (steps.empty()) return out;
+    for (const auto& [key, step] : {std::pair<const char*, const StepRecord*>{"first_simulation", &steps.front()},
+                                    {"last_simulation", &steps.back()}}) {
+        const std::string file = outDir + "/" + formatSimulationName(step->simulation) + ".csv";
+        if (!fs::exists(file)) continue;
+        const nlohmann::json c = compareMeasuredKinematics(readWaveformTable(file));
+        if (c.is_null()) return nlohmann::json();
+        out[key] = {{"simulation", step->simulation}, {"start_cycles", step->startCycles}, {"predicted_minus_measured", c}};
+    }
+    return out;
+}
+
 // The run's closing lines: its cycles, simulations and cost, and the last
 // simulation's measures per region.
 void printRunSummary(const Study& study, const StudyRunResult& run, const std::vector<std::string>& regionNames,
-                     double memory, const std::string& outDir, std::ostream& out) {
+                     double memory, const nlohmann::json& kinematics, const std::string& outDir, std::ostream& out) {
     const DriverResult& result = run.driver;
     out << "kneewear run: " << study.source << (run.stoppedBecause.empty() ? "" : " (stopped before its total)") << "\n"
         << std::fixed << std::setprecision(3) << result.finalState.cycles / 1e6 << " of " << study.totalCycles / 1e6
@@ -427,6 +445,12 @@ void printRunSummary(const Study& study, const StudyRunResult& run, const std::v
             out << std::left << std::setw(9) << regionNames[k] << std::right << std::setprecision(3) << std::setw(17)
                 << final[k].wearVolume * 1e9 << std::setw(19) << final[k].damageVolume * 1e9 << std::setw(17)
                 << final[k].damageDepth * 1e3 << std::setw(17) << final[k].damageArea * 1e6 << '\n';
+    }
+    if (kinematics.contains("last_simulation")) {
+        out << "predicted minus measured kinematics, RMS over the last simulation's frames:";
+        for (const auto& [name, c] : kinematics["last_simulation"]["predicted_minus_measured"].items())
+            out << ' ' << name << ' ' << std::setprecision(3) << c["rms"].get<double>();
+        out << '\n';
     }
     out << "results in " << outDir << '\n' << std::flush;
 }
@@ -494,10 +518,11 @@ StudyRunResult runStudyPipeline(const Study& study, Rig& rig, const std::string&
 
     run.wallSeconds = result.earlierWallSeconds + getSecondsSince(start);
     const double memory = getPeakMemoryMegabytes();
-    writeTextFile(outDir + "/summary.json",
-                  makeSummary(study, rig, run, options, settings.fingerprint, regionNames, lastSliding, memory).dump(2) +
-                      "\n");
-    printRunSummary(study, run, regionNames, memory, outDir, out);
+    nlohmann::json summary = makeSummary(study, rig, run, options, settings.fingerprint, regionNames, lastSliding, memory);
+    const nlohmann::json kinematics = compareRunKinematics(outDir, result.steps);
+    if (!kinematics.is_null()) summary["measured_kinematics"] = kinematics;
+    writeTextFile(outDir + "/summary.json", summary.dump(2) + "\n");
+    printRunSummary(study, run, regionNames, memory, kinematics, outDir, out);
 
     if (!options.skipFigures && !result.steps.empty()) {
         progress.onFigures();

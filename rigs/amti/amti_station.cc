@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "machine/quasi_static_equilibrium.h"
+#include "machine/relative_kinematics.h"
 #include "machine/tibial_axes.h"
 #include "machine/waveform_axis.h"
 
@@ -113,6 +114,8 @@ KneeKinematics AmtiStation::calcKinematics(const SimTK::State& s) const {
 std::vector<FrameOutput> AmtiStation::calcFrameOutputs(const SimTK::State& s) const {
     std::vector<FrameOutput> out = getFrameOutputs(calcKinematics(s), m_spec.getAnatomicalSign());
     out.push_back({"axial_load_N", calcAppliedLoad(s, AmtiAxis::Si)});
+    if (m_spec.measuredKinematics)
+        appendMeasuredOutputs(*m_spec.measuredKinematics, s.getTime(), m_spec.getAnatomicalSign(), out);
     return out;
 }
 

@@ -77,9 +77,11 @@ AmtiStationSpec makeAmtiStationSpec(const Study& study, std::vector<std::string>
         throw InputError(study.source, "field 'station.axial_force_medial_offset_mm' needs station.si.control = \"load\"",
                          "Load-control si (the axial force), or drop the offset");
 
-    const Waveforms w = readStudyWaveforms(study, getAmtiInputs(controls), warnings);
-    if (controls[static_cast<int>(AmtiAxis::Si)] == AxisControl::Load) checkCompressive(w, "axial");
     static_cast<KneeImplant&>(spec) = loadKneeImplant(study, warnings);
+    KneeWaveforms knee = readKneeWaveforms(study, spec, getAmtiInputs(controls), warnings);
+    const Waveforms& w = knee.waveforms;
+    if (controls[static_cast<int>(AmtiAxis::Si)] == AxisControl::Load) checkCompressive(w, "axial");
+    spec.measuredKinematics = std::move(knee.measured);
     spec.flexion = w.get("flexion");
     for (int k = 0; k < kNumAmtiAxes; ++k) {
         if (controls[k] == AxisControl::Motion) spec.axes[k].waveform = w.get(kAxisChannels[k].motion.name);

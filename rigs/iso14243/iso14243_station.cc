@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "machine/quasi_static_equilibrium.h"
+#include "machine/relative_kinematics.h"
 #include "machine/tibial_axes.h"
 #include "machine/waveform_axis.h"
 
@@ -115,6 +116,7 @@ std::vector<FrameOutput> Iso14243Station::calcFrameOutputs(const SimTK::State& s
     // The actuators' own readings: what a displacement-controlled station replays.
     out.push_back({"ap_axis_mm", apAxis * 1e3});
     out.push_back({"ie_axis_deg", sign * ieAxis * 180 / SimTK::Pi});
+    if (m_spec.measuredKinematics) appendMeasuredOutputs(*m_spec.measuredKinematics, t, sign, out);
     return out;
 }
 

@@ -43,9 +43,11 @@ Iso14243StationSpec makeIso14243StationSpec(const Study& study, std::vector<std:
                          "Give the offset in mm or as a percent of the insert width, not both");
     station.rejectUnknown();
 
-    const Waveforms w = readStudyWaveforms(study, getIso14243Inputs(), warnings);
-    checkCompressive(w, "axial");
     static_cast<KneeImplant&>(spec) = loadKneeImplant(study, warnings);
+    KneeWaveforms knee = readKneeWaveforms(study, spec, getIso14243Inputs(), warnings);
+    const Waveforms& w = knee.waveforms;
+    checkCompressive(w, "axial");
+    spec.measuredKinematics = std::move(knee.measured);
     spec.axialForceMedialOffset = offsetInMm ? offsetMm * 1e-3 : offsetFraction * spec.calcInsertWidth();
     spec.flexion = w.get("flexion");
     spec.axialForce = w.get("axial");

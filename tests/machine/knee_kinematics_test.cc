@@ -32,6 +32,17 @@ TEST(KneeKinematics, TibialTranslationsAndRotationsComeBackNamed) {
     EXPECT_NEAR(r.varusValgus, 0, 1e-12);
 }
 
+TEST(KneeKinematics, PoseFromKinematicsInvertsThem) {
+    const SimTK::Transform X_FI0(SimTK::Rotation(0.05, SimTK::XAxis), SimTK::Vec3(0.001, -0.002, -0.045));
+    const SimTK::Transform X_GF(SimTK::Rotation(SimTK::BodyRotationSequence, 0.1, SimTK::XAxis, -0.9, SimTK::YAxis,
+                                                0.2, SimTK::ZAxis),
+                                SimTK::Vec3(0.003, 0.001, 0.04));
+    const SimTK::Transform X_GI(SimTK::Rotation(-0.15, SimTK::ZAxis), SimTK::Vec3(0.004, -0.002, 0.001));
+    const SimTK::Transform X_IF = calcX_IF(calcKneeKinematics(X_GF, X_GI, X_FI0), X_FI0);
+    EXPECT_NEAR((X_IF.R().asMat33() - (~X_GI * X_GF).R().asMat33()).norm(), 0, 1e-14);
+    EXPECT_NEAR((X_IF.p() - (~X_GI * X_GF).p()).norm(), 0, 1e-15);
+}
+
 TEST(KneeKinematics, FrameOutputsCarryTheirUnits) {
     KneeKinematics k;
     k.flexion = SimTK::Pi / 2;

@@ -69,7 +69,7 @@ TEST(AmtiStudy, StationSettingsAreReadInTheMachinesUnits) {
 TEST(AmtiStudy, AnAxisUnderAnotherControlReadsItsOwnWaveform) {
     // AP in force control reads ap_force, not the study's ap column...
     expectInputError([] { makeAmtiStationSpec(makeDefaultStudy({{"ap", {{"control", "load"}}}})); },
-                     {"unknown field 'waveforms.columns.ap'", "This rig reads: time, flexion, ap_force, axial, ie"});
+                     {"unknown field 'waveforms.columns.ap'", "It reads: time, flexion, ap_force, axial, ie"});
     // ...and the default file has no ap_force_N column.
     Study study = makeDefaultStudy({{"ap", {{"control", "load"}}}});
     study.columns.erase("ap");
