@@ -239,7 +239,27 @@ TEST(OsimImport, AModelInTheJamLayoutImportsAsThePlainOne) {
             "<socket_child_frame>/bodyset/femur_r</socket_child_frame><frames><PhysicalOffsetFrame name=\"pelvis_offset\">"
             "<socket_parent>..</socket_parent></PhysicalOffsetFrame></frames></PinJoint>");
     editFile(model, "<socket_parent>/bodyset/femur_r</socket_parent>", "<socket_parent>../../../bodyset/femur_r</socket_parent>");
-    importOsimModel(model, dir + "/jam.toml", makeOptions());
+    // A patellofemoral contact beside the tibiofemoral one, as JAM's TKA
+    // models have: a patella body on a CustomJoint to the femur, its mesh,
+    // and a second contact force; --contact picks the knee's.
+    editFile(model, "<Body name=\"femur_r\"/>", "<Body name=\"femur_r\"/><Body name=\"patella_r\"/>");
+    editFile(model, "<PinJoint name=\"hip_r\">",
+             "<CustomJoint name=\"pf_r\"><socket_parent_frame>femur_pf</socket_parent_frame>"
+             "<socket_child_frame>/bodyset/patella_r</socket_child_frame><frames><PhysicalOffsetFrame name=\"femur_pf\">"
+             "<socket_parent>../../../bodyset/femur_r</socket_parent><translation>0.03 -0.39 0</translation>"
+             "</PhysicalOffsetFrame></frames></CustomJoint><PinJoint name=\"hip_r\">");
+    std::filesystem::copy_file(dir + "/jam/Geometry/ins.stl", dir + "/jam/Geometry/pat.stl");
+    editFile(model, "</objects></ContactGeometrySet>",
+             "<Smith2018ContactMesh name=\"patella\"><socket_frame>/bodyset/patella_r</socket_frame>"
+             "<mesh_file>pat.stl</mesh_file><elastic_modulus>463000000</elastic_modulus><thickness>0.007</thickness>"
+             "</Smith2018ContactMesh></objects></ContactGeometrySet>");
+    editFile(model, "</objects></ForceSet>",
+             "<Smith2018ArticularContactForce name=\"pf_contact\"><socket_target_mesh>/contactgeometryset/patella"
+             "</socket_target_mesh><socket_casting_mesh>/contactgeometryset/femoral_component</socket_casting_mesh>"
+             "</Smith2018ArticularContactForce></objects></ForceSet>");
+    OsimImportOptions knee = makeOptions();
+    knee.contactForce = "tf_contact";
+    importOsimModel(model, dir + "/jam.toml", knee);
     auto placementLines = [](const std::string& path) {
         std::ifstream study(path);
         std::string lines;
