@@ -57,6 +57,7 @@ find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nanoflann 1.4 REQUIRED CONFIG)
 
 # Install directories for every subdirectory (before any target uses them).
 include(GNUInstallDirs)

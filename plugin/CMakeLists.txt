@@ -58,13 +58,17 @@ add_library(kneewear
   sweep/sweep_runner.cc
   calibration/wear_calibration.cc
   measure/worn_surface.cc
+  measure/point_index.cc
+  measure/scan_points.cc
+  measure/scan_registration.cc
+  measure/scan_depth.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kneewear>)
-target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json PRIVATE assimp::assimp tomlplusplus::tomlplusplus Boost::headers Eigen3::Eigen ${CMAKE_DL_LIBS})
+target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json PRIVATE assimp::assimp tomlplusplus::tomlplusplus Boost::headers Eigen3::Eigen nanoflann::nanoflann ${CMAKE_DL_LIBS})
 # Every consumer of kneewear includes Simbody: undo any -DNDEBUG its build
 # type adds (the option follows the flags on the command line, so it wins).
 target_compile_options(kneewear PUBLIC -UNDEBUG)

@@ -94,6 +94,9 @@ set_tests_properties(vtp_reads_back_in_vtk PROPERTIES LABELS unit ENVIRONMENT "K
 kneewear_add_test(elastic_foundation_contact_test contact/elastic_foundation_contact_test.cc)
 kneewear_add_test(element_response_test contact/element_response_test.cc)
 kneewear_add_test(worn_surface_test measure/worn_surface_test.cc)
+kneewear_add_test(scan_registration_test measure/scan_registration_test.cc)
+kneewear_add_test(scan_depth_test measure/scan_depth_test.cc)
+kneewear_add_test(scan_points_test measure/scan_points_test.cc)
 # The test's counting operator new and delete (malloc and free) trip GCC's
 # -Wmismatched-new-delete where they are inlined: a false positive.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

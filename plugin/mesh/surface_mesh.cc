@@ -283,10 +283,9 @@ int findNonFiniteLine(const std::string& path) {
     return 0;
 }
 
-}  // namespace
-
-SurfaceMesh loadSurfaceMesh(const std::string& path, const MeshLoadOptions& options,
-                            MeshBuildLog* log) {
+// The file through assimp, after the checks that keep assimp from hanging or
+// aborting on malformed files. Throws InputError naming the file.
+const aiScene& readMeshScene(const std::string& path, Assimp::Importer& importer, unsigned flags) {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (!fs::exists(path, ec))
@@ -297,14 +296,41 @@ SurfaceMesh loadSurfaceMesh(const std::string& path, const MeshLoadOptions& opti
 
     checkPlyHeader(path);  // before assimp, which can hang on a malformed one
     checkBinaryStlSize(path);
-    Assimp::Importer importer;
     // Only assimp's validation: its triangulation and pre-transform steps
     // abort the process on some malformed files (found by fuzzing), so
     // polygons are fanned and node transforms applied here.
-    const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+    const aiScene* scene = importer.ReadFile(path, flags);
     if (!scene || !scene->mRootNode)
         throw InputError(path, std::string("cannot be read as a triangle mesh: ") + importer.GetErrorString(),
                          "Use STL (ASCII or binary), OBJ or PLY");
+    return *scene;
+}
+
+}  // namespace
+
+std::vector<SimTK::Vec3> loadMeshFileVertices(const std::string& path, LengthUnit unit, int* numFaces) {
+    Assimp::Importer importer;
+    // Without assimp's validation, which refuses a mesh without faces (a point cloud).
+    const aiScene& scene = readMeshScene(path, importer, 0);
+    if (numFaces) *numFaces = 0;
+    for (unsigned m = 0; m < scene.mNumMeshes && numFaces; ++m) *numFaces += static_cast<int>(scene.mMeshes[m]->mNumFaces);
+    const double scale = getMetresPer(unit);
+    std::vector<SimTK::Vec3> points;
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m)
+        for (unsigned v = 0; v < scene.mMeshes[m]->mNumVertices; ++v) {
+            const aiVector3D& p = scene.mMeshes[m]->mVertices[v];
+            points.emplace_back(scale * p.x, scale * p.y, scale * p.z);
+        }
+    for (const SimTK::Vec3& p : points)
+        if (!p.isFinite()) throw InputError(path, "a vertex coordinate is not finite (NaN or Inf)", "Re-export the file");
+    if (points.empty()) throw InputError(path, "contains no vertices", "Export the points or the surface");
+    return points;
+}
+
+SurfaceMesh loadSurfaceMesh(const std::string& path, const MeshLoadOptions& options,
+                            MeshBuildLog* log) {
+    Assimp::Importer importer;
+    const aiScene* scene = &readMeshScene(path, importer, aiProcess_ValidateDataStructure);
 
     const double scale = getMetresPer(options.unit);
     std::vector<SimTK::Vec3> positions;

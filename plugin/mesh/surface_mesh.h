@@ -74,6 +74,12 @@ struct MeshLoadOptions {
 SurfaceMesh loadSurfaceMesh(const std::string& path, const MeshLoadOptions& options,
                             MeshBuildLog* log = nullptr);
 
+/// Every vertex of a mesh file (STL, OBJ, PLY: also a PLY of points without
+/// faces), converted to metres, with loadSurfaceMesh's checks of the file;
+/// `numFaces` receives how many faces it has. Throws InputError naming the
+/// file.
+std::vector<SimTK::Vec3> loadMeshFileVertices(const std::string& path, LengthUnit unit, int* numFaces = nullptr);
+
 /// The mesh with every vertex moved by X (positions and normals re-expressed).
 SurfaceMesh transformSurfaceMesh(const SurfaceMesh& mesh, const SimTK::Transform& X);
 
