@@ -62,6 +62,7 @@ add_library(kneewear
   measure/scan_points.cc
   measure/scan_registration.cc
   measure/scan_depth.cc
+  measure/scan_measure.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC

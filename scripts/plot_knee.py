@@ -46,6 +46,36 @@ def read_vtp(path):
     return points, triangles, arrays
 
 
+def draw_damage_map(fig, ax, points, triangles, depth, knee, medial_negative, label, vmin=None, vmax=None):
+    """The insert seen from above (+z towards the viewer) with anterior (+x)
+    up: -y across, so the picture is not mirrored. Each condyle's maximum is
+    marked. NaN depths (no data) are left blank. Returns the triangulation,
+    the element centroids and the (is-negative-y, mask) halves."""
+    tri = mtri.Triangulation(-points[:, 1], points[:, 0], triangles)
+    shade = ax.tripcolor(tri, facecolors=np.ma.masked_invalid(depth), cmap="viridis", shading="flat", vmin=vmin,
+                         vmax=vmax)
+    fig.colorbar(shade, ax=ax, label=label)
+    centroids = points[triangles].mean(axis=1)
+    x_mid = 0.5 * (centroids[:, 0].min() + centroids[:, 0].max())
+    halves = ((True, centroids[:, 1] < 0), (False, centroids[:, 1] >= 0)) if knee else ((True, centroids[:, 1] == centroids[:, 1]),)
+    for negative, side in halves:
+        name = ("medial" if negative == medial_negative else "lateral") if knee else "whole surface"
+        i = np.flatnonzero(side)[np.nanargmax(depth[side])]
+        u, v = -centroids[i, 1], centroids[i, 0]
+        ax.plot(u, v, "r+", markersize=14, mew=2)
+        # Label towards the insert's centre so it is never clipped at the rim.
+        ax.annotate(f"{name} max {depth[i]:.3f} mm", (u, v), color="white", fontsize=9,
+                    xytext=(-8 if u > 0 else 8, -14 if v > x_mid else 10), textcoords="offset points",
+                    ha="right" if u > 0 else "left")
+        ax.text(np.mean(-centroids[side, 1]), centroids[:, 0].min(), name, ha="center", va="top", fontsize=11)
+    if knee:
+        ax.annotate("anterior", xy=(0, centroids[:, 0].max()), xytext=(0, centroids[:, 0].max() * 0.75),
+                    ha="center", arrowprops={"arrowstyle": "->"})
+    ax.set(xlabel="medial-lateral -y (mm)" if knee else "-y (mm)",
+           ylabel="anterior-posterior x (mm)" if knee else "x (mm)", aspect="equal")
+    return tri, centroids, halves
+
+
 def main(out):
     col, mc, regions = read_evolution(out)
     summary = json.load(open(f"{out}/summary.json"))
@@ -92,32 +122,11 @@ def main(out):
     last = sorted(glob.glob(f"{out}/simulation_*_insert.vtp"))[-1]
     points, triangles, arrays = read_vtp(last)
     damage = arrays["damage_depth_mm"]
-    # Seen from above (+z towards the viewer) with anterior (+x) up, +y points
-    # left: plot -y across so the picture is not mirrored.
-    tri = mtri.Triangulation(-points[:, 1], points[:, 0], triangles)
     fig, ax = plt.subplots(figsize=(8, 5.8))
-    shade = ax.tripcolor(tri, facecolors=damage, cmap="viridis", shading="flat")
-    fig.colorbar(shade, ax=ax, label="damage depth (mm)")
-    centroids = points[triangles].mean(axis=1)
-    x_mid = 0.5 * (centroids[:, 0].min() + centroids[:, 0].max())
     medial_negative = knee and implant["side"] == "left"
-    halves = ((True, centroids[:, 1] < 0), (False, centroids[:, 1] >= 0)) if knee else ((True, centroids[:, 1] == centroids[:, 1]),)
-    for negative, side in halves:
-        name = ("medial" if negative == medial_negative else "lateral") if knee else "whole surface"
-        i = np.flatnonzero(side)[np.argmax(damage[side])]
-        u, v = -centroids[i, 1], centroids[i, 0]
-        ax.plot(u, v, "r+", markersize=14, mew=2)
-        # Label towards the insert's centre so it is never clipped at the rim.
-        ax.annotate(f"{name} max {damage[i]:.3f} mm", (u, v), color="white", fontsize=9,
-                    xytext=(-8 if u > 0 else 8, -14 if v > x_mid else 10), textcoords="offset points",
-                    ha="right" if u > 0 else "left")
-        ax.text(np.mean(-centroids[side, 1]), centroids[:, 0].min(), name, ha="center", va="top", fontsize=11)
-    if knee:
-        ax.annotate("anterior", xy=(0, centroids[:, 0].max()), xytext=(0, centroids[:, 0].max() * 0.75),
-                    ha="center", arrowprops={"arrowstyle": "->"})
-    ax.set(xlabel="medial-lateral -y (mm)" if knee else "-y (mm)",
-           ylabel="anterior-posterior x (mm)" if knee else "x (mm)", aspect="equal",
-           title=f"Damage depth after {summary['cycles'] / 1e6:.2f} Mc, seen from above")
+    tri, centroids, halves = draw_damage_map(fig, ax, points, triangles, damage, knee, medial_negative,
+                                             "damage depth (mm)")
+    ax.set(title=f"Damage depth after {summary['cycles'] / 1e6:.2f} Mc, seen from above")
     ax.margins(0.08)
     fig.tight_layout()
     fig.savefig(f"{out}/damage_map.png", dpi=120)

@@ -8,6 +8,7 @@ add_executable(kneewear_cli
   check_study.cc
   import_osim.cc
   export_worn.cc
+  measure_scan.cc
   mesh_implant.cc
   list_rigs.cc
   cycle_bench.cc

@@ -74,6 +74,22 @@ int runImportOsim(const std::string& modelPath, const std::string& studyPath, Os
 int runExportWorn(const std::string& runDir, const std::string& studyPath, const std::vector<std::string>& overrides,
                   const std::string& part, bool byElement, const std::string& outPath, std::ostream& out);
 
+/// `kneewear measure` options.
+struct MeasureCommand {
+    std::string scan;                   ///< the scanned insert (mesh or points)
+    std::string study;                  ///< its implant.insert is the reference, placed by insert_frame
+    std::vector<std::string> overrides;
+    std::string reference;              ///< in place of the study's implant.insert ("": that one)
+    std::string scanUnit;               ///< "mm" or "m" ("": the insert file's)
+    std::string unwornElements;         ///< a file of element indices known unworn ("": every element may align)
+    std::string outDir;
+    bool json = false, skipFigures = false;
+};
+
+/// `kneewear measure --scan WORN --out DIR`: damage measured from a scan as
+/// a run reports it (measure/scan_measure.h). InputError for bad input.
+int runMeasure(const MeasureCommand& command, std::ostream& out);
+
 /// `kneewear sweep` options.
 struct SweepOptions {
     int jobs = 1;              ///< local: concurrent variants

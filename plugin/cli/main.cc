@@ -160,6 +160,28 @@ void addExportCommand(CLI::App& app, Action& action) {
     });
 }
 
+void addMeasureCommand(CLI::App& app, Action& action) {
+    CLI::App* measure = app.add_subcommand(
+        "measure", "Damage measured from a scanned insert (mesh or points) as a run reports it: registered on its "
+                   "unworn regions, depth per element, per condyle");
+    auto c = std::make_shared<kneewear::cli::MeasureCommand>();
+    c->study = kneewear::getDataDirectory() + "/rigs/amti/default.toml";
+    measure->add_option("--scan", c->scan, "The worn insert's scan: .stl, .obj, .ply (mesh or points), .xyz, .txt, .csv")
+        ->required();
+    measure->add_option("--study", c->study, "Its implant.insert is the unworn reference, in its frame and side");
+    measure->add_option("--set", c->overrides, "SECTION.FIELD=VALUE, as for run; repeatable")->allow_extra_args(false);
+    measure->add_option("--reference", c->reference, "The unworn insert surface in place of the study's implant.insert");
+    measure->add_option("--scan-unit", c->scanUnit, "The scan's unit (default: the insert file's)")
+        ->check(CLI::IsMember({"mm", "m"}));
+    measure->add_option("--unworn-elements", c->unwornElements,
+                        "A file of reference element indices (0-based, one per line) known to be unworn: only they "
+                        "align the scan");
+    measure->add_option("--out", c->outDir, "Folder for measure.json, measured.vtp and measured_map.png")->required();
+    measure->add_flag("--json", c->json, "Print measure.json");
+    measure->add_flag("--no-figures", c->skipFigures, "Draw no measured_map.png");
+    measure->callback([c, &action] { action = [c] { return kneewear::cli::runMeasure(*c, std::cout); }; });
+}
+
 void addRigsCommand(CLI::App& app, Action& action) {
     CLI::App* rigs = app.add_subcommand("rigs", "Lists the simulator machines a study can name (its `rig` field)");
     auto plugins = std::make_shared<std::vector<std::string>>();
@@ -341,7 +363,8 @@ int main(int argc, char** argv) {
     app.footer("Exit codes: 0 success; 1 the run failed (simulation failure, insert worn through, figures not "
                "made); 2 bad input or usage.");
     Action action;
-    for (void (*add)(CLI::App&, Action&) : {addRunCommand, addCheckCommand, addImportCommand, addExportCommand, addRigsCommand,
+    for (void (*add)(CLI::App&, Action&) : {addRunCommand, addCheckCommand, addImportCommand, addExportCommand,
+                                            addMeasureCommand, addRigsCommand,
                                             addMeshCommand, addDemoCommand, addBenchCommand, addValidateCommand,
                                             addCalibrateCommand, addSweepCommand})
         add(app, action);

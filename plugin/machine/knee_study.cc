@@ -35,6 +35,13 @@ void checkFemoralNormalsFaceTheInsert(const SurfaceMesh& femoralInC) {
 
 }  // namespace
 
+ContactRegions makeCondyleRegions(const Study& study, const SurfaceMesh& insertInI) {
+    // Ground y points to the patient's left: a left knee's medial side is -y.
+    const bool medialNegative = getAnatomicalSign(study) < 0;
+    return ContactRegions::splitByPlane(insertInI, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0),
+                                        medialNegative ? "medial" : "lateral", medialNegative ? "lateral" : "medial");
+}
+
 KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnings,
                             std::optional<FlexionAxisFit>* fittedAxis) {
     const std::string where = study.source.empty() ? "(study)" : study.source;
@@ -95,12 +102,8 @@ KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnin
                             formatForMessage(kMinUhmwpeModulus * 1e-6) + " to " + formatForMessage(kMaxUhmwpeModulus * 1e-6) +
                             " MPa (the method's linear law: 463): check its unit and source");
     implant.contactThreads = study.threads;
-    // Ground y points to the patient's left: a left knee's medial side is -y.
-    const bool medialNegative = getAnatomicalSign(study) < 0;
     implant.medialInI = SimTK::UnitVec3(0, getAnatomicalSign(study), 0);
-    implant.regions = ContactRegions::splitByPlane(implant.insertInI, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0),
-                                                   medialNegative ? "medial" : "lateral",
-                                                   medialNegative ? "lateral" : "medial");
+    implant.regions = makeCondyleRegions(study, implant.insertInI);
     if (study.seatFemur) {
         try {
             implant.X_GF0.updP()[2] -= calcZeroPoseGap(implant).least;  // the surfaces just touch

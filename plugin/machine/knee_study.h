@@ -27,6 +27,10 @@ namespace kneewear {
 KneeImplant loadKneeImplant(const Study& study, std::vector<std::string>* warnings = nullptr,
                             std::optional<FlexionAxisFit>* fittedAxis = nullptr);
 
+/// The insert's "medial" and "lateral" regions: split by its y = 0 plane,
+/// medial at -y for a left knee and at +y for a right.
+ContactRegions makeCondyleRegions(const Study& study, const SurfaceMesh& insertInI);
+
 /// A knee rig's waveforms and, when the study gives the femur's pose in the
 /// insert, that measured motion.
 struct KneeWaveforms {

@@ -23,6 +23,10 @@ const char* getName(LengthUnit unit);
 constexpr double metresFromMillimetres(double mm) { return mm * 1e-3; }
 /// m -> mm.
 constexpr double millimetresFromMetres(double m) { return m * 1e3; }
+/// m^2 -> mm^2 (areas in outputs).
+constexpr double squareMillimetresFromSquareMetres(double m2) { return m2 * 1e6; }
+/// m^3 -> mm^3 (volumes in outputs).
+constexpr double cubicMillimetresFromCubicMetres(double m3) { return m3 * 1e9; }
 /// MPa -> Pa.
 constexpr double pascalsFromMegapascals(double mpa) { return mpa * 1e6; }
 /// Pa -> MPa.

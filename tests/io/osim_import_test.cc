@@ -248,7 +248,8 @@ TEST(OsimImport, AModelInTheJamLayoutImportsAsThePlainOne) {
              "<socket_child_frame>/bodyset/patella_r</socket_child_frame><frames><PhysicalOffsetFrame name=\"femur_pf\">"
              "<socket_parent>../../../bodyset/femur_r</socket_parent><translation>0.03 -0.39 0</translation>"
              "</PhysicalOffsetFrame></frames></CustomJoint><PinJoint name=\"hip_r\">");
-    std::filesystem::copy_file(dir + "/jam/Geometry/ins.stl", dir + "/jam/Geometry/pat.stl");
+    std::filesystem::copy_file(dir + "/jam/Geometry/ins.stl", dir + "/jam/Geometry/pat.stl",
+                               std::filesystem::copy_options::overwrite_existing);
     editFile(model, "</objects></ContactGeometrySet>",
              "<Smith2018ContactMesh name=\"patella\"><socket_frame>/bodyset/patella_r</socket_frame>"
              "<mesh_file>pat.stl</mesh_file><elastic_modulus>463000000</elastic_modulus><thickness>0.007</thickness>"

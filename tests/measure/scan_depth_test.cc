@@ -49,8 +49,12 @@ TEST(ScanDepth, ElementsTheScanDoesNotCoverHaveNoData) {
     const ScanDepths d = calcScanDepths(reference, half);
     for (int e = 0; e < reference.getNumElements(); ++e) {
         const double y = reference.centroids[e][1];
-        if (y > 1e-3) EXPECT_FALSE(d.hasData[e]) << "element " << e << " at y " << y;
-        if (y < -1e-3 && d.hasData[e]) EXPECT_NEAR(d.depth[e], 0, 1e-6);
+        if (y > 1e-3) {
+            EXPECT_FALSE(d.hasData[e]) << "element " << e << " at y " << y;
+        }
+        if (y < -1e-3 && d.hasData[e]) {
+            EXPECT_NEAR(d.depth[e], 0, 1e-6);
+        }
     }
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/input_error.h"
 
 namespace kneewear {
@@ -30,6 +32,12 @@ TEST(Units, WearFactorMm3PerNmToSi) {
     // with k = 1e-7 mm^3/(N m) wears 1e-7 * 10 * 1 = 1e-6 mm, i.e. 1e-9 m.
     const double depthSi = wearFactorSiFromMm3PerNm(1e-7) * pascalsFromMegapascals(10) * 1.0;
     EXPECT_NEAR(millimetresFromMetres(depthSi), 1e-6, 1e-20);
+}
+
+TEST(Units, AreasAndVolumesInMillimetres) {
+    // A 1 mm square is 1e-6 m^2; a 1 mm cube 1e-9 m^3.
+    EXPECT_DOUBLE_EQ(squareMillimetresFromSquareMetres(metresFromMillimetres(1) * metresFromMillimetres(1)), 1);
+    EXPECT_DOUBLE_EQ(cubicMillimetresFromCubicMetres(std::pow(metresFromMillimetres(2), 3)), 8);
 }
 
 TEST(Units, DensityAndMassLoss) {
