@@ -63,6 +63,9 @@ add_library(kneewear
   measure/scan_registration.cc
   measure/scan_depth.cc
   measure/scan_measure.cc
+  measure/damage_comparison.cc
+  measure/gravimetric.cc
+  measure/run_damage.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC

@@ -97,6 +97,8 @@ kneewear_add_test(worn_surface_test measure/worn_surface_test.cc)
 kneewear_add_test(scan_registration_test measure/scan_registration_test.cc)
 kneewear_add_test(scan_depth_test measure/scan_depth_test.cc)
 kneewear_add_test(scan_points_test measure/scan_points_test.cc)
+kneewear_add_test(damage_comparison_test measure/damage_comparison_test.cc)
+kneewear_add_test(gravimetric_test measure/gravimetric_test.cc)
 # The test's counting operator new and delete (malloc and free) trip GCC's
 # -Wmismatched-new-delete where they are inlined: a false positive.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

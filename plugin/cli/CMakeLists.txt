@@ -9,6 +9,7 @@ add_executable(kneewear_cli
   import_osim.cc
   export_worn.cc
   measure_scan.cc
+  compare_run.cc
   mesh_implant.cc
   list_rigs.cc
   cycle_bench.cc

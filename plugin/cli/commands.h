@@ -90,6 +90,20 @@ struct MeasureCommand {
 /// a run reports it (measure/scan_measure.h). InputError for bad input.
 int runMeasure(const MeasureCommand& command, std::ostream& out);
 
+/// `kneewear compare` options.
+struct CompareCommand {
+    std::string runDir, measuredDir;    ///< a run's folder; a `kneewear measure` folder
+    std::string study;                  ///< the study the run used
+    std::vector<std::string> overrides;
+    std::string gravimetric;            ///< weighings (measure/gravimetric.h), "" for none
+    std::string outDir;
+    bool json = false, skipFigures = false;
+};
+
+/// `kneewear compare RUN_DIR MEASURED_DIR --out DIR`: the prediction against
+/// the measurement (measure/damage_comparison.h) and the weighings.
+int runCompare(const CompareCommand& command, std::ostream& out);
+
 /// `kneewear sweep` options.
 struct SweepOptions {
     int jobs = 1;              ///< local: concurrent variants

@@ -7,8 +7,8 @@
 
 #include "cli/commands.h"
 #include "common/input_error.h"
-#include "driver/checkpoint.h"
 #include "machine/knee_study.h"
+#include "measure/run_damage.h"
 #include "measure/worn_surface.h"
 #include "mesh/mesh_writer.h"
 
@@ -32,23 +32,16 @@ int runExportWorn(const std::string& runDir, const std::string& studyPath, const
     if (study.insertMesh.empty())
         throw InputError(studyPath, "names no implant.insert", "Export the worn insert of a knee study's run");
     const KneeImplant implant = loadKneeImplant(study);
-    const std::string checkpointPath = runDir + "/checkpoint.json";
-    const Checkpoint c =
-        readCheckpoint(checkpointPath, {implant.insertInI.getNumElements(), static_cast<int>(implant.regions.names.size()) + 1,
-                                        study.totalCycles, implant.thickness, implant.insertInI.calcTotalArea()});
-    if (const std::string other = describeFingerprintDifference(c.fingerprint, describeRunFingerprint(study));
-        !other.empty())
-        throw InputError(checkpointPath, "was not written by a run of " + studyPath + ": " + other,
-                         "Give the study (and --set) the run used, with --study");
-    const std::vector<double> depths = getWornDepths(c.state, parseWornPart(part));
+    const DamageState state = readRunDamage(runDir, study, implant);
+    const std::vector<double> depths = getWornDepths(state, parseWornPart(part));
     const SurfaceMesh wornInC =
         byElement ? calcWornSurfaceByElement(implant.insertInI, depths) : calcWornSurfaceByVertex(implant.insertInI, depths);
     // Back into the file's frame (in metres; the writer converts to its unit).
     writeSurfaceMesh(transformSurfaceMesh(wornInC, ~study.insertPlacement.X_CM), outPath, format, study.insertPlacement.unit);
     double deepest = 0;
     for (const double d : depths) deepest = std::max(deepest, d);
-    out << "kneewear export worn: " << outPath << ": the insert's articular surface after " << c.state.cycles / 1e6
-        << " Mc (" << c.state.simulations << " simulations), " << part << " taken off "
+    out << "kneewear export worn: " << outPath << ": the insert's articular surface after " << state.cycles / 1e6
+        << " Mc (" << state.simulations << " simulations), " << part << " taken off "
         << (byElement ? "element by element" : "by vertex (area-weighted)") << ", deepest " << deepest * 1e3
         << " mm, in " << study.insertMesh << "'s frame and unit\n";
     return 0;

@@ -182,6 +182,25 @@ void addMeasureCommand(CLI::App& app, Action& action) {
     measure->callback([c, &action] { action = [c] { return kneewear::cli::runMeasure(*c, std::cout); }; });
 }
 
+void addCompareCommand(CLI::App& app, Action& action) {
+    CLI::App* compare = app.add_subcommand(
+        "compare", "A run's prediction against a measured insert (kneewear measure) and its weighings: per condyle "
+                   "depth, area, errors, maxima, deviation; wear volume");
+    auto c = std::make_shared<kneewear::cli::CompareCommand>();
+    c->study = kneewear::getDataDirectory() + "/rigs/amti/default.toml";
+    compare->add_option("run", c->runDir, "The run's folder")->required();
+    compare->add_option("measured", c->measuredDir, "The folder kneewear measure wrote")->required();
+    compare->add_option("--study", c->study, "The study the run used (default: the AMTI default study)");
+    compare->add_option("--set", c->overrides, "SECTION.FIELD=VALUE, as the run had them; repeatable")->allow_extra_args(false);
+    compare->add_option("--gravimetric", c->gravimetric,
+                        "CSV of weighings: cycles_Mc and mass_loss_mg or volume_loss_mm3, optional insert and "
+                        "soak_correction_mg");
+    compare->add_option("--out", c->outDir, "Folder for compare.json, compare.vtp and the figures")->required();
+    compare->add_flag("--json", c->json, "Print compare.json");
+    compare->add_flag("--no-figures", c->skipFigures, "Draw no figures");
+    compare->callback([c, &action] { action = [c] { return kneewear::cli::runCompare(*c, std::cout); }; });
+}
+
 void addRigsCommand(CLI::App& app, Action& action) {
     CLI::App* rigs = app.add_subcommand("rigs", "Lists the simulator machines a study can name (its `rig` field)");
     auto plugins = std::make_shared<std::vector<std::string>>();
@@ -364,7 +383,7 @@ int main(int argc, char** argv) {
                "made); 2 bad input or usage.");
     Action action;
     for (void (*add)(CLI::App&, Action&) : {addRunCommand, addCheckCommand, addImportCommand, addExportCommand,
-                                            addMeasureCommand, addRigsCommand,
+                                            addMeasureCommand, addCompareCommand, addRigsCommand,
                                             addMeshCommand, addDemoCommand, addBenchCommand, addValidateCommand,
                                             addCalibrateCommand, addSweepCommand})
         add(app, action);

@@ -4,14 +4,17 @@
 // split into its medial and lateral condyles. Writes DIR/measure.json (the
 // measures under summary.json's names, the registration, the warnings),
 // DIR/measured.vtp (per element measured_depth_mm, has_data,
-// footprint_points) and DIR/measured_map.png.
+// footprint_points), DIR/measured_elements.csv (the same per element, for
+// kneewear compare) and DIR/measured_map.png.
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli/commands.h"
+#include "common/fnv1a.h"
 #include "common/input_error.h"
 #include "common/message_text.h"
 #include "io/result_files.h"
@@ -105,8 +108,14 @@ int runMeasure(const MeasureCommand& c, std::ostream& out) {
     cells.emplace_back("has_data", std::move(hasData));
     cells.emplace_back("footprint_points", std::move(points));
     writeVtp(c.outDir + "/measured.vtp", reference, cells);
+    std::ostringstream table;  // for kneewear compare
+    table << "element,measured_depth_mm,has_data\n" << std::setprecision(10);
+    for (int e = 0; e < reference.getNumElements(); ++e)
+        table << e << ',' << millimetresFromMetres(m.depths.depth[e]) << ',' << int(m.depths.hasData[e]) << '\n';
+    writeTextFile(c.outDir + "/measured_elements.csv", table.str());
 
     nlohmann::json j = {{"reference", study.insertMesh},
+                        {"reference_fnv1a", calcFileFnv1aHex(study.insertMesh)},
                         {"scan", c.scan},
                         {"scan_points", scan.points.size()},
                         {"scan_is_mesh", scan.fromMesh},

@@ -27,6 +27,8 @@ constexpr double millimetresFromMetres(double m) { return m * 1e3; }
 constexpr double squareMillimetresFromSquareMetres(double m2) { return m2 * 1e6; }
 /// m^3 -> mm^3 (volumes in outputs).
 constexpr double cubicMillimetresFromCubicMetres(double m3) { return m3 * 1e9; }
+/// mm^3 -> m^3.
+constexpr double cubicMetresFromCubicMillimetres(double mm3) { return mm3 * 1e-9; }
 /// MPa -> Pa.
 constexpr double pascalsFromMegapascals(double mpa) { return mpa * 1e6; }
 /// Pa -> MPa.
@@ -45,5 +47,7 @@ constexpr double kilogramsPerCubicMetreFromGramsPerCubicCentimetre(double rho) {
 constexpr double gramsPerCubicCentimetreFromKilogramsPerCubicMetre(double rho) { return rho * 1e-3; }
 /// Gravimetric mass loss (mg) of a volume (m^3) of density (kg/m^3).
 constexpr double milligramsFromVolume(double volume, double density) { return volume * density * 1e6; }
+/// The volume (m^3) of `mass` mg at `density` (kg/m^3): weighed wear.
+constexpr double volumeFromMilligrams(double mass, double density) { return mass * 1e-6 / density; }
 
 }  // namespace kneewear

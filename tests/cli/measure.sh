@@ -6,7 +6,11 @@
 # creep of a few um that lies under the exclusion depth everywhere); turned
 # 5 deg and moved 2.3 mm in a file of its own, it measures the same; the
 # by-vertex surface and its vertices as a point cloud measure within their
-# rounding; a scan in the wrong unit is refused.
+# rounding; a scan in the wrong unit is refused. kneewear compare puts the
+# run against the measured insert (errors under 0.5 %, maxima together, the
+# deviation under 0.002 mm RMS) and against weighings made from the run's
+# own wear volume (the predicted volume at each weighing read back), and
+# refuses a measurement of another insert.
 # Usage: measure.sh KNEEWEAR SOURCE_DIR WORK_DIR
 kneewear=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
@@ -57,4 +61,37 @@ assert measured["registration"]["rms_unworn_mm"] < 1e-3, measured["registration"
 assert turned["registration"]["start"] != "as given", turned["registration"]
 PY
 [ $? -eq 0 ] || fail "measured and predicted disagree"
+python3 - run/evolution.csv <<'PY' || fail "could not write the weighings"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+with open("weighed.csv", "w") as f:
+    f.write("cycles_Mc,insert,volume_loss_mm3\n")
+    for r in rows[::8]:  # three inserts 5 % above and below the predicted volume, at every eighth simulation
+        v, c = float(r["total_wear_volume_mm3"]), float(r["end_cycles"]) / 1e6
+        f.write(f"{c},1,{0.95 * v}\n{c},2,{v}\n{c},3,{1.05 * v}\n")
+PY
+expect_rc 0 log_c "$kneewear" compare run measured --study "$study" --gravimetric weighed.csv --out compared
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+  [ -s compared/compare_maps.png ] && [ -s compared/wear_volume_vs_weighed.png ] || fail "no comparison figures: $(tail -3 log_c)"
+fi
+grep -q "no creep recovers between unloading and scanning" log_c || fail "the assumption is not stated: $(cat log_c)"
+python3 - compared/compare.json <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))
+for region in ("medial", "lateral", "total"):
+    r = c[region]
+    assert abs(r["depth_error_percent"]) < 0.5 and abs(r["area_error_percent"]) < 0.5, r
+    assert r["maxima_distance_mm"] < 1e-9 and r["deviation_rms_mm"] < 2e-3, r
+assert len(c["gravimetric"]) >= 4, c["gravimetric"]
+for w in c["gravimetric"]:
+    assert abs(w["error_percent"]) < 1e-3 and abs(w["weighed_sd_mm3"] - 0.05 * w["weighed_volume_mm3"]) < 1e-3, w
+    lo, hi = w["predicted_band_mm3"]
+    assert lo < w["predicted_wear_volume_mm3"] < hi, w
+PY
+[ $? -eq 0 ] || fail "the comparison is off"
+expect_rc 0 log_other "$kneewear" mesh implant --variant flat-on-flat --out flat
+expect_rc 0 log_om "$kneewear" measure --study "$study" --reference flat/insert_articular.stl --scan flat/insert_articular.stl \
+  --out measured_flat --no-figures
+expect_rc 2 log_oc "$kneewear" compare run measured_flat --study "$study" --out refused --no-figures
+grep -q "not the run's insert" log_oc || fail "a measurement of another insert compared: $(cat log_oc)"
 echo "measure.sh: ok"

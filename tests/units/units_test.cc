@@ -46,6 +46,8 @@ TEST(Units, DensityAndMassLoss) {
     EXPECT_DOUBLE_EQ(rho, 943);
     EXPECT_DOUBLE_EQ(milligramsFromVolume(1e-9, rho), 0.943);
     EXPECT_DOUBLE_EQ(gramsPerCubicCentimetreFromKilogramsPerCubicMetre(rho), 0.943);
+    EXPECT_DOUBLE_EQ(volumeFromMilligrams(0.943, rho), 1e-9);
+    EXPECT_DOUBLE_EQ(cubicMillimetresFromCubicMetres(cubicMetresFromCubicMillimetres(3.5)), 3.5);
 }
 
 TEST(Units, PressureLengthTime) {
