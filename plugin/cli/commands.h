@@ -71,8 +71,9 @@ int runImportOsim(const std::string& modelPath, const std::string& studyPath, Os
 /// vertex or element by element (measure/worn_surface.h), written to
 /// `outPath` (.stl, .ply, .obj) in the insert file's frame and unit.
 /// `studyPath` (and `overrides`) must be the run's: InputError otherwise.
+/// `simulation` > 0: after that simulation (its simulation_NNN_insert.vtp).
 int runExportWorn(const std::string& runDir, const std::string& studyPath, const std::vector<std::string>& overrides,
-                  const std::string& part, bool byElement, const std::string& outPath, std::ostream& out);
+                  const std::string& part, bool byElement, int simulation, const std::string& outPath, std::ostream& out);
 
 /// `kneewear measure` options.
 struct MeasureCommand {

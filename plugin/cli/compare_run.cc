@@ -38,12 +38,6 @@ nlohmann::json readJsonFile(const std::string& path) {
     }
 }
 
-const std::vector<double>& getColumn(const WaveformTable& t, const std::string& name) {
-    const auto it = std::find(t.columns.begin(), t.columns.end(), name);
-    if (it == t.columns.end()) throw InputError(t.source, "has no column '" + name + "'", "Give the file kneewear wrote");
-    return t.data[it - t.columns.begin()];
-}
-
 // The measured depths (m) and coverage per element, from measure's table,
 // checked to be of this study's insert.
 std::pair<std::vector<double>, std::vector<char>> readMeasuredDepths(const std::string& dir, const Study& study,
@@ -54,8 +48,8 @@ std::pair<std::vector<double>, std::vector<char>> readMeasuredDepths(const std::
                                                     ", not the run's insert " + study.insertMesh + " (their contents differ)",
                          "Measure the scan against the run's insert: kneewear measure --study (the run's study)");
     const WaveformTable t = readWaveformTable(dir + "/measured_elements.csv");
-    const std::vector<double>& depth = getColumn(t, "measured_depth_mm");
-    const std::vector<double>& has = getColumn(t, "has_data");
+    const std::vector<double>& depth = t.getColumn("measured_depth_mm");
+    const std::vector<double>& has = t.getColumn("has_data");
     if (static_cast<int>(depth.size()) != numElements)
         throw InputError(t.source, "has " + std::to_string(depth.size()) + " elements; the insert has " +
                                        std::to_string(numElements),
@@ -89,8 +83,8 @@ nlohmann::json describeRegion(const RegionComparison& r) {
 nlohmann::json compareWeighings(const std::string& runDir, const std::vector<WeighedWear>& weighed) {
     const WaveformTable evolution = readWaveformTable(runDir + "/evolution.csv");
     std::vector<double> cycles = {0}, volume = {0};
-    for (double c : getColumn(evolution, "end_cycles")) cycles.push_back(c);
-    for (double v : getColumn(evolution, "total_wear_volume_mm3")) volume.push_back(cubicMetresFromCubicMillimetres(v));
+    for (double c : evolution.getColumn("end_cycles")) cycles.push_back(c);
+    for (double v : evolution.getColumn("total_wear_volume_mm3")) volume.push_back(cubicMetresFromCubicMillimetres(v));
     const nlohmann::json summary = readJsonFile(runDir + "/summary.json");
     const double k = summary.value("wear_factor_mm3_per_Nm", 0.0), sd = summary.value("wear_factor_sd_mm3_per_Nm", 0.0);
     nlohmann::json out = nlohmann::json::array();

@@ -1,7 +1,9 @@
 // `kneewear export worn RUN_DIR --out FILE`: the insert's articular surface
 // after the run in RUN_DIR (its checkpoint), in the insert file's own frame
 // and unit, so it overlays the user's CAD and scans (measure/worn_surface.h).
-// The study must be the one the run used (its fingerprint is compared).
+// The study must be the one the run used (its fingerprint is compared). With
+// --simulation N, the surface after that simulation (its .vtp's depths).
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -10,7 +12,10 @@
 #include "machine/knee_study.h"
 #include "measure/run_damage.h"
 #include "measure/worn_surface.h"
+#include "io/result_files.h"
+#include "io/waveforms.h"
 #include "mesh/mesh_writer.h"
+#include "units/units.h"
 
 namespace kneewear::cli {
 namespace {
@@ -23,16 +28,38 @@ MeshFormat getMeshFormat(const std::string& path) {
     throw InputError(path, "has the extension '" + ext + "'", "Name an .stl, .ply or .obj file");
 }
 
+// The damage after simulation N of the run in `runDir`: its .vtp's wear and
+// creep depths (mm, 9 digits) and evolution.csv's cycles.
+DamageState readSimulationDamage(const std::string& runDir, int simulation, int numElements) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/simulation_%03d_insert.vtp", simulation);
+    const std::string vtp = runDir + name;
+    if (!std::filesystem::exists(vtp))
+        throw InputError(vtp, "does not exist: the run has no simulation " + std::to_string(simulation),
+                         "Give a simulation the run's evolution.csv lists");
+    DamageState state(numElements);
+    state.wearDepth = readVtpCellArray(vtp, "wear_depth_mm", numElements);
+    state.creepDepth = readVtpCellArray(vtp, "creep_depth_mm", numElements);
+    for (int e = 0; e < numElements; ++e)
+        state.wearDepth[e] = metresFromMillimetres(state.wearDepth[e]), state.creepDepth[e] = metresFromMillimetres(state.creepDepth[e]);
+    const WaveformTable evolution = readWaveformTable(runDir + "/evolution.csv");
+    const std::vector<double>& simulations = evolution.getColumn("simulation");
+    for (size_t i = 0; i < simulations.size(); ++i)
+        if (simulations[i] == simulation) state.cycles = evolution.getColumn("end_cycles")[i], state.simulations = simulation;
+    return state;
+}
+
 }  // namespace
 
 int runExportWorn(const std::string& runDir, const std::string& studyPath, const std::vector<std::string>& overrides,
-                  const std::string& part, bool byElement, const std::string& outPath, std::ostream& out) {
+                  const std::string& part, bool byElement, int simulation, const std::string& outPath, std::ostream& out) {
     const MeshFormat format = getMeshFormat(outPath);
     const Study study = readStudy(studyPath, overrides);
     if (study.insertMesh.empty())
         throw InputError(studyPath, "names no implant.insert", "Export the worn insert of a knee study's run");
     const KneeImplant implant = loadKneeImplant(study);
-    const DamageState state = readRunDamage(runDir, study, implant);
+    DamageState state = readRunDamage(runDir, study, implant);  // checks the run is the study's
+    if (simulation > 0) state = readSimulationDamage(runDir, simulation, implant.insertInI.getNumElements());
     const std::vector<double> depths = getWornDepths(state, parseWornPart(part));
     const SurfaceMesh wornInC =
         byElement ? calcWornSurfaceByElement(implant.insertInI, depths) : calcWornSurfaceByVertex(implant.insertInI, depths);

@@ -142,9 +142,12 @@ void addExportCommand(CLI::App& app, Action& action) {
         std::string runDir, study = kneewear::getDataDirectory() + "/rigs/amti/default.toml", out, part = "damage";
         std::vector<std::string> overrides;
         bool byElement = false;
+        int simulation = 0;
     };
     auto o = std::make_shared<Options>();
     worn->add_option("run", o->runDir, "The run's folder (its checkpoint.json)")->required();
+    worn->add_option("--simulation", o->simulation, "After simulation N (its .vtp; default: the end of the run)")
+        ->check(CLI::PositiveNumber);
     worn->add_option("--study", o->study, "The study the run used (default: the AMTI default study)");
     worn->add_option("--set", o->overrides, "SECTION.FIELD=VALUE, as the run had them; repeatable")->allow_extra_args(false);
     worn->add_option("--out", o->out, "The surface to write (.stl, .ply or .obj)")->required();
@@ -155,7 +158,8 @@ void addExportCommand(CLI::App& app, Action& action) {
                    "area-weighted depth at each vertex");
     worn->callback([o, &action] {
         action = [o] {
-            return kneewear::cli::runExportWorn(o->runDir, o->study, o->overrides, o->part, o->byElement, o->out, std::cout);
+            return kneewear::cli::runExportWorn(o->runDir, o->study, o->overrides, o->part, o->byElement, o->simulation,
+                                                o->out, std::cout);
         };
     });
 }

@@ -1,8 +1,10 @@
 #include "io/result_files.h"
 
+#include <cctype>
 #include <charconv>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 
 #include "common/input_error.h"
 
@@ -101,6 +103,33 @@ void writeStoAndCsv(const std::string& base, const std::string& name, const std:
     }
     finish(sto, base + ".sto");
     finish(csv, base + ".csv");
+}
+
+std::vector<double> readVtpCellArray(const std::string& path, const std::string& name, size_t count) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path, "cannot be opened for reading", "Give a .vtp kneewear wrote");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t tag = text.find("Name=\"" + name + "\"");
+    const size_t start = tag == std::string::npos ? tag : text.find('>', tag);
+    const size_t end = start == std::string::npos ? start : text.find("</DataArray>", start);
+    if (end == std::string::npos) throw InputError(path, "has no array '" + name + "'", "Give a .vtp kneewear wrote");
+    std::vector<double> values;
+    const char* p = text.data() + start + 1;
+    const char* const stop = text.data() + end;
+    while (true) {
+        while (p < stop && std::isspace(static_cast<unsigned char>(*p))) ++p;
+        if (p >= stop) break;
+        double x = 0;
+        const std::from_chars_result r = std::from_chars(p, stop, x);
+        if (r.ec != std::errc()) throw InputError(path, "array '" + name + "' holds a value that is not a number", "Rewrite it");
+        values.push_back(x);
+        p = r.ptr;
+    }
+    if (values.size() != count)
+        throw InputError(path, "array '" + name + "' has " + std::to_string(values.size()) + " values, not " +
+                                   std::to_string(count),
+                         "Give the .vtp of this insert");
+    return values;
 }
 
 }  // namespace kneewear

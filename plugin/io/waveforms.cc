@@ -158,18 +158,25 @@ std::string getWaveformQuantity(const std::string& unit) {
     return "time";
 }
 
+const std::vector<double>* WaveformTable::findColumn(const std::string& name) const {
+    for (size_t c = 0; c < columns.size(); ++c)
+        if (columns[c] == name) return &data[c];
+    return nullptr;
+}
+
+const std::vector<double>& WaveformTable::getColumn(const std::string& name) const {
+    if (const std::vector<double>* c = findColumn(name)) return *c;
+    std::string have;
+    for (const std::string& c : columns) have += (have.empty() ? "" : ", ") + c;
+    throw InputError(source, "has no column '" + name + "' (columns: " + have + ")",
+                     "Rename the column, or map it in the study's [waveforms.columns]");
+}
+
 Waveforms::Waveforms(const WaveformTable& table, const WaveformTiming& timing,
                      const std::vector<WaveformChannel>& channels, std::vector<std::string>* notes)
     : m_period(timing.period), m_source(table.source) {
     const double period = timing.period;
-    auto column = [&](const std::string& name) -> const std::vector<double>& {
-        for (size_t c = 0; c < table.columns.size(); ++c)
-            if (table.columns[c] == name) return table.data[c];
-        std::string have;
-        for (const std::string& c : table.columns) have += (have.empty() ? "" : ", ") + c;
-        throw InputError(table.source, "has no column '" + name + "' (columns: " + have + ")",
-                         "Rename the column, or map it in the study's [waveforms.columns]");
-    };
+    auto column = [&](const std::string& name) -> const std::vector<double>& { return table.getColumn(name); };
     if (!(period > 0)) throw InputError(table.source, "cycle period " + formatForMessage(period) + " s", "Expected > 0");
     if (!(timing.phaseShift >= 0 && timing.phaseShift < 1) || !(timing.closingSpan >= 0 && timing.closingSpan <= 0.5))
         throw std::invalid_argument("Waveforms: phase shift " + formatForMessage(timing.phaseShift) + ", closing span " +

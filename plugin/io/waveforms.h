@@ -37,6 +37,10 @@ struct WaveformTable {
 
     /// "path:line" of data row `row` (0-based), for messages.
     std::string locateRow(size_t row) const { return source + ":" + std::to_string(lines.at(row)); }
+    /// Column `name`'s values, or null when the table has none.
+    const std::vector<double>* findColumn(const std::string& name) const;
+    /// Column `name`'s values. Throws InputError naming the file and the column.
+    const std::vector<double>& getColumn(const std::string& name) const;
 };
 
 /// Reads CSV, .sto or .mot. Throws InputError naming the file, line and

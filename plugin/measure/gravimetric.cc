@@ -12,14 +12,10 @@ namespace kneewear {
 
 std::vector<WeighedWear> readWeighedWear(const std::string& path, double density) {
     const WaveformTable t = readWaveformTable(path);
-    const auto find = [&](const std::string& name) -> const std::vector<double>* {
-        const auto it = std::find(t.columns.begin(), t.columns.end(), name);
-        return it == t.columns.end() ? nullptr : &t.data[it - t.columns.begin()];
-    };
-    const std::vector<double>* cycles = find("cycles_Mc");
-    const std::vector<double>* mass = find("mass_loss_mg");
-    const std::vector<double>* volume = find("volume_loss_mm3");
-    const std::vector<double>* soak = find("soak_correction_mg");
+    const std::vector<double>* cycles = t.findColumn("cycles_Mc");
+    const std::vector<double>* mass = t.findColumn("mass_loss_mg");
+    const std::vector<double>* volume = t.findColumn("volume_loss_mm3");
+    const std::vector<double>* soak = t.findColumn("soak_correction_mg");
     if (!cycles) throw InputError(path, "has no column 'cycles_Mc'", "Give the cycles of each weighing in millions");
     if (!mass == !volume)
         throw InputError(path, mass ? "has both mass_loss_mg and volume_loss_mm3" : "has neither mass_loss_mg nor volume_loss_mm3",

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -31,6 +32,21 @@ TEST(ResultFiles, VtpPvdAndStoAreWellFormed) {
     ASSERT_EQ(sto.columns, csv.columns);
     EXPECT_EQ(sto.data[1], (std::vector<double>{1, 2}));
     EXPECT_EQ(csv.data[0], (std::vector<double>{0, 0.5}));
+}
+
+TEST(ResultFiles, AVtpsCellArraysReadBack) {
+    const std::string path = testing::getTestDirectory() + "/arrays.vtp";
+    const SurfaceMesh m = makeRectangleMesh(0.02, 0.01, 4, 2);
+    std::vector<double> wear(16), creep(16);
+    for (int e = 0; e < 16; ++e) wear[e] = 1e-3 * e + 1.0 / 3, creep[e] = -2.5e-7 * e;
+    writeVtp(path, m, {{"wear_depth_mm", wear}, {"creep_depth_mm", creep}});
+    const std::vector<double> w = readVtpCellArray(path, "wear_depth_mm", 16), c = readVtpCellArray(path, "creep_depth_mm", 16);
+    for (int e = 0; e < 16; ++e) {
+        EXPECT_NEAR(w[e], wear[e], 1e-9 * std::abs(wear[e]));  // written to 9 digits
+        EXPECT_NEAR(c[e], creep[e], 1e-9 * std::abs(creep[e]) + 1e-300);
+    }
+    testing::expectInputError([&] { readVtpCellArray(path, "damage_depth_mm", 16); }, {"arrays.vtp", "no array 'damage_depth_mm'"});
+    testing::expectInputError([&] { readVtpCellArray(path, "wear_depth_mm", 17); }, {"has 16 values, not 17"});
 }
 
 }  // namespace kneewear
