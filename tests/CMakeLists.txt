@@ -99,6 +99,7 @@ kneewear_add_test(scan_depth_test measure/scan_depth_test.cc)
 kneewear_add_test(scan_points_test measure/scan_points_test.cc)
 kneewear_add_test(damage_comparison_test measure/damage_comparison_test.cc)
 kneewear_add_test(gravimetric_test measure/gravimetric_test.cc)
+kneewear_add_test(scan_measure_test measure/scan_measure_test.cc)
 # The test's counting operator new and delete (malloc and free) trip GCC's
 # -Wmismatched-new-delete where they are inlined: a false positive.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -159,6 +160,7 @@ kneewear_add_script_test(kneewear_run_output_folder_errors cli/output_folder.sh 
 kneewear_add_script_test(kneewear_export_worn cli/export_worn.sh export_worn unit 300)
 kneewear_add_script_test(kneewear_relative_kinematics cli/relative_kinematics.sh relative_kinematics unit 300)
 kneewear_add_script_test(kneewear_measure cli/measure.sh measure unit 300)
+kneewear_add_script_test(kneewear_scan_round_trip cli/scan_round_trip.sh scan_round_trip unit 300)
 kneewear_add_script_test(kneewear_plugin_consent cli/plugin_consent.sh plugin_consent unit 300 $<TARGET_FILE_DIR:test_plugin_registers_nothing>)
 # It holds locks and stops sweeps with runs of 100 simulations: under the
 # sanitizers those take minutes, so the sanitizer pass leaves it out.

@@ -77,21 +77,20 @@ Step solveStep(const Reference& ref, const Residuals& res, const RegistrationOpt
     const double median = calcMedian(valid);
     std::vector<double> spread;
     for (double r : valid) spread.push_back(std::abs(r - median));
-    const double threshold = median - std::max(options.depthThreshold, 3 * 1.4826 * calcMedian(spread));
+    const double robustSd = 1.4826 * calcMedian(spread);
+    const double threshold = median - std::max(options.depthThreshold, 3 * robustSd);
     const std::vector<char> zone = findScarZone(ref, res, threshold, options.growRadius);
+    // Clipped symmetrically about the median, so the scatter does not bias
+    // the fit (a trim of a fixed fraction takes more of the skewed deep side).
+    const double clip = std::max(options.clipSds * robustSd, 1e-7);
     std::vector<size_t> used;
     for (size_t i = 0; i < res.r.size(); ++i) {
         const int e = res.element[i];
         if (e < 0) continue;
         if (zone[e]) ++step.deep;
-        else if (options.unwornMask.empty() || options.unwornMask[e]) used.push_back(i);
+        else if ((options.unwornMask.empty() || options.unwornMask[e]) && std::abs(res.r[i] - median) <= clip)
+            used.push_back(i);
     }
-    // Trimmed: the largest departures from the median left out.
-    const size_t keep = used.size() - static_cast<size_t>(options.trimFraction * used.size());
-    if (keep < used.size())
-        std::nth_element(used.begin(), used.begin() + keep, used.end(),
-                         [&](size_t a, size_t b) { return std::abs(res.r[a] - median) < std::abs(res.r[b] - median); });
-    used.resize(keep);
     step.used = static_cast<int>(used.size());
     if (used.size() < 100) return step;
     SimTK::Vec3 o(0);
@@ -113,7 +112,10 @@ Step solveStep(const Reference& ref, const Residuals& res, const RegistrationOpt
     step.rms = std::sqrt(step.rms);
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(A);
     step.conditionNumber = eig.eigenvalues()(5) / std::max(eig.eigenvalues()(0), 1e-300);
-    const Eigen::Matrix<double, 6, 1> xi = A.ldlt().solve(b);
+    // A whisper of damping: directions the surface does not fix (a plate's
+    // slide) stay where they are instead of taking the solver's noise.
+    const Eigen::Matrix<double, 6, 1> xi =
+        (A + 1e-12 * A.trace() * Eigen::Matrix<double, 6, 6>::Identity()).ldlt().solve(b);
     const SimTK::Vec3 w(xi(0) / L, xi(1) / L, xi(2) / L), t(xi(3), xi(4), xi(5));
     const SimTK::Rotation R = w.norm() > 0 ? SimTK::Rotation(w.norm(), SimTK::UnitVec3(w)) : SimTK::Rotation();
     step.dX = SimTK::Transform(R, o + t - R * o);

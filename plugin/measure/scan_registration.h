@@ -1,5 +1,5 @@
 // Rigid registration of a scanned insert onto its unworn reference surface
-// on the regions that did not wear: a coarse alignment, then trimmed
+// on the regions that did not wear: a coarse alignment, then clipped
 // point-to-plane ICP that leaves out every point deeper than the unworn
 // surface's scatter and a margin around them (the wear scars), recomputed
 // each iteration as the alignment improves.
@@ -25,7 +25,9 @@ struct RegistrationOptions {
     /// robust SD of r): m.
     double depthThreshold = 2e-5;
     double growRadius = 1e-3;      ///< m: the scars' margin also left out
-    double trimFraction = 0.1;     ///< the largest |r| of the rest left out too
+    /// The rest is clipped at this many robust SDs of r about its median
+    /// (at least 0.1 um): symmetric, so scatter does not bias the fit.
+    double clipSds = 3;
     /// m: points farther than this along the normal are other surfaces (the
     /// insert's sides, its underside, a fixture), never wear.
     double maxNormalDistance = 3e-3;

@@ -55,7 +55,7 @@ TEST(ScanRegistration, TheScarsLeftInWouldPullTheAlignment) {
     const std::vector<SimTK::Vec3> scan = testing::makeWornScan(reference, 0.3e-3, 0.25e-3, 0, kX_RS);
     RegistrationOptions everything;
     everything.depthThreshold = 1;  // no point is deep
-    everything.trimFraction = 0;
+    everything.clipSds = 1e9;
     const double kept = calcSurfaceError(reference, registerScan(reference, scan).X_RS, kX_RS);
     const double pulled = calcSurfaceError(reference, registerScan(reference, scan, everything).X_RS, kX_RS);
     EXPECT_LT(kept, 0.1e-6);
