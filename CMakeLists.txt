@@ -58,6 +58,8 @@ find_package(Boost 1.74 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann 1.4 REQUIRED CONFIG)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(CHOLMOD REQUIRED)  # cmake/FindCHOLMOD.cmake: SuiteSparse 5.12 ships no CMake config
 
 # Install directories for every subdirectory (before any target uses them).
 include(GNUInstallDirs)
@@ -109,4 +111,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/kneewearConfigVersi
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/kneewearConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/kneewearConfigVersion.cmake
+              cmake/FindCHOLMOD.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kneewear)

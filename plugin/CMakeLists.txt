@@ -66,13 +66,16 @@ add_library(kneewear
   measure/damage_comparison.cc
   measure/gravimetric.cc
   measure/run_damage.cc
+  fe/layer_mesh.cc
+  fe/wedge_element.cc
+  fe/linear_elastic_layer.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kneewear>)
-target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json PRIVATE assimp::assimp tomlplusplus::tomlplusplus Boost::headers Eigen3::Eigen nanoflann::nanoflann ${CMAKE_DL_LIBS})
+target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json PRIVATE assimp::assimp tomlplusplus::tomlplusplus Boost::headers Eigen3::Eigen nanoflann::nanoflann CHOLMOD::CHOLMOD ${CMAKE_DL_LIBS})
 # Every consumer of kneewear includes Simbody: undo any -DNDEBUG its build
 # type adds (the option follows the flags on the command line, so it wins).
 target_compile_options(kneewear PUBLIC -UNDEBUG)

@@ -100,6 +100,12 @@ kneewear_add_test(scan_points_test measure/scan_points_test.cc)
 kneewear_add_test(damage_comparison_test measure/damage_comparison_test.cc)
 kneewear_add_test(gravimetric_test measure/gravimetric_test.cc)
 kneewear_add_test(scan_measure_test measure/scan_measure_test.cc)
+kneewear_add_test(layer_mesh_test fe/layer_mesh_test.cc)
+kneewear_add_test(wedge_element_test fe/wedge_element_test.cc)
+kneewear_add_test(linear_elastic_layer_test fe/linear_elastic_layer_test.cc)
+target_link_libraries(wedge_element_test PRIVATE Eigen3::Eigen)  # the FE kernels' interface
+target_link_libraries(layer_mesh_test PRIVATE Eigen3::Eigen)
+target_link_libraries(linear_elastic_layer_test PRIVATE Eigen3::Eigen)
 # The test's counting operator new and delete (malloc and free) trip GCC's
 # -Wmismatched-new-delete where they are inlined: a false positive.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

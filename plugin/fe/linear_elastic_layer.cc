@@ -1,0 +1,102 @@
+#include "fe/linear_elastic_layer.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCore>
+#include <chrono>
+#include <stdexcept>
+
+namespace kneewear {
+
+struct LinearElasticLayer::Impl {
+    LayerMesh mesh;
+    Eigen::Matrix<double, 6, 6> D;
+    WedgeIntegration integration;
+    std::vector<char> prescribed;
+    std::vector<int> freeIndex;  // per dof: its row in K_ff, -1 when prescribed
+    Eigen::SparseMatrix<double> K, Kff, Kfp;
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> factor;
+    double factorSeconds = 0;
+
+    WedgeNodes getNodes(int w) const {
+        WedgeNodes x;
+        for (int n = 0; n < 6; ++n) x[n] = mesh.nodes[mesh.wedges[w][n]];
+        return x;
+    }
+};
+
+LinearElasticLayer::LinearElasticLayer(LayerMesh mesh, double E, double nu, WedgeIntegration integration,
+                                       std::vector<char> prescribed)
+    : m_impl(std::make_unique<Impl>()) {
+    Impl& m = *m_impl;
+    m.mesh = std::move(mesh);
+    m.D = calcIsotropicElasticity(E, nu);
+    m.integration = integration;
+    const int dofs = 3 * static_cast<int>(m.mesh.nodes.size());
+    if (static_cast<int>(prescribed.size()) != dofs)
+        throw std::invalid_argument("LinearElasticLayer: " + std::to_string(prescribed.size()) + " prescribed flags for " +
+                                    std::to_string(dofs) + " dofs");
+    m.prescribed = std::move(prescribed);
+    std::vector<Eigen::Triplet<double>> all;
+    all.reserve(m.mesh.wedges.size() * 18 * 18);
+    for (size_t w = 0; w < m.mesh.wedges.size(); ++w) {
+        const WedgeStiffness Ke = calcWedgeStiffness(m.getNodes(static_cast<int>(w)), m.D, integration);
+        for (int a = 0; a < 6; ++a)
+            for (int b = 0; b < 6; ++b)
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j)
+                        all.emplace_back(3 * m.mesh.wedges[w][a] + i, 3 * m.mesh.wedges[w][b] + j, Ke(3 * a + i, 3 * b + j));
+    }
+    m.K.resize(dofs, dofs);
+    m.K.setFromTriplets(all.begin(), all.end());
+    m.freeIndex.assign(dofs, -1);
+    int numFree = 0;
+    for (int d = 0; d < dofs; ++d)
+        if (!m.prescribed[d]) m.freeIndex[d] = numFree++;
+    std::vector<Eigen::Triplet<double>> ff, fp;
+    for (int c = 0; c < m.K.outerSize(); ++c)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(m.K, c); it; ++it) {
+            const int r = m.freeIndex[it.row()];
+            if (r < 0) continue;
+            if (m.freeIndex[it.col()] >= 0) ff.emplace_back(r, m.freeIndex[it.col()], it.value());
+            else fp.emplace_back(r, static_cast<int>(it.col()), it.value());
+        }
+    m.Kff.resize(numFree, numFree);
+    m.Kff.setFromTriplets(ff.begin(), ff.end());
+    m.Kfp.resize(numFree, dofs);
+    m.Kfp.setFromTriplets(fp.begin(), fp.end());
+    const auto start = std::chrono::steady_clock::now();
+    m.factor.compute(m.Kff);
+    m.factorSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (m.factor.info() != Eigen::Success)
+        throw std::runtime_error("LinearElasticLayer: the stiffness of the free dofs is not positive definite (" +
+                                 std::to_string(numFree) + " free dofs): the layer is not held against rigid motion");
+}
+
+LinearElasticLayer::~LinearElasticLayer() = default;
+
+Eigen::VectorXd LinearElasticLayer::solve(const Eigen::VectorXd& given) const {
+    const Impl& m = *m_impl;
+    Eigen::VectorXd up = Eigen::VectorXd::Zero(given.size());
+    for (int d = 0; d < given.size(); ++d)
+        if (m.prescribed[d]) up(d) = given(d);
+    const Eigen::VectorXd uf = m.factor.solve(-(m.Kfp * up));
+    Eigen::VectorXd u = up;
+    for (int d = 0; d < given.size(); ++d)
+        if (m.freeIndex[d] >= 0) u(d) = uf(m.freeIndex[d]);
+    return u;
+}
+
+Eigen::VectorXd LinearElasticLayer::calcNodalForces(const Eigen::VectorXd& u) const { return m_impl->K * u; }
+
+Voigt LinearElasticLayer::calcStress(int wedge, const Eigen::VectorXd& u) const {
+    const Impl& m = *m_impl;
+    WedgeDisplacements ue;
+    for (int n = 0; n < 6; ++n) ue.segment<3>(3 * n) = u.segment<3>(3 * m.mesh.wedges[wedge][n]);
+    return calcWedgeStress(m.getNodes(wedge), m.D, m.integration, ue);
+}
+
+const LayerMesh& LinearElasticLayer::getMesh() const { return m_impl->mesh; }
+int LinearElasticLayer::getNumFreeDofs() const { return static_cast<int>(m_impl->Kff.rows()); }
+double LinearElasticLayer::getFactorSeconds() const { return m_impl->factorSeconds; }
+
+}  // namespace kneewear
