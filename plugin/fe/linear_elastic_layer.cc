@@ -15,7 +15,7 @@ struct LinearElasticLayer::Impl {
     std::vector<int> freeIndex;  // per dof: its row in K_ff, -1 when prescribed
     Eigen::SparseMatrix<double> K, Kff, Kfp;
     Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> factor;
-    double factorSeconds = 0;
+    double factorSeconds = 0, factorNonzeros = 0;
 
     WedgeNodes getNodes(int w) const {
         WedgeNodes x;
@@ -67,6 +67,7 @@ LinearElasticLayer::LinearElasticLayer(LayerMesh mesh, double E, double nu, Wedg
     const auto start = std::chrono::steady_clock::now();
     m.factor.compute(m.Kff);
     m.factorSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    m.factorNonzeros = m.factor.cholmod().lnz;
     if (m.factor.info() != Eigen::Success)
         throw std::runtime_error("LinearElasticLayer: the stiffness of the free dofs is not positive definite (" +
                                  std::to_string(numFree) + " free dofs): the layer is not held against rigid motion");
@@ -98,5 +99,6 @@ Voigt LinearElasticLayer::calcStress(int wedge, const Eigen::VectorXd& u) const 
 const LayerMesh& LinearElasticLayer::getMesh() const { return m_impl->mesh; }
 int LinearElasticLayer::getNumFreeDofs() const { return static_cast<int>(m_impl->Kff.rows()); }
 double LinearElasticLayer::getFactorSeconds() const { return m_impl->factorSeconds; }
+double LinearElasticLayer::getFactorNonzeros() const { return m_impl->factorNonzeros; }
 
 }  // namespace kneewear

@@ -34,6 +34,7 @@ public:
     const LayerMesh& getMesh() const;
     int getNumFreeDofs() const;
     double getFactorSeconds() const;  ///< CHOLMOD's symbolic and numeric factorization (s)
+    double getFactorNonzeros() const; ///< nonzeros of the Cholesky factor L (its memory: 8 bytes each)
 
 private:
     struct Impl;
