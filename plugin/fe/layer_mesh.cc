@@ -1,5 +1,6 @@
 #include "fe/layer_mesh.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -56,6 +57,25 @@ LayerMesh extrudeLayer(const SurfaceMesh& surface, const std::vector<double>& de
         }
     }
     return mesh;
+}
+
+std::vector<char> makeTraySupport(const LayerMesh& mesh, TraySupport support) {
+    std::vector<char> held(3 * mesh.nodes.size(), 0);
+    int farthest = 0;  // the backing node farthest from the first: the second in-plane hold
+    const int first = mesh.getNode(0, mesh.numLayers);
+    for (int v = 0; v < mesh.numVertices; ++v) {
+        const int n = mesh.getNode(v, mesh.numLayers);
+        held[3 * n + 2] = 1;
+        if (support == TraySupport::Bonded) held[3 * n] = held[3 * n + 1] = 1;
+        if ((mesh.nodes[n] - mesh.nodes[first]).normSqr() > (mesh.nodes[farthest] - mesh.nodes[first]).normSqr()) farthest = n;
+    }
+    if (support == TraySupport::Sliding) {
+        held[3 * first] = held[3 * first + 1] = 1;
+        // The second hold across the line between the two nodes, so it stops the turn about z.
+        const SimTK::Vec3 d = mesh.nodes[farthest] - mesh.nodes[first];
+        held[3 * farthest + (std::abs(d[0]) >= std::abs(d[1]) ? 1 : 0)] = 1;
+    }
+    return held;
 }
 
 }  // namespace kneewear

@@ -34,4 +34,13 @@ std::vector<double> calcDepthsToBacking(const SurfaceMesh& surface, const Surfac
 /// positive (naming the vertex).
 LayerMesh extrudeLayer(const SurfaceMesh& surface, const std::vector<double>& depth, int layers);
 
+/// How the backing sits on the tibial tray: bonded (every dof of its nodes
+/// held) or sliding without friction (only z held, plus the fewest holds that
+/// stop the in-plane rigid motion: x and y of one backing node, y of another;
+/// their reactions carry whatever in-plane load the surface's contact has).
+enum class TraySupport { Bonded, Sliding };
+
+/// Per dof (3 per node), 1 where `support` holds it; everything else free.
+std::vector<char> makeTraySupport(const LayerMesh& mesh, TraySupport support);
+
 }  // namespace kneewear

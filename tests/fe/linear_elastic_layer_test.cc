@@ -3,6 +3,9 @@
 //    punch much wider than it is thick carries, away from its edges, the
 //    pressure K d / h, K = E (1 - nu) / ((1 + nu) (1 - 2 nu)): the elastic
 //    foundation's own law (docs/method.md), for nu = 0 and 0.46;
+//  - uniaxial stress: the same layer sliding on its tray under a
+//    frictionless punch (every top node pushed down d, free across) is
+//    compressed homogeneously: pressure E d / h everywhere;
 //  - volumetric locking: a plane-strain cantilever of nearly incompressible
 //    material (nu = 0.4999) tip-loaded by a prescribed deflection. Against
 //    Timoshenko's P/delta (bending L^3 / (3 E' I) plus shear L / (kappa G A),
@@ -51,6 +54,31 @@ TEST(LinearElasticLayer, AWidePunchGivesTheUniaxialStrainPressure) {
         }
         EXPECT_GT(checked, 100);
     }
+}
+
+TEST(LinearElasticLayer, ASlidingLayerUnderAFrictionlessPunchIsInUniaxialStress) {
+    const double E = 463e6, nu = 0.46, h = 2e-3, d = 10e-6;
+    const SurfaceMesh top = testing::makeFlatSurface(0.01, 0.008, 10, 8);
+    const LayerMesh mesh = extrudeLayer(top, std::vector<double>(top.vertices.size(), h), 3);
+    std::vector<char> held = makeTraySupport(mesh, TraySupport::Sliding);
+    Eigen::VectorXd given = Eigen::VectorXd::Zero(3 * mesh.nodes.size());
+    for (int v = 0; v < mesh.numVertices; ++v) held[3 * mesh.getNode(v, 0) + 2] = 1, given(3 * mesh.getNode(v, 0) + 2) = -d;
+    const LinearElasticLayer layer(mesh, E, nu, WedgeIntegration::MeanDilatation, held);
+    const Eigen::VectorXd u = layer.solve(given);
+    for (size_t w = 0; w < mesh.wedges.size(); ++w) {
+        const Voigt s = layer.calcStress(static_cast<int>(w), u);
+        EXPECT_NEAR(-s(2), E * d / h, 1e-6 * E * d / h);
+        EXPECT_NEAR(s(0), 0, 1e-6 * E * d / h);
+    }
+    // Bonded instead, the layer cannot spread at its base: stiffer.
+    std::vector<char> bonded = makeTraySupport(mesh, TraySupport::Bonded);
+    for (int v = 0; v < mesh.numVertices; ++v) bonded[3 * mesh.getNode(v, 0) + 2] = 1;
+    const LinearElasticLayer stuck(mesh, E, nu, WedgeIntegration::MeanDilatation, bonded);
+    const Eigen::VectorXd f = stuck.calcNodalForces(stuck.solve(given)), g = layer.calcNodalForces(u);
+    double bondedForce = 0, slidingForce = 0;
+    for (int v = 0; v < mesh.numVertices; ++v) bondedForce -= f(3 * mesh.getNode(v, 0) + 2), slidingForce -= g(3 * mesh.getNode(v, 0) + 2);
+    EXPECT_NEAR(slidingForce, E * d / h * 0.01 * 0.008, 1e-6 * slidingForce);
+    EXPECT_GT(bondedForce, 1.2 * slidingForce);
 }
 
 // The cantilever's stiffness P / delta (N/m) over the exact one.
