@@ -166,7 +166,7 @@ kneewear_add_script_test(kneewear_run_output_folder_errors cli/output_folder.sh 
 kneewear_add_script_test(kneewear_export_worn cli/export_worn.sh export_worn unit 300)
 kneewear_add_script_test(kneewear_relative_kinematics cli/relative_kinematics.sh relative_kinematics unit 300)
 kneewear_add_script_test(kneewear_measure cli/measure.sh measure unit 300)
-kneewear_add_script_test(kneewear_scan_round_trip cli/scan_round_trip.sh scan_round_trip unit 300)
+kneewear_add_script_test(kneewear_scan_round_trip cli/scan_round_trip.sh scan_round_trip unit 900)
 kneewear_add_script_test(kneewear_plugin_consent cli/plugin_consent.sh plugin_consent unit 300 $<TARGET_FILE_DIR:test_plugin_registers_nothing>)
 # It holds locks and stops sweeps with runs of 100 simulations: under the
 # sanitizers those take minutes, so the sanitizer pass leaves it out.

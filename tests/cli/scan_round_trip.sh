@@ -11,7 +11,9 @@
 kneewear=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-KNEEWEAR="$kneewear" expect_rc 0 log_example bash "$src/rigs/amti/scan_round_trip.sh" example
+# The whole chain in one command: 10 s here, minutes under a sanitizer (expect_rc allows 120 s).
+KNEEWEAR="$kneewear" timeout 800 bash "$src/rigs/amti/scan_round_trip.sh" example > log_example 2>&1 ||
+  fail "the example chain failed: $(tail -c 800 log_example)"
 for f in measured/measure.json compared/compare.json; do [ -s "example/$f" ] || fail "no $f: $(tail -5 log_example)"; done
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   for f in measured/measured_map.png compared/compare_maps.png compared/wear_volume_vs_weighed.png; do
