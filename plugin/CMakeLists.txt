@@ -69,6 +69,7 @@ add_library(kneewear
   fe/layer_mesh.cc
   fe/wedge_element.cc
   fe/linear_elastic_layer.cc
+  fe/layer_contact.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC

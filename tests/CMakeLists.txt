@@ -103,6 +103,8 @@ kneewear_add_test(scan_measure_test measure/scan_measure_test.cc)
 kneewear_add_test(layer_mesh_test fe/layer_mesh_test.cc)
 kneewear_add_test(wedge_element_test fe/wedge_element_test.cc)
 kneewear_add_test(linear_elastic_layer_test fe/linear_elastic_layer_test.cc)
+kneewear_add_test(layer_contact_test fe/layer_contact_test.cc)
+target_link_libraries(layer_contact_test PRIVATE Eigen3::Eigen)
 target_link_libraries(wedge_element_test PRIVATE Eigen3::Eigen)  # the FE kernels' interface
 target_link_libraries(layer_mesh_test PRIVATE Eigen3::Eigen)
 target_link_libraries(linear_elastic_layer_test PRIVATE Eigen3::Eigen)

@@ -76,15 +76,35 @@ LinearElasticLayer::LinearElasticLayer(LayerMesh mesh, double E, double nu, Wedg
 LinearElasticLayer::~LinearElasticLayer() = default;
 
 Eigen::VectorXd LinearElasticLayer::solve(const Eigen::VectorXd& given) const {
+    return solve(given, Eigen::VectorXd::Zero(given.size()));
+}
+
+Eigen::VectorXd LinearElasticLayer::solve(const Eigen::VectorXd& given, const Eigen::VectorXd& loads) const {
     const Impl& m = *m_impl;
     Eigen::VectorXd up = Eigen::VectorXd::Zero(given.size());
+    Eigen::VectorXd ff = Eigen::VectorXd::Zero(m.Kff.rows());
     for (int d = 0; d < given.size(); ++d)
         if (m.prescribed[d]) up(d) = given(d);
-    const Eigen::VectorXd uf = m.factor.solve(-(m.Kfp * up));
+        else ff(m.freeIndex[d]) = loads(d);
+    const Eigen::VectorXd uf = m.factor.solve(ff - m.Kfp * up);
     Eigen::VectorXd u = up;
     for (int d = 0; d < given.size(); ++d)
         if (m.freeIndex[d] >= 0) u(d) = uf(m.freeIndex[d]);
     return u;
+}
+
+Eigen::MatrixXd LinearElasticLayer::calcCompliance(const std::vector<int>& dofs) const {
+    const Impl& m = *m_impl;
+    Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(m.Kff.rows(), dofs.size());
+    for (size_t j = 0; j < dofs.size(); ++j) {
+        if (m.freeIndex.at(dofs[j]) < 0)
+            throw std::invalid_argument("LinearElasticLayer::calcCompliance: dof " + std::to_string(dofs[j]) + " is prescribed");
+        unit(m.freeIndex[dofs[j]], j) = 1;
+    }
+    const Eigen::MatrixXd x = m.factor.solve(unit);
+    Eigen::MatrixXd C(dofs.size(), dofs.size());
+    for (size_t i = 0; i < dofs.size(); ++i) C.row(i) = x.row(m.freeIndex[dofs[i]]);
+    return C;
 }
 
 Eigen::VectorXd LinearElasticLayer::calcNodalForces(const Eigen::VectorXd& u) const { return m_impl->K * u; }

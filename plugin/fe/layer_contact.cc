@@ -1,0 +1,62 @@
+#include "fe/layer_contact.h"
+
+#include <Eigen/Dense>
+#include <stdexcept>
+#include <string>
+
+namespace kneewear {
+
+LayerContact solveLayerContact(const LinearElasticLayer& layer, const std::vector<int>& candidates,
+                               const std::vector<double>& d0, const Eigen::VectorXd& given) {
+    const int m = static_cast<int>(candidates.size());
+    if (static_cast<int>(d0.size()) != m)
+        throw std::invalid_argument("solveLayerContact: " + std::to_string(d0.size()) + " penetrations for " +
+                                    std::to_string(m) + " candidates");
+    std::vector<int> dofs(m);
+    for (int i = 0; i < m; ++i) dofs[i] = 3 * candidates[i] + 2;
+    const Eigen::MatrixXd C = layer.calcCompliance(dofs);
+    const Eigen::VectorXd free = layer.solve(given);
+    Eigen::VectorXd d(m);
+    for (int i = 0; i < m; ++i) d(i) = d0[i] + free(dofs[i]);
+    const double tol = 1e-12 * std::max(d.cwiseAbs().maxCoeff(), 1e-300);
+    std::vector<char> active(m);
+    for (int i = 0; i < m; ++i) active[i] = d(i) > 0;
+    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
+    LayerContact out;
+    for (out.iterations = 1; out.iterations <= 100; ++out.iterations) {
+        std::vector<int> A;
+        for (int i = 0; i < m; ++i)
+            if (active[i]) A.push_back(i);
+        Eigen::MatrixXd CAA(A.size(), A.size());
+        Eigen::VectorXd dA(A.size());
+        for (size_t a = 0; a < A.size(); ++a) {
+            dA(a) = d(A[a]);
+            for (size_t b = 0; b < A.size(); ++b) CAA(a, b) = C(A[a], A[b]);
+        }
+        const Eigen::VectorXd lA = A.empty() ? Eigen::VectorXd() : Eigen::VectorXd(CAA.llt().solve(dA));
+        lambda.setZero();
+        for (size_t a = 0; a < A.size(); ++a) lambda(A[a]) = lA(a);
+        const Eigen::VectorXd w = C * lambda - d;
+        const double pull = 1e-12 * std::max(lambda.cwiseAbs().maxCoeff(), 1e-300);
+        bool changed = false;
+        for (int i = 0; i < m; ++i)
+            if (active[i] ? lambda(i) < -pull : w(i) < -tol) active[i] = !active[i], changed = true;
+        if (!changed) break;
+    }
+    if (out.iterations > 100)
+        throw std::runtime_error("solveLayerContact: the active set did not settle in 100 pivots (" + std::to_string(m) +
+                                 " candidates)");
+    Eigen::VectorXd loads = Eigen::VectorXd::Zero(given.size());
+    for (int i = 0; i < m; ++i) loads(dofs[i]) = -lambda(i);
+    out.u = layer.solve(given, loads);
+    const Eigen::VectorXd w = C * lambda - d;
+    for (int i = 0; i < m; ++i) {
+        out.force.push_back(lambda(i));
+        out.gap.push_back(std::max(0.0, w(i)));
+        out.numActive += active[i];
+        out.totalForce += lambda(i);
+    }
+    return out;
+}
+
+}  // namespace kneewear
