@@ -4,7 +4,22 @@
 #include <stdexcept>
 #include <string>
 
+#include "mesh/triangle_bvh.h"
+
 namespace kneewear {
+
+std::vector<double> calcPenetrations(const LayerMesh& mesh, const std::vector<int>& nodes, const SurfaceMesh& rigidInI,
+                                     double reach) {
+    const TriangleBvh bvh(rigidInI);
+    std::vector<double> d0(nodes.size(), SimTK::Infinity);
+    for (size_t i = 0; i < nodes.size(); ++i) {
+        RayHit hit;
+        const SimTK::Vec3 below = mesh.nodes[nodes[i]] - SimTK::Vec3(0, 0, reach);
+        if (bvh.findFirstHit(below, SimTK::Vec3(0, 0, 1), 0, SimTK::Infinity, RayFacing::Opposing, -1, &hit))
+            d0[i] = reach - hit.t;
+    }
+    return d0;
+}
 
 LayerContact solveLayerContact(const LinearElasticLayer& layer, const std::vector<int>& candidates,
                                const std::vector<double>& d0, const Eigen::VectorXd& given) {

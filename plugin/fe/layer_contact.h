@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "fe/linear_elastic_layer.h"
+#include "mesh/surface_mesh.h"
 
 namespace kneewear {
 
@@ -28,6 +29,14 @@ struct LayerContact {
     int numActive = 0, iterations = 0;
     double totalForce = 0;      ///< N
 };
+
+/// How far a rigid surface `rigidInI` (m, the layer's frame, normals
+/// pointing out of the rigid body) lies below each of `nodes` of the layer
+/// along -z (m; negative where it is above: a gap), by a ray up +z from
+/// `reach` (m) below the node; +infinity where the line misses it (no
+/// candidate).
+std::vector<double> calcPenetrations(const LayerMesh& mesh, const std::vector<int>& nodes, const SurfaceMesh& rigidInI,
+                                     double reach);
 
 /// Contact of `candidates` (top nodes, their z free) at penetrations `d0`
 /// (m), the layer's other prescribed dofs at `given`. Throws

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fe_test_meshes.h"
 
 namespace kneewear {
@@ -78,6 +80,20 @@ TEST(LayerContact, ACylindersContactIsComplementaryAndBalanced) {
         if (c.force[i] > 0) pinned[3 * l.top[i] + 2] = 1, at(3 * l.top[i] + 2) = -d0[i];
     const LinearElasticLayer prescribed(l.mesh, E, nu, WedgeIntegration::MeanDilatation, pinned);
     EXPECT_LT((prescribed.solve(at) - c.u).cwiseAbs().maxCoeff(), 1e-9 * depth);
+}
+
+TEST(LayerContact, PenetrationsAreTheRigidSurfacesDepthBelowEachNode) {
+    const Layer l = makeLayer(0.01, 10, 1e-3, 1);
+    // A tilted plane, facing down, 0.2 mm below the surface at x = 0 and rising 1 in 100 along x.
+    const SurfaceMesh plane = transformSurfaceMesh(
+        buildSurfaceMesh({{-0.01, -0.01, 0}, {0.02, -0.01, 0}, {0.02, 0.02, 0}, {-0.01, 0.02, 0}}, {{0, 2, 1}, {0, 3, 2}}, "plane"),
+        SimTK::Transform(SimTK::Rotation(-0.01, SimTK::YAxis), SimTK::Vec3(0, 0, -0.2e-3)));
+    const std::vector<double> d0 = calcPenetrations(l.mesh, l.top, plane, 1e-3);
+    for (size_t i = 0; i < l.top.size(); ++i)
+        EXPECT_NEAR(d0[i], 0.2e-3 - std::tan(0.01) * l.mesh.nodes[l.top[i]][0], 1e-12);
+    // Beyond the plane's edge: no candidate.
+    const SurfaceMesh small = transformSurfaceMesh(plane, SimTK::Transform(SimTK::Vec3(0.1, 0, 0)));
+    EXPECT_TRUE(std::isinf(calcPenetrations(l.mesh, l.top, small, 1e-3)[0]));
 }
 
 }  // namespace
