@@ -10,27 +10,18 @@
 #include <gtest/gtest.h>
 
 #include "measure/scan_points.h"
+#include "mesh/mesh_generators.h"
 
 namespace kneewear {
 namespace {
 
 TEST(ScanMeasure, ASphericalDentMeasuresToTheCapsClosedForm) {
     const double R = 0.02, h = 0.2e-3, size = 0.016, step = 0.25e-3;
-    std::vector<SimTK::Vec3> v;
-    std::vector<std::array<int, 3>> t;
-    const int n = static_cast<int>(std::round(size / step));
-    for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j) v.emplace_back(-size / 2 + step * i, -size / 2 + step * j, 0);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            const int a = i * (n + 1) + j;
-            t.push_back({a, a + n + 1, a + n + 2});
-            t.push_back({a, a + n + 2, a + 1});
-        }
-    const SurfaceMesh plate = buildSurfaceMesh(v, t, "plate");
+    const SurfaceMesh plate = makeRectangleMesh(size, size, static_cast<int>(std::round(size / step)),
+                                                static_cast<int>(std::round(size / step)));
     const ContactRegions regions = ContactRegions::splitByPlane(plate, SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0), "a", "b");
     // The dented plate, scanned: the sphere's centre at (0, 0, R - h).
-    std::vector<SimTK::Vec3> scan = sampleTriangles(v, t, 0.1e-3);
+    std::vector<SimTK::Vec3> scan = sampleTriangles(plate.vertices, plate.triangles, 0.1e-3);
     const SimTK::Transform X_SR(SimTK::Rotation(0.01, SimTK::XAxis), SimTK::Vec3(0, 0, 0.5e-3));  // a scan off the frame
     for (SimTK::Vec3& p : scan) {
         const double r2 = p[0] * p[0] + p[1] * p[1];

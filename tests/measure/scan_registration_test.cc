@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "mesh/mesh_generators.h"
 #include "scan_test_fixture.h"
 
 namespace kneewear {
@@ -64,19 +65,8 @@ TEST(ScanRegistration, TheScarsLeftInWouldPullTheAlignment) {
 
 TEST(ScanRegistration, AFlatSurfaceDoesNotFixTheAlignmentAndSaysSo) {
     // A 40 mm square plate: nothing fixes the slide in its plane or the turn about its normal.
-    std::vector<SimTK::Vec3> v;
-    std::vector<std::array<int, 3>> t;
-    const int n = 40;
-    for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j) v.emplace_back(-0.02 + 0.04 * i / n, -0.02 + 0.04 * j / n, 0);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            const int a = i * (n + 1) + j;
-            t.push_back({a, a + n + 1, a + n + 2});
-            t.push_back({a, a + n + 2, a + 1});
-        }
-    const SurfaceMesh plate = buildSurfaceMesh(v, t, "plate");
-    const ScanRegistration r = registerScan(plate, sampleTriangles(v, t, 0.5e-3));
+    const SurfaceMesh plate = makeRectangleMesh(0.04, 0.04, 40, 40);
+    const ScanRegistration r = registerScan(plate, sampleTriangles(plate.vertices, plate.triangles, 0.5e-3));
     EXPECT_GT(r.conditionNumber, 1e6);
     EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(),
                             [](const std::string& w) { return w.find("barely fix the alignment") != std::string::npos; }));
