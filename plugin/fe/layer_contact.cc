@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mesh/triangle_bvh.h"
+#include "numerics/root_finding.h"
 
 namespace kneewear {
 
@@ -21,18 +22,21 @@ std::vector<double> calcPenetrations(const LayerMesh& mesh, const std::vector<in
     return d0;
 }
 
-LayerContact solveLayerContact(const LinearElasticLayer& layer, const std::vector<int>& candidates,
-                               const std::vector<double>& d0, const Eigen::VectorXd& given) {
-    const int m = static_cast<int>(candidates.size());
+LayerContactProblem::LayerContactProblem(const LinearElasticLayer& layer, std::vector<int> candidates, Eigen::VectorXd given)
+    : m_layer(layer), m_candidates(std::move(candidates)), m_given(std::move(given)) {
+    for (int n : m_candidates) m_dofs.push_back(3 * n + 2);
+    m_compliance = layer.calcCompliance(m_dofs);
+    m_free = layer.solve(m_given);
+}
+
+LayerContact LayerContactProblem::solve(const std::vector<double>& d0) const {
+    const int m = static_cast<int>(m_candidates.size());
     if (static_cast<int>(d0.size()) != m)
-        throw std::invalid_argument("solveLayerContact: " + std::to_string(d0.size()) + " penetrations for " +
+        throw std::invalid_argument("LayerContactProblem::solve: " + std::to_string(d0.size()) + " penetrations for " +
                                     std::to_string(m) + " candidates");
-    std::vector<int> dofs(m);
-    for (int i = 0; i < m; ++i) dofs[i] = 3 * candidates[i] + 2;
-    const Eigen::MatrixXd C = layer.calcCompliance(dofs);
-    const Eigen::VectorXd free = layer.solve(given);
+    const Eigen::MatrixXd& C = m_compliance;
     Eigen::VectorXd d(m);
-    for (int i = 0; i < m; ++i) d(i) = d0[i] + free(dofs[i]);
+    for (int i = 0; i < m; ++i) d(i) = d0[i] + m_free(m_dofs[i]);
     const double tol = 1e-12 * std::max(d.cwiseAbs().maxCoeff(), 1e-300);
     std::vector<char> active(m);
     for (int i = 0; i < m; ++i) active[i] = d(i) > 0;
@@ -59,11 +63,11 @@ LayerContact solveLayerContact(const LinearElasticLayer& layer, const std::vecto
         if (!changed) break;
     }
     if (out.iterations > 100)
-        throw std::runtime_error("solveLayerContact: the active set did not settle in 100 pivots (" + std::to_string(m) +
-                                 " candidates)");
-    Eigen::VectorXd loads = Eigen::VectorXd::Zero(given.size());
-    for (int i = 0; i < m; ++i) loads(dofs[i]) = -lambda(i);
-    out.u = layer.solve(given, loads);
+        throw std::runtime_error("LayerContactProblem::solve: the active set did not settle in 100 pivots (" +
+                                 std::to_string(m) + " candidates)");
+    Eigen::VectorXd loads = Eigen::VectorXd::Zero(m_given.size());
+    for (int i = 0; i < m; ++i) loads(m_dofs[i]) = -lambda(i);
+    out.u = m_layer.solve(m_given, loads);
     const Eigen::VectorXd w = C * lambda - d;
     for (int i = 0; i < m; ++i) {
         out.force.push_back(lambda(i));
@@ -72,6 +76,29 @@ LayerContact solveLayerContact(const LinearElasticLayer& layer, const std::vecto
         out.totalForce += lambda(i);
     }
     return out;
+}
+
+std::pair<double, LayerContact> LayerContactProblem::solveForForce(const std::vector<double>& d0, double force) const {
+    const auto shifted = [&](double a) {
+        std::vector<double> d = d0;
+        for (double& x : d) x += a;
+        return d;
+    };
+    const auto excess = [&](double a) { return solve(shifted(a)).totalForce - force; };
+    double deepest = -SimTK::Infinity;
+    for (double x : d0) deepest = std::max(deepest, x);
+    const double lo = -deepest;  // every candidate just clear: no force
+    double hi = lo + 1e-6;
+    while (excess(hi) < 0) {
+        hi = lo + 2 * (hi - lo);
+        if (hi - lo > 0.01)
+            throw std::runtime_error("LayerContactProblem::solveForForce: no approach within 10 mm carries " +
+                                     std::to_string(force) + " N");
+    }
+    RootOptions options;
+    options.absTolerance = 1e-12;
+    const double a = findRoot(excess, lo, hi, "the FE layer's load-matched approach", options);
+    return {a, solve(shifted(a))};
 }
 
 }  // namespace kneewear

@@ -12,7 +12,8 @@
 // solved by block principal pivoting on the active set (Judice & Pires
 // 1994): solve C_AA lambda_A = d_A, move the active nodes pulling
 // (lambda < 0) out and the inactive ones penetrating (w < 0) in, until
-// neither is left; dense, m up to a few thousand.
+// neither is left; dense, m up to a few thousand. The load-matched pose
+// moves the indenter along z until the total force is a given load.
 #pragma once
 
 #include <vector>
@@ -38,10 +39,28 @@ struct LayerContact {
 std::vector<double> calcPenetrations(const LayerMesh& mesh, const std::vector<int>& nodes, const SurfaceMesh& rigidInI,
                                      double reach);
 
-/// Contact of `candidates` (top nodes, their z free) at penetrations `d0`
-/// (m), the layer's other prescribed dofs at `given`. Throws
-/// std::runtime_error naming the iteration count when the pivoting cycles.
-LayerContact solveLayerContact(const LinearElasticLayer& layer, const std::vector<int>& candidates,
-                               const std::vector<double>& d0, const Eigen::VectorXd& given);
+/// The contact of one set of candidates (top nodes, their z free) with the
+/// layer's other prescribed dofs at `given`: the compliance is computed once
+/// (one solve with m right-hand sides), then any penetrations are solved
+/// against it.
+class LayerContactProblem {
+public:
+    LayerContactProblem(const LinearElasticLayer& layer, std::vector<int> candidates, Eigen::VectorXd given);
+
+    /// The contact at penetrations `d0` (m, one per candidate). Throws
+    /// std::runtime_error naming the iteration count when the pivoting cycles.
+    LayerContact solve(const std::vector<double>& d0) const;
+    /// The approach a (m: the indenter moved down -z by a, every penetration
+    /// d0 + a) at which the total force is `force` (N, > 0), and its contact:
+    /// a 1-D root of the monotone force-approach curve (TOMS 748). Throws
+    /// std::runtime_error when no approach within 10 mm reaches it.
+    std::pair<double, LayerContact> solveForForce(const std::vector<double>& d0, double force) const;
+
+private:
+    const LinearElasticLayer& m_layer;
+    std::vector<int> m_candidates, m_dofs;
+    Eigen::VectorXd m_given, m_free;
+    Eigen::MatrixXd m_compliance;
+};
 
 }  // namespace kneewear

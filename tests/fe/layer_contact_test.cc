@@ -5,7 +5,8 @@
 //  - a rigid cylinder pressed into it: every force >= 0, every gap >= 0,
 //    force x gap = 0 (complementarity), the forces balance the tray's
 //    reactions, and the same displacements follow from prescribing the
-//    active nodes' penetration (the pivoting's answer is the contact's).
+//    active nodes' penetration (the pivoting's answer is the contact's); the
+//    load-matched approach carries the load asked for.
 #include "fe/layer_contact.h"
 
 #include <gtest/gtest.h>
@@ -35,8 +36,8 @@ TEST(LayerContact, ARigidPlaneGivesTheUniaxialStrainPressure) {
     const double E = 463e6, nu = 0.46, h = 0.5e-3, d = 5e-6, W = 0.03;
     const Layer l = makeLayer(W, 20, h, 2);
     const LinearElasticLayer layer(l.mesh, E, nu, WedgeIntegration::MeanDilatation, makeTraySupport(l.mesh, TraySupport::Bonded));
-    const LayerContact c = solveLayerContact(layer, l.top, std::vector<double>(l.top.size(), d),
-                                             Eigen::VectorXd::Zero(3 * l.mesh.nodes.size()));
+    const LayerContactProblem problem(layer, l.top, Eigen::VectorXd::Zero(3 * l.mesh.nodes.size()));
+    const LayerContact c = problem.solve(std::vector<double>(l.top.size(), d));
     EXPECT_EQ(c.numActive, static_cast<int>(l.top.size()));
     const double K = E * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
     for (size_t w = 0; w < l.mesh.wedges.size(); ++w) {
@@ -58,7 +59,8 @@ TEST(LayerContact, ACylindersContactIsComplementaryAndBalanced) {
         d0.push_back(depth - (R - std::sqrt(R * R - x * x)));
     }
     const Eigen::VectorXd given = Eigen::VectorXd::Zero(3 * l.mesh.nodes.size());
-    const LayerContact c = solveLayerContact(layer, l.top, d0, given);
+    const LayerContactProblem problem(layer, l.top, given);
+    const LayerContact c = problem.solve(d0);
     ASSERT_GT(c.numActive, 0);
     ASSERT_LT(c.numActive, static_cast<int>(l.top.size()));
     for (size_t i = 0; i < l.top.size(); ++i) {
@@ -80,6 +82,11 @@ TEST(LayerContact, ACylindersContactIsComplementaryAndBalanced) {
         if (c.force[i] > 0) pinned[3 * l.top[i] + 2] = 1, at(3 * l.top[i] + 2) = -d0[i];
     const LinearElasticLayer prescribed(l.mesh, E, nu, WedgeIntegration::MeanDilatation, pinned);
     EXPECT_LT((prescribed.solve(at) - c.u).cwiseAbs().maxCoeff(), 1e-9 * depth);
+    // Load-matched: the approach that carries twice this force, and it does.
+    const auto [approach, matched] = problem.solveForForce(d0, 2 * c.totalForce);
+    EXPECT_NEAR(matched.totalForce, 2 * c.totalForce, 1e-9 * c.totalForce);
+    EXPECT_GT(approach, 0);
+    EXPECT_GT(matched.numActive, c.numActive);
 }
 
 TEST(LayerContact, PenetrationsAreTheRigidSurfacesDepthBelowEachNode) {
