@@ -70,13 +70,15 @@ add_library(kneewear
   fe/wedge_element.cc
   fe/linear_elastic_layer.cc
   fe/layer_contact.cc
+  fe/fe_verification.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)
 target_include_directories(kneewear PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kneewear>)
-target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json PRIVATE assimp::assimp tomlplusplus::tomlplusplus Boost::headers Eigen3::Eigen nanoflann::nanoflann CHOLMOD::CHOLMOD ${CMAKE_DL_LIBS})
+# Eigen is in the interface: the FE layer's and the solver kernels' headers take its types.
+target_link_libraries(kneewear PUBLIC SimTKsimbody SimTKmath SimTKcommon nlohmann_json::nlohmann_json Eigen3::Eigen PRIVATE assimp::assimp tomlplusplus::tomlplusplus Boost::headers nanoflann::nanoflann CHOLMOD::CHOLMOD ${CMAKE_DL_LIBS})
 # Every consumer of kneewear includes Simbody: undo any -DNDEBUG its build
 # type adds (the option follows the flags on the command line, so it wins).
 target_compile_options(kneewear PUBLIC -UNDEBUG)

@@ -104,10 +104,6 @@ kneewear_add_test(layer_mesh_test fe/layer_mesh_test.cc)
 kneewear_add_test(wedge_element_test fe/wedge_element_test.cc)
 kneewear_add_test(linear_elastic_layer_test fe/linear_elastic_layer_test.cc)
 kneewear_add_test(layer_contact_test fe/layer_contact_test.cc)
-target_link_libraries(layer_contact_test PRIVATE Eigen3::Eigen)
-target_link_libraries(wedge_element_test PRIVATE Eigen3::Eigen)  # the FE kernels' interface
-target_link_libraries(layer_mesh_test PRIVATE Eigen3::Eigen)
-target_link_libraries(linear_elastic_layer_test PRIVATE Eigen3::Eigen)
 # The test's counting operator new and delete (malloc and free) trip GCC's
 # -Wmismatched-new-delete where they are inlined: a false positive.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -169,6 +165,7 @@ kneewear_add_script_test(kneewear_export_worn cli/export_worn.sh export_worn uni
 kneewear_add_script_test(kneewear_relative_kinematics cli/relative_kinematics.sh relative_kinematics unit 300)
 kneewear_add_script_test(kneewear_measure cli/measure.sh measure unit 300)
 kneewear_add_script_test(kneewear_scan_round_trip cli/scan_round_trip.sh scan_round_trip unit 900)
+kneewear_add_script_test(kneewear_verify_fe cli/verify_fe.sh verify_fe unit 300)
 kneewear_add_script_test(kneewear_plugin_consent cli/plugin_consent.sh plugin_consent unit 300 $<TARGET_FILE_DIR:test_plugin_registers_nothing>)
 # It holds locks and stops sweeps with runs of 100 simulations: under the
 # sanitizers those take minutes, so the sanitizer pass leaves it out.

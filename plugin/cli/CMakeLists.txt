@@ -10,6 +10,7 @@ add_executable(kneewear_cli
   export_worn.cc
   measure_scan.cc
   compare_run.cc
+  verify_fe.cc
   mesh_implant.cc
   list_rigs.cc
   cycle_bench.cc

@@ -105,6 +105,22 @@ struct CompareCommand {
 /// the measurement (measure/damage_comparison.h) and the weighings.
 int runCompare(const CompareCommand& command, std::ostream& out);
 
+/// `kneewear verify fe` options.
+struct VerifyFeCommand {
+    std::string study;
+    std::vector<std::string> overrides;
+    int frame = -1;            ///< the cycle's frame (-1: its peak axial load)
+    bool atStatic = false;     ///< the static pose instead
+    int layers = 6;
+    std::string tray = "bonded";  ///< "bonded" or "sliding"
+    std::string outDir;
+    bool json = false;
+};
+
+/// `kneewear verify fe`: the elastic foundation against the FE layer at one
+/// frame (fe/fe_verification.h).
+int runVerifyFe(const VerifyFeCommand& command, std::ostream& out);
+
 /// `kneewear sweep` options.
 struct SweepOptions {
     int jobs = 1;              ///< local: concurrent variants

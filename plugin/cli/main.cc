@@ -302,6 +302,27 @@ void addValidateCommand(CLI::App& app, Action& action) {
     });
 }
 
+void addVerifyCommand(CLI::App& app, Action& action) {
+    CLI::App* verify = app.add_subcommand("verify", "Checks the elastic foundation on a study's own implant");
+    verify->require_subcommand(1);
+    CLI::App* fe = verify->add_subcommand(
+        "fe", "The elastic foundation against a linear finite-element layer (CHOLMOD) at one frame: force, area and "
+              "peak pressure per condyle, at the same pose and load-matched");
+    auto c = std::make_shared<kneewear::cli::VerifyFeCommand>();
+    c->study = kneewear::getDataDirectory() + "/rigs/amti/default.toml";
+    c->outDir = "kneewear-verify";
+    fe->add_option("study", c->study, "Study file (.toml or .json)");
+    fe->add_option("--set", c->overrides, "SECTION.FIELD=VALUE, as for run; repeatable")->allow_extra_args(false);
+    fe->add_option("--frame", c->frame, "The cycle's frame (default: its peak axial load)")->check(CLI::NonNegativeNumber);
+    fe->add_flag("--static", c->atStatic, "At the static pose instead");
+    fe->add_option("--layers", c->layers, "Wedge layers through the thickness")->check(CLI::Range(1, 40));
+    fe->add_option("--tray", c->tray, "The backing bonded to the tray or sliding on it")
+        ->check(CLI::IsMember({"bonded", "sliding"}));
+    fe->add_option("--out", c->outDir, "Folder for verify_fe.json");
+    fe->add_flag("--json", c->json, "Print verify_fe.json");
+    fe->callback([c, &action] { action = [c] { return kneewear::cli::runVerifyFe(*c, std::cout); }; });
+}
+
 void addCalibrateCommand(CLI::App& app, Action& action) {
     CLI::App* calibrate = app.add_subcommand("calibrate", "Fits a law's constants to measurements");
     calibrate->require_subcommand(1);
@@ -389,6 +410,7 @@ int main(int argc, char** argv) {
     for (void (*add)(CLI::App&, Action&) : {addRunCommand, addCheckCommand, addImportCommand, addExportCommand,
                                             addMeasureCommand, addCompareCommand, addRigsCommand,
                                             addMeshCommand, addDemoCommand, addBenchCommand, addValidateCommand,
+                                            addVerifyCommand,
                                             addCalibrateCommand, addSweepCommand})
         add(app, action);
     if (!isKnownCommand(app, argc, argv)) return kExitBadInput;
