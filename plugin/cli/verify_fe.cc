@@ -66,6 +66,15 @@ nlohmann::json describeLoads(const FeVerification& v, const std::vector<RegionLo
     return j;
 }
 
+// The linear foundation's force at a fixed pose is proportional to E: the
+// modulus that makes it carry what the FE layer carries at that pose.
+nlohmann::json describeMatchingModulus(const FeVerification& v, double E) {
+    nlohmann::json j;
+    for (size_t k = 0; k < v.regions.size(); ++k)
+        if (v.ef[k].force > 0) j[v.regions[k]] = megapascalsFromPascals(E * v.feSamePose[k].force / v.ef[k].force);
+    return j;
+}
+
 }  // namespace
 
 int runVerifyFe(const VerifyFeCommand& c, std::ostream& out) {
@@ -116,6 +125,7 @@ int runVerifyFe(const VerifyFeCommand& c, std::ostream& out) {
                         {"load_matched_approach_mm", millimetresFromMetres(v.approach)},
                         {"note", "fe_load_matched moves the FE layer along its z to carry EF's force; the VV moment "
                                  "balance is not re-solved"},
+                        {"matching_youngs_modulus_MPa", describeMatchingModulus(v, options.youngsModulus)},
                         {"ef", describeLoads(v, v.ef)},
                         {"fe_same_pose", describeLoads(v, v.feSamePose)},
                         {"fe", describeLoads(v, v.feLoadMatched)}};
@@ -138,7 +148,12 @@ int runVerifyFe(const VerifyFeCommand& c, std::ostream& out) {
             << megapascalsFromPascals(v.feLoadMatched[k].peakPressure) << '\n';
     out << std::defaultfloat << "FE: " << v.freeDofs << " free dofs, factor " << v.factorSeconds << " s, contact "
         << v.solveSeconds << " s; load-matched approach " << millimetresFromMetres(v.approach)
-        << " mm (the VV moment is not re-solved)\nresults in " << c.outDir << '\n';
+        << " mm (the VV moment is not re-solved)\n";
+    if (j["matching_youngs_modulus_MPa"].contains("total"))
+        out << std::fixed << std::setprecision(1)
+            << "the foundation carries the FE layer's force at this pose with material.youngs_modulus_MPa = "
+            << j["matching_youngs_modulus_MPa"]["total"].get<double>() << " (linear law)\n";
+    out << "results in " << c.outDir << '\n';
     return 0;
 }
 

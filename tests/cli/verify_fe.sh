@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # kneewear verify fe on the default study at its static pose (2 layers, to
 # be quick): the load-matched FE layer carries EF's axial force, the
-# symmetric default implant loads its condyles alike in both models, and the
-# JSON holds the fields a user scripts against. A frame past the cycle is
+# symmetric default implant loads its condyles alike in both models, the
+# matching foundation modulus scales E by the forces' ratio, and the JSON
+# holds the fields a user scripts against. A frame past the cycle is
 # refused.
 # Usage: verify_fe.sh KNEEWEAR SOURCE_DIR WORK_DIR
 kneewear=$1 src=$2 work=$3
@@ -24,6 +25,9 @@ for model in (ef, fe):
     for region in ("medial", "lateral", "total"):
         assert model[region]["contact_area_mm2"] > 0 and model[region]["peak_pressure_MPa"] > 0, model[region]
 assert 0 < same["total"]["force_N"], same
+# The linear foundation's force at a pose is proportional to E.
+E = v["matching_youngs_modulus_MPa"]["total"]
+assert abs(E - v["youngs_modulus_MPa"] * same["total"]["force_N"] / ef["total"]["force_N"]) < 1e-9 * E, E
 assert "VV moment" in v["note"] and "replaced by linear" in v["material"], v
 PY
 [ $? -eq 0 ] || fail "verify_fe.json: $(head -c 600 v/verify_fe.json)"
