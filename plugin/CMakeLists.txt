@@ -6,6 +6,7 @@ add_library(kneewear
   common/installation.cc
   common/message_text.cc
   common/folder_lock.cc
+  common/peak_memory.cc
   units/units.cc
   mesh/surface_mesh.cc
   mesh/ply_header.cc

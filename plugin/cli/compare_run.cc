@@ -8,7 +8,6 @@
 // and DIR/compare_maps.png (and DIR/wear_volume_vs_weighed.png).
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -17,6 +16,7 @@
 #include "common/fnv1a.h"
 #include "common/input_error.h"
 #include "io/result_files.h"
+#include "io/study_section.h"
 #include "io/waveforms.h"
 #include "machine/knee_study.h"
 #include "measure/damage_comparison.h"
@@ -28,21 +28,11 @@
 namespace kneewear::cli {
 namespace {
 
-nlohmann::json readJsonFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, "cannot be opened", "Give the folder kneewear wrote it in");
-    try {
-        return nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(path, std::string("is not valid JSON: ") + e.what(), "Rewrite it with kneewear");
-    }
-}
-
 // The measured depths (m) and coverage per element, from measure's table,
 // checked to be of this study's insert.
 std::pair<std::vector<double>, std::vector<char>> readMeasuredDepths(const std::string& dir, const Study& study,
                                                                      int numElements) {
-    const nlohmann::json m = readJsonFile(dir + "/measure.json");
+    const nlohmann::json m = readTableFile(dir + "/measure.json", "measure result", "the folder kneewear measure wrote");
     if (m.value("reference_fnv1a", "") != calcFileFnv1aHex(study.insertMesh))
         throw InputError(dir + "/measure.json", "was measured against " + m.value("reference", std::string("?")) +
                                                     ", not the run's insert " + study.insertMesh + " (their contents differ)",
@@ -85,7 +75,7 @@ nlohmann::json compareWeighings(const std::string& runDir, const std::vector<Wei
     std::vector<double> cycles = {0}, volume = {0};
     for (double c : evolution.getColumn("end_cycles")) cycles.push_back(c);
     for (double v : evolution.getColumn("total_wear_volume_mm3")) volume.push_back(cubicMetresFromCubicMillimetres(v));
-    const nlohmann::json summary = readJsonFile(runDir + "/summary.json");
+    const nlohmann::json summary = readTableFile(runDir + "/summary.json", "run summary", "the folder kneewear run wrote");
     const double k = summary.value("wear_factor_mm3_per_Nm", 0.0), sd = summary.value("wear_factor_sd_mm3_per_Nm", 0.0);
     nlohmann::json out = nlohmann::json::array();
     for (const WeighedWear& w : weighed) {

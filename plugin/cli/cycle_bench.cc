@@ -5,7 +5,6 @@
 // 4k, 16k and 64k elements, or on named implant variants at their own sizes,
 // with peak memory, on one thread and on all processors side by side.
 #include <stdlib.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <atomic>
@@ -21,6 +20,7 @@
 #include "common/input_error.h"
 #include "common/fork_join.h"
 #include "common/installation.h"
+#include "common/peak_memory.h"
 #include "registry.h"
 
 namespace kneewear::cli {
@@ -162,9 +162,7 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
                                                   "implant.backing=\"" + dir + "/insert_backing.stl\""});
         const CycleTiming one = timeCycle(study, 1, frames, secondsPerCase);
         const CycleTiming many = timeCycle(study, threads, frames, secondsPerCase);
-        rusage usage{};
-        getrusage(RUSAGE_SELF, &usage);
-        const double peakMb = usage.ru_maxrss / 1024.0;
+        const double peakMb = getPeakMemoryMegabytes();
         const int elements = one.elements;
         const double speedup = one.evaluationSeconds / many.evaluationSeconds;
         if (json) {

@@ -3,7 +3,6 @@
 // and unit, so it overlays the user's CAD and scans (measure/worn_surface.h).
 // The study must be the one the run used (its fingerprint is compared). With
 // --simulation N, the surface after that simulation (its .vtp's depths).
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -31,9 +30,7 @@ MeshFormat getMeshFormat(const std::string& path) {
 // The damage after simulation N of the run in `runDir`: its .vtp's wear and
 // creep depths (mm, 9 digits) and evolution.csv's cycles.
 DamageState readSimulationDamage(const std::string& runDir, int simulation, int numElements) {
-    char name[64];
-    std::snprintf(name, sizeof name, "/simulation_%03d_insert.vtp", simulation);
-    const std::string vtp = runDir + name;
+    const std::string vtp = runDir + "/" + formatSimulationName(simulation) + "_insert.vtp";
     if (!std::filesystem::exists(vtp))
         throw InputError(vtp, "does not exist: the run has no simulation " + std::to_string(simulation),
                          "Give a simulation the run's evolution.csv lists");

@@ -3,8 +3,6 @@
 // default its peak axial load; --frame N, or --static for the static pose).
 // Both are linear here: a nonlinear study runs with the linear UHMWPE law
 // (463 MPa, 0.46) for both, and says so. Writes DIR/verify_fe.json.
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <iomanip>
@@ -13,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "common/input_error.h"
+#include "common/peak_memory.h"
 #include "fe/fe_verification.h"
 #include "io/result_files.h"
 #include "mesh/layer_thickness.h"
@@ -23,14 +22,9 @@
 namespace kneewear::cli {
 namespace {
 
-double getPeakMemoryMegabytes() {
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return usage.ru_maxrss / 1024.0;  // Linux reports kB
-}
 
 // The frame to verify: the static pose, frame N of the first cycle, or the
-// cycle's frame of the largest axial_load_N.
+// cycle's frame of the largest axial_load_N (a copy: realize it before use).
 SimTK::State findFrame(Rig& rig, const Study& study, int frame, bool atStatic, std::string* which) {
     SimTK::State s = rig.findStaticPose();
     if (atStatic) {
@@ -52,9 +46,7 @@ SimTK::State findFrame(Rig& rig, const Study& study, int frame, bool atStatic, s
         if (frame < 0) frame = 0;
     }
     *which = "frame " + std::to_string(frame) + " (t = " + std::to_string(cycle[frame].getTime()) + " s)";
-    SimTK::State chosen = cycle[frame];
-    rig.getContact().getLayerBody().getMatterSubsystem().getSystem().realize(chosen, SimTK::Stage::Velocity);
-    return chosen;
+    return cycle[frame];
 }
 
 nlohmann::json describeLoads(const FeVerification& v, const std::vector<RegionLoad>& loads) {

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iterator>
@@ -103,6 +104,12 @@ void writeStoAndCsv(const std::string& base, const std::string& name, const std:
     }
     finish(sto, base + ".sto");
     finish(csv, base + ".csv");
+}
+
+std::string formatSimulationName(int simulation) {
+    char name[32];
+    std::snprintf(name, sizeof name, "simulation_%03d", simulation);
+    return name;
 }
 
 std::vector<double> readVtpCellArray(const std::string& path, const std::string& name, size_t count) {

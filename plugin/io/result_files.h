@@ -17,6 +17,9 @@ using NamedColumn = std::pair<std::string, std::vector<double>>;
 /// Throws InputError naming the path if it cannot be written.
 void writeVtp(const std::string& path, const SurfaceMesh& mesh, const std::vector<NamedColumn>& cellData);
 
+/// "simulation_NNN" (at least three digits): the stem of simulation N's files in a run's folder.
+std::string formatSimulationName(int simulation);
+
 /// The `count` values of array `name` of a .vtp writeVtp wrote. Throws
 /// InputError naming the file for a missing array or another count.
 std::vector<double> readVtpCellArray(const std::string& path, const std::string& name, size_t count);

@@ -1,6 +1,5 @@
 #include "run/study_run.h"
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -16,6 +15,7 @@
 #include "common/folder_lock.h"
 #include "common/input_error.h"
 #include "common/message_text.h"
+#include "common/peak_memory.h"
 #include "driver/checkpoint.h"
 #include "common/installation.h"
 #include "io/result_files.h"
@@ -27,12 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-double getPeakMemoryMegabytes() {
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return usage.ru_maxrss / 1024.0;  // Linux reports kB
-}
 
 double getSecondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
@@ -125,12 +119,6 @@ void removeSimulationFilesFrom(const std::string& dir, int first) {
         if (std::regex_match(name, m, numbered) && std::stoi(m[1].str()) >= first) stale.push_back(e.path());
     }
     removeFiles(stale);
-}
-
-std::string formatSimulationName(int simulation) {
-    char name[32];
-    std::snprintf(name, sizeof name, "simulation_%03d", simulation);
-    return name;
 }
 
 nlohmann::json toJson(const DamageMeasures& m, double cycles, double density) {
