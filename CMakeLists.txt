@@ -93,7 +93,7 @@ include(CMakePackageConfigHelpers)
 # The command's shipped files, in the source tree's layout so the example
 # studies' relative paths resolve (plugin/common/installation.h).
 set(KNEEWEAR_DATA_DESTINATION ${CMAKE_INSTALL_DATADIR}/kneewear)
-install(FILES scripts/plot_knee.py scripts/plot_cylinder.py scripts/plot_check.py scripts/plot_sweep.py scripts/plot_measure.py scripts/plot_compare.py
+install(FILES scripts/plot_knee.py scripts/plot_cylinder.py scripts/plot_check.py scripts/plot_sweep.py scripts/plot_measure.py scripts/plot_compare.py scripts/plot_verify_fe.py
         scripts/make_synthetic_scan.py DESTINATION ${KNEEWEAR_DATA_DESTINATION}/scripts)
 install(FILES rigs/amti/default.toml rigs/amti/default_waveforms.csv rigs/amti/invivo_like_waveforms.csv DESTINATION ${KNEEWEAR_DATA_DESTINATION}/rigs/amti)
 install(PROGRAMS rigs/amti/scan_round_trip.sh DESTINATION ${KNEEWEAR_DATA_DESTINATION}/rigs/amti)

@@ -71,6 +71,7 @@ add_library(kneewear
   fe/wedge_element.cc
   fe/linear_elastic_layer.cc
   fe/layer_contact.cc
+  fe/stress_invariants.cc
   fe/fe_verification.cc
 )
 add_library(kneewear::kneewear ALIAS kneewear)

@@ -104,6 +104,8 @@ kneewear_add_test(layer_mesh_test fe/layer_mesh_test.cc)
 kneewear_add_test(wedge_element_test fe/wedge_element_test.cc)
 kneewear_add_test(linear_elastic_layer_test fe/linear_elastic_layer_test.cc)
 kneewear_add_test(layer_contact_test fe/layer_contact_test.cc)
+kneewear_add_test(stress_invariants_test fe/stress_invariants_test.cc)
+kneewear_add_test(fe_verification_test fe/fe_verification_test.cc)
 # The test's counting operator new and delete (malloc and free) trip GCC's
 # -Wmismatched-new-delete where they are inlined: a false positive.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

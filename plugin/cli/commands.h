@@ -109,12 +109,16 @@ int runCompare(const CompareCommand& command, std::ostream& out);
 struct VerifyFeCommand {
     std::string study;
     std::vector<std::string> overrides;
-    int frame = -1;            ///< the cycle's frame (-1: its peak axial load)
+    int frame = -1;            ///< the cycle's frame (-1: its peak axial load, or the frame nearest `time`)
+    double time = -1;          ///< s into the cycle (< 0: not given)
     bool atStatic = false;     ///< the static pose instead
+    std::string runDir;        ///< a run of the study whose worn insert to verify ("": unworn)
+    int simulation = 0;        ///< the insert after this simulation of runDir (0: where the run ended)
     int layers = 6;
-    std::string tray = "bonded";  ///< "bonded" or "sliding"
+    std::string tray = "bonded";  ///< "bonded", "sliding" or "both"
     std::string outDir;
     bool json = false;
+    bool skipFigures = false;
 };
 
 /// `kneewear verify fe`: the elastic foundation against the FE layer at one

@@ -11,10 +11,7 @@
 #include "machine/knee_study.h"
 #include "measure/run_damage.h"
 #include "measure/worn_surface.h"
-#include "io/result_files.h"
-#include "io/waveforms.h"
 #include "mesh/mesh_writer.h"
-#include "units/units.h"
 
 namespace kneewear::cli {
 namespace {
@@ -27,25 +24,6 @@ MeshFormat getMeshFormat(const std::string& path) {
     throw InputError(path, "has the extension '" + ext + "'", "Name an .stl, .ply or .obj file");
 }
 
-// The damage after simulation N of the run in `runDir`: its .vtp's wear and
-// creep depths (mm, 9 digits) and evolution.csv's cycles.
-DamageState readSimulationDamage(const std::string& runDir, int simulation, int numElements) {
-    const std::string vtp = runDir + "/" + formatSimulationName(simulation) + "_insert.vtp";
-    if (!std::filesystem::exists(vtp))
-        throw InputError(vtp, "does not exist: the run has no simulation " + std::to_string(simulation),
-                         "Give a simulation the run's evolution.csv lists");
-    DamageState state(numElements);
-    state.wearDepth = readVtpCellArray(vtp, "wear_depth_mm", numElements);
-    state.creepDepth = readVtpCellArray(vtp, "creep_depth_mm", numElements);
-    for (int e = 0; e < numElements; ++e)
-        state.wearDepth[e] = metresFromMillimetres(state.wearDepth[e]), state.creepDepth[e] = metresFromMillimetres(state.creepDepth[e]);
-    const WaveformTable evolution = readWaveformTable(runDir + "/evolution.csv");
-    const std::vector<double>& simulations = evolution.getColumn("simulation");
-    for (size_t i = 0; i < simulations.size(); ++i)
-        if (simulations[i] == simulation) state.cycles = evolution.getColumn("end_cycles")[i], state.simulations = simulation;
-    return state;
-}
-
 }  // namespace
 
 int runExportWorn(const std::string& runDir, const std::string& studyPath, const std::vector<std::string>& overrides,
@@ -55,8 +33,7 @@ int runExportWorn(const std::string& runDir, const std::string& studyPath, const
     if (study.insertMesh.empty())
         throw InputError(studyPath, "names no implant.insert", "Export the worn insert of a knee study's run");
     const KneeImplant implant = loadKneeImplant(study);
-    DamageState state = readRunDamage(runDir, study, implant);  // checks the run is the study's
-    if (simulation > 0) state = readSimulationDamage(runDir, simulation, implant.insertInI.getNumElements());
+    const DamageState state = readRunDamage(runDir, study, implant, simulation);  // checks the run is the study's
     const std::vector<double> depths = getWornDepths(state, parseWornPart(part));
     const SurfaceMesh wornInC =
         byElement ? calcWornSurfaceByElement(implant.insertInI, depths) : calcWornSurfaceByVertex(implant.insertInI, depths);

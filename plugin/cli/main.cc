@@ -314,12 +314,18 @@ void addVerifyCommand(CLI::App& app, Action& action) {
     fe->add_option("study", c->study, "Study file (.toml or .json)");
     fe->add_option("--set", c->overrides, "SECTION.FIELD=VALUE, as for run; repeatable")->allow_extra_args(false);
     fe->add_option("--frame", c->frame, "The cycle's frame (default: its peak axial load)")->check(CLI::NonNegativeNumber);
+    fe->add_option("--time", c->time, "The cycle's frame nearest this time (s into the cycle)")
+        ->check(CLI::NonNegativeNumber);
     fe->add_flag("--static", c->atStatic, "At the static pose instead");
+    fe->add_option("--run", c->runDir, "A run of the study (its folder): verify its worn insert, where it ended");
+    fe->add_option("--simulation", c->simulation, "With --run: the insert after this simulation")
+        ->check(CLI::PositiveNumber);
     fe->add_option("--layers", c->layers, "Wedge layers through the thickness")->check(CLI::Range(1, 40));
-    fe->add_option("--tray", c->tray, "The backing bonded to the tray or sliding on it")
-        ->check(CLI::IsMember({"bonded", "sliding"}));
-    fe->add_option("--out", c->outDir, "Folder for verify_fe.json");
+    fe->add_option("--tray", c->tray, "The backing bonded to the tray, sliding on it, or both computed")
+        ->check(CLI::IsMember({"bonded", "sliding", "both"}));
+    fe->add_option("--out", c->outDir, "Folder for verify_fe.json, pressure.vtp, section.csv and the figures");
     fe->add_flag("--json", c->json, "Print verify_fe.json");
+    fe->add_flag("--no-figures", c->skipFigures, "Draw no pressure_maps.png and section.png");
     fe->callback([c, &action] { action = [c] { return kneewear::cli::runVerifyFe(*c, std::cout); }; });
 }
 

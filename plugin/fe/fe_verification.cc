@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+
+#include "fe/stress_invariants.h"
 
 namespace kneewear {
 namespace {
@@ -23,41 +26,99 @@ NodeShares calcNodeShares(const SurfaceMesh& surface, const ContactRegions& regi
     return s;
 }
 
-std::vector<RegionLoad> summarize(const LayerContact& c, const std::vector<int>& vertices, const NodeShares& shares,
-                                  size_t numRegions) {
-    std::vector<RegionLoad> out(numRegions + 1);
+void finishLoads(std::vector<RegionLoad>& loads, const std::vector<SimTK::Vec2>& weightedPosition) {
+    for (size_t k = 0; k < loads.size(); ++k) {
+        RegionLoad& r = loads[k];
+        if (!(r.force > 0)) continue;
+        r.meanPressure = r.force / r.contactArea;
+        r.centreOfPressure = weightedPosition[k] / r.force;
+    }
+}
+
+FeContactField summarize(const LayerContact& c, const std::vector<int>& vertices, const SurfaceMesh& top,
+                         const NodeShares& shares, size_t numRegions) {
+    FeContactField out{std::vector<RegionLoad>(numRegions + 1), std::vector<double>(top.vertices.size(), 0.0),
+                       std::vector<double>(top.triangles.size(), 0.0)};
+    std::vector<SimTK::Vec2> weighted(numRegions + 1, SimTK::Vec2(0));
     for (size_t i = 0; i < vertices.size(); ++i) {
         if (!(c.force[i] > 0)) continue;
         const int v = vertices[i];
+        const double p = c.force[i] / shares.area[v];
+        out.nodalPressure[v] = p;
         for (const size_t k : {static_cast<size_t>(shares.region[v]), numRegions}) {
-            out[k].force += c.force[i];
-            out[k].contactArea += shares.area[v];
-            out[k].peakPressure = std::max(out[k].peakPressure, c.force[i] / shares.area[v]);
+            out.loads[k].force += c.force[i];
+            out.loads[k].contactArea += shares.area[v];
+            out.loads[k].peakPressure = std::max(out.loads[k].peakPressure, p);
+            weighted[k] += c.force[i] * SimTK::Vec2(top.vertices[v][0], top.vertices[v][1]);
         }
     }
+    finishLoads(out.loads, weighted);
+    for (size_t e = 0; e < top.triangles.size(); ++e)
+        for (int v : top.triangles[e]) out.elementPressure[e] += out.nodalPressure[v] / 3;
     return out;
 }
 
-RegionLoad fromSummary(const ContactSummary& s, const SimTK::Rotation& R_IG) {
-    return {-(R_IG * s.forceOnLayerInG)[2], s.contactArea, s.peakPressure};
+RegionLoad fromSummary(const ContactSummary& s, const SimTK::Transform& X_IG) {
+    RegionLoad r{-(X_IG.R() * s.forceOnLayerInG)[2], s.contactArea, s.peakPressure, s.meanPressure, SimTK::Vec2(SimTK::NaN)};
+    if (s.numInContact > 0) {
+        const SimTK::Vec3 p_IC = X_IG * s.centreOfPressureInG;
+        r.centreOfPressure = SimTK::Vec2(p_IC[0], p_IC[1]);
+    }
+    return r;
+}
+
+// Each wedge's von Mises and maximum shear stress at its centre, how deep
+// that centre is, and the maxima per region and in total.
+void calcSubsurfaceStress(const LinearElasticLayer& layer, const Eigen::VectorXd& u, const ContactRegions& regions,
+                          FeLayerVerification& out) {
+    const LayerMesh& mesh = layer.getMesh();
+    const size_t numWedges = mesh.wedges.size();
+    out.wedgeVonMises.resize(numWedges), out.wedgeMaxShear.resize(numWedges), out.wedgeDepth.resize(numWedges);
+    out.subsurface.assign(regions.names.size() + 1, SubsurfaceStress{});
+    for (size_t w = 0; w < numWedges; ++w) {
+        const Voigt s = layer.calcStress(static_cast<int>(w), u);
+        SimTK::Vec3 centre(0);
+        double top = 0;
+        for (int n : mesh.wedges[w]) {
+            centre += mesh.nodes[n] / 6;
+            top += mesh.nodes[mesh.getNode(n % mesh.numVertices, 0)][2] / 6;
+        }
+        const double vm = calcVonMisesStress(s), tau = calcMaximumShearStress(s), depth = top - centre[2];
+        out.wedgeVonMises[w] = vm, out.wedgeMaxShear[w] = tau, out.wedgeDepth[w] = depth;
+        for (const size_t k : {static_cast<size_t>(regions.labels[mesh.wedgeElement[w]]), regions.names.size()}) {
+            SubsurfaceStress& m = out.subsurface[k];
+            if (vm > m.vonMises) m.vonMises = vm, m.vonMisesDepth = depth, m.vonMisesAt = centre;
+            if (tau > m.maxShear) m.maxShear = tau, m.maxShearDepth = depth;
+        }
+    }
 }
 
 }  // namespace
 
-FeVerification verifyFoundation(const ElasticFoundationContact& contact, const SimTK::State& frame,
-                                const std::vector<double>& depths, const FeVerificationOptions& options) {
-    const SurfaceMesh& top = contact.getLayerSurface();
-    const ContactRegions& regions = contact.getParameters().regions;
+FoundationField summarizeFoundation(const ElasticFoundationContact& contact, const SimTK::State& frame) {
+    const SimTK::Transform X_IG = ~contact.getLayerBody().getBodyTransform(frame);
+    const ContactReport& report = contact.getContactReport(frame);
+    FoundationField out;
+    for (const ContactSummary& s : report.regions) out.loads.push_back(fromSummary(s, X_IG));
+    out.loads.push_back(fromSummary(report.total, X_IG));
+    out.elementPressure.assign(contact.getNumElements(), 0.0);
+    for (const ElementContact& e : report.proximity) out.elementPressure[e.element] = e.pressure;
+    return out;
+}
+
+SurfaceMesh findRigidSurfaceInLayer(const ElasticFoundationContact& contact, const SimTK::State& frame) {
     const SimTK::Transform X_GI = contact.getLayerBody().getBodyTransform(frame);
     const SimTK::Transform X_GF = contact.getRigidBody().getBodyTransform(frame);
-    FeVerification out;
-    out.regions = regions.names;
-    out.regions.push_back("total");
-    const ContactReport report = contact.getContactReport(frame);
-    for (const ContactSummary& s : report.regions) out.ef.push_back(fromSummary(s, ~X_GI.R()));
-    out.ef.push_back(fromSummary(report.total, ~X_GI.R()));
+    return transformSurfaceMesh(contact.getRigidSurface(), ~X_GI * X_GF);
+}
 
-    const LayerMesh mesh = extrudeLayer(top, depths, options.layers);
+FeLayerVerification verifyFeLayer(const SurfaceMesh& topInI, const ContactRegions& regions,
+                                  const std::vector<double>& depths, const SurfaceMesh& rigidInI, double load,
+                                  const FeVerificationOptions& options) {
+    FeLayerVerification out;
+    out.tray = options.tray;
+    out.mesh = extrudeLayer(topInI, depths, options.layers);
+    const LayerMesh& mesh = out.mesh;
     const LinearElasticLayer layer(mesh, options.youngsModulus, options.poissonsRatio, WedgeIntegration::MeanDilatation,
                                    makeTraySupport(mesh, options.tray));
     out.factorSeconds = layer.getFactorSeconds();
@@ -66,19 +127,28 @@ FeVerification verifyFoundation(const ElasticFoundationContact& contact, const S
     const auto start = std::chrono::steady_clock::now();
     std::vector<int> nodes;
     for (int v = 0; v < mesh.numVertices; ++v) nodes.push_back(mesh.getNode(v, 0));
-    const std::vector<double> d = calcPenetrations(mesh, nodes, transformSurfaceMesh(contact.getRigidSurface(), ~X_GI * X_GF),
-                                                   2 * options.candidateMargin + 1e-3);
+    const std::vector<double> d = calcPenetrations(mesh, nodes, rigidInI, 2 * options.candidateMargin + 1e-3);
     std::vector<int> candidates, vertices;
     std::vector<double> d0;
-    for (int v = 0; v < mesh.numVertices; ++v)
+    double deepest = -SimTK::Infinity;
+    for (int v = 0; v < mesh.numVertices; ++v) {
+        if (std::isfinite(d[v])) deepest = std::max(deepest, d[v]);
         if (std::isfinite(d[v]) && d[v] > -options.candidateMargin) candidates.push_back(nodes[v]), vertices.push_back(v), d0.push_back(d[v]);
+    }
+    if (candidates.empty())
+        throw std::runtime_error("verifyFeLayer: no node of the articular surface is within " +
+                                 std::to_string(options.candidateMargin * 1e3) + " mm of the rigid surface (" +
+                                 (std::isfinite(deepest) ? "the closest is " + std::to_string(-deepest * 1e3) + " mm away"
+                                                         : "no vertical line from it meets the rigid surface") +
+                                 ")");
     out.numCandidates = static_cast<int>(candidates.size());
-    const NodeShares shares = calcNodeShares(top, regions);
+    const NodeShares shares = calcNodeShares(topInI, regions);
     const LayerContactProblem problem(layer, candidates, Eigen::VectorXd::Zero(3 * mesh.nodes.size()));
-    out.feSamePose = summarize(problem.solve(d0), vertices, shares, regions.names.size());
-    const auto [approach, matched] = problem.solveForForce(d0, out.ef.back().force);
+    out.samePose = summarize(problem.solve(d0), vertices, topInI, shares, regions.names.size());
+    const auto [approach, matched] = problem.solveForForce(d0, load);
     out.approach = approach;
-    out.feLoadMatched = summarize(matched, vertices, shares, regions.names.size());
+    out.loadMatched = summarize(matched, vertices, topInI, shares, regions.names.size());
+    calcSubsurfaceStress(layer, matched.u, regions, out);
     out.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
 }

@@ -32,11 +32,12 @@ std::vector<double> calcDepthsToBacking(const SurfaceMesh& surface, const Surfac
     return depth;
 }
 
-LayerMesh extrudeLayer(const SurfaceMesh& surface, const std::vector<double>& depth, int layers) {
+LayerMesh extrudeLayer(const SurfaceMesh& surface, const std::vector<double>& depth, int layers, double grading) {
     const int V = static_cast<int>(surface.vertices.size());
-    if (static_cast<int>(depth.size()) != V || layers < 1)
+    if (static_cast<int>(depth.size()) != V || layers < 1 || !(grading >= 1))
         throw std::invalid_argument("extrudeLayer: " + std::to_string(depth.size()) + " depths for " + std::to_string(V) +
-                                    " vertices, " + std::to_string(layers) + " layers");
+                                    " vertices, " + std::to_string(layers) + " layers, grading " + std::to_string(grading) +
+                                    "; expected one depth per vertex, at least one layer and a grading >= 1");
     LayerMesh mesh;
     mesh.numVertices = V;
     mesh.numLayers = layers;
@@ -46,7 +47,7 @@ LayerMesh extrudeLayer(const SurfaceMesh& surface, const std::vector<double>& de
             throw std::invalid_argument("extrudeLayer: vertex " + std::to_string(v) + " has depth " +
                                         std::to_string(depth[v]) + " m to the backing; expected > 0");
         for (int k = 0; k <= layers; ++k)
-            mesh.nodes[mesh.getNode(v, k)] = surface.vertices[v] - SimTK::Vec3(0, 0, depth[v] * k / layers);
+            mesh.nodes[mesh.getNode(v, k)] = surface.vertices[v] - SimTK::Vec3(0, 0, depth[v] * std::pow(double(k) / layers, grading));
     }
     for (int e = 0; e < surface.getNumElements(); ++e) {
         const auto& t = surface.triangles[e];

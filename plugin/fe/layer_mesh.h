@@ -30,9 +30,11 @@ struct LayerMesh {
 std::vector<double> calcDepthsToBacking(const SurfaceMesh& surface, const SurfaceMesh& backing);
 
 /// Extrudes `surface` (m) down -z by `depth` (m, per vertex, > 0) in
-/// `layers` layers. Throws std::invalid_argument for a depth that is not
-/// positive (naming the vertex).
-LayerMesh extrudeLayer(const SurfaceMesh& surface, const std::vector<double>& depth, int layers);
+/// `layers` layers, node k at depth (k / K)^grading of the column's (1:
+/// even layers; > 1: thinner layers at the surface, where the stresses
+/// change fastest). Throws std::invalid_argument for a depth that is not
+/// positive (naming the vertex) or a grading below 1.
+LayerMesh extrudeLayer(const SurfaceMesh& surface, const std::vector<double>& depth, int layers, double grading = 1);
 
 /// How the backing sits on the tibial tray: bonded (every dof of its nodes
 /// held) or sliding without friction (only z held, plus the fewest holds that
