@@ -100,7 +100,12 @@ WedgeStiffness calcWedgeStiffness(const WedgeNodes& x, const Eigen::Matrix<doubl
     (void)volume;
     const Eigen::Matrix<double, 3, 6>* bar = integration == WedgeIntegration::MeanDilatation ? &mean : nullptr;
     WedgeStiffness K = WedgeStiffness::Zero();
-    for (const GaussPoint& g : getGaussPoints()) {
+    static const double z = 1 / std::sqrt(3.0);
+    static const std::array<GaussPoint, 2> centroidLine = {{{1.0 / 3, 1.0 / 3, z, 0.5}, {1.0 / 3, 1.0 / 3, -z, 0.5}}};
+    const auto points = integration == WedgeIntegration::CentroidLine
+                            ? std::vector<GaussPoint>(centroidLine.begin(), centroidLine.end())
+                            : std::vector<GaussPoint>(getGaussPoints().begin(), getGaussPoints().end());
+    for (const GaussPoint& g : points) {
         const Gradients G = calcGradients(x, g.xi, g.eta, g.zeta);
         const StrainMatrix B = calcStrainMatrix(G.dN, bar);
         K += B.transpose() * D * B * (G.detJ * g.weight);

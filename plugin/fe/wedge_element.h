@@ -2,8 +2,9 @@
 // stress, with full 6-point integration or the mean-dilatation B-bar
 // (Hughes 1980, Int J Numer Meth Eng 15:1413): the volumetric strain
 // replaced by its element mean, so a nearly incompressible layer (UHMWPE,
-// nu = 0.46) does not lock. Voigt order xx, yy, zz, yz, xz, xy (engineering
-// shear strains).
+// nu = 0.46) does not lock; or the two points on the centroid line that
+// CalculiX's C3D6 uses (for cross-checking against it). Voigt order xx, yy,
+// zz, yz, xz, xy (engineering shear strains).
 #pragma once
 
 #include <Eigen/Dense>
@@ -13,7 +14,7 @@
 
 namespace kneewear {
 
-enum class WedgeIntegration { Full, MeanDilatation };
+enum class WedgeIntegration { Full, MeanDilatation, CentroidLine };
 
 using WedgeNodes = std::array<SimTK::Vec3, 6>;  ///< top triangle, then the one below it (m)
 using WedgeStiffness = Eigen::Matrix<double, 18, 18>;

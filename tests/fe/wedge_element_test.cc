@@ -1,6 +1,7 @@
 // The linear wedge (wedge_element.h): rigid motions cost nothing, an affine
-// displacement gives its exact uniform stress (the patch test) with either
-// integration, and the reference volume is integrated exactly.
+// displacement gives its exact uniform stress (the patch test) with each
+// integration (6 points, B-bar, the centroid line), and the reference volume
+// is integrated exactly.
 #include "fe/wedge_element.h"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,7 @@ WedgeDisplacements makeAffine(const Eigen::Matrix3d& A, const Eigen::Vector3d& c
 
 TEST(WedgeElement, RigidMotionsCostNothing) {
     const Eigen::Matrix<double, 6, 6> D = calcIsotropicElasticity(463e6, 0.46);
-    for (WedgeIntegration integration : {WedgeIntegration::Full, WedgeIntegration::MeanDilatation}) {
+    for (WedgeIntegration integration : {WedgeIntegration::Full, WedgeIntegration::MeanDilatation, WedgeIntegration::CentroidLine}) {
         const WedgeStiffness K = calcWedgeStiffness(kWedge, D, integration);
         Eigen::Matrix3d spin;  // a small rotation's skew matrix
         spin << 0, -3, 2, 3, 0, -1, -2, 1, 0;
@@ -39,7 +40,7 @@ TEST(WedgeElement, AnAffineDisplacementGivesItsExactStress) {
     Voigt strain;
     strain << e(0, 0), e(1, 1), e(2, 2), 2 * e(1, 2), 2 * e(0, 2), 2 * e(0, 1);
     const Voigt exact = D * strain;
-    for (WedgeIntegration integration : {WedgeIntegration::Full, WedgeIntegration::MeanDilatation}) {
+    for (WedgeIntegration integration : {WedgeIntegration::Full, WedgeIntegration::MeanDilatation, WedgeIntegration::CentroidLine}) {
         const Voigt s = calcWedgeStress(kWedge, D, integration, makeAffine(A, Eigen::Vector3d(1e-5, 0, 0)));
         EXPECT_LT((s - exact).norm(), 1e-9 * exact.norm());
     }
