@@ -36,7 +36,7 @@ def draw_maps(out, verify):
     tri = mtri.Triangulation(-points[:, 1], points[:, 0], triangles[near])
     top = max(ef.max(), fe.max())
     span = np.abs(diff).max()
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.8))
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.0))
     tray = verify["fe"]["tray"]
     for ax, values, title, cmap, limits in (
             (axes[0], ef, "elastic foundation", "viridis", (0, top)),

@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # One test executable per component, mirroring plugin/.
 # Every test runs in the default suite; those labelled `slow` (not `unit`)
-# are left out of the sanitizer run.
+# are left out of the sanitizer run. Those labelled `huge` (the fine insert's
+# FE layer) are registered only with -DKNEEWEAR_HUGE_TESTS=ON.
 function(kneewear_add_test name source)
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -168,6 +169,11 @@ kneewear_add_script_test(kneewear_relative_kinematics cli/relative_kinematics.sh
 kneewear_add_script_test(kneewear_measure cli/measure.sh measure unit 300)
 kneewear_add_script_test(kneewear_scan_round_trip cli/scan_round_trip.sh scan_round_trip unit 900)
 kneewear_add_script_test(kneewear_verify_fe cli/verify_fe.sh verify_fe unit 300)
+# The fine insert's FE layer: minutes and about 7 GB, so only on request.
+option(KNEEWEAR_HUGE_TESTS "Register the tests labelled huge (the fine insert's FE layer)" OFF)
+if(KNEEWEAR_HUGE_TESTS)
+  kneewear_add_script_test(kneewear_verify_fe_fine cli/verify_fe_fine.sh verify_fe_fine huge 1800)
+endif()
 kneewear_add_script_test(kneewear_plugin_consent cli/plugin_consent.sh plugin_consent unit 300 $<TARGET_FILE_DIR:test_plugin_registers_nothing>)
 # It holds locks and stops sweeps with runs of 100 simulations: under the
 # sanitizers those take minutes, so the sanitizer pass leaves it out.

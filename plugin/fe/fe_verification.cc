@@ -93,6 +93,24 @@ void calcSubsurfaceStress(const LinearElasticLayer& layer, const Eigen::VectorXd
     }
 }
 
+// Throws when a top node left out of the candidates (farther than the
+// margin from the rigid surface) ends up through it: the contact outgrew the
+// candidate set and its answer would be wrong.
+void checkOutsideCandidates(const LayerMesh& mesh, const std::vector<double>& d, const std::vector<char>& isCandidate,
+                            const LayerContact& c, double approach, const char* pose) {
+    int through = 0;
+    double deepest = 0;
+    for (int v = 0; v < mesh.numVertices; ++v) {
+        if (isCandidate[v] || !std::isfinite(d[v])) continue;
+        const double penetration = c.u(3 * mesh.getNode(v, 0) + 2) + d[v] + approach;
+        if (penetration > 1e-9) ++through, deepest = std::max(deepest, penetration);
+    }
+    if (through > 0)
+        throw std::runtime_error("verifyFeLayer: at the " + std::string(pose) + " pose " + std::to_string(through) +
+                                 " nodes outside the candidates are pressed through the rigid surface (up to " +
+                                 std::to_string(deepest * 1e3) + " mm): the contact outgrew the candidate margin");
+}
+
 }  // namespace
 
 FoundationField summarizeFoundation(const ElasticFoundationContact& contact, const SimTK::State& frame) {
@@ -130,10 +148,12 @@ FeLayerVerification verifyFeLayer(const SurfaceMesh& topInI, const ContactRegion
     const std::vector<double> d = calcPenetrations(mesh, nodes, rigidInI, 2 * options.candidateMargin + 1e-3);
     std::vector<int> candidates, vertices;
     std::vector<double> d0;
+    std::vector<char> isCandidate(mesh.numVertices, 0);
     double deepest = -SimTK::Infinity;
     for (int v = 0; v < mesh.numVertices; ++v) {
         if (std::isfinite(d[v])) deepest = std::max(deepest, d[v]);
-        if (std::isfinite(d[v]) && d[v] > -options.candidateMargin) candidates.push_back(nodes[v]), vertices.push_back(v), d0.push_back(d[v]);
+        if (!std::isfinite(d[v]) || d[v] <= -options.candidateMargin) continue;
+        candidates.push_back(nodes[v]), vertices.push_back(v), d0.push_back(d[v]), isCandidate[v] = 1;
     }
     if (candidates.empty())
         throw std::runtime_error("verifyFeLayer: no node of the articular surface is within " +
@@ -144,8 +164,11 @@ FeLayerVerification verifyFeLayer(const SurfaceMesh& topInI, const ContactRegion
     out.numCandidates = static_cast<int>(candidates.size());
     const NodeShares shares = calcNodeShares(topInI, regions);
     const LayerContactProblem problem(layer, candidates, Eigen::VectorXd::Zero(3 * mesh.nodes.size()));
-    out.samePose = summarize(problem.solve(d0), vertices, topInI, shares, regions.names.size());
+    const LayerContact same = problem.solve(d0);
+    checkOutsideCandidates(mesh, d, isCandidate, same, 0, "same");
+    out.samePose = summarize(same, vertices, topInI, shares, regions.names.size());
     const auto [approach, matched] = problem.solveForForce(d0, load);
+    checkOutsideCandidates(mesh, d, isCandidate, matched, approach, "load-matched");
     out.approach = approach;
     out.loadMatched = summarize(matched, vertices, topInI, shares, regions.names.size());
     calcSubsurfaceStress(layer, matched.u, regions, out);

@@ -78,8 +78,9 @@ SurfaceMesh findRigidSurfaceInLayer(const ElasticFoundationContact& contact, con
 /// `regions` label its elements), `depths` deep (m per vertex, straight down
 /// to the backing), under `rigidInI` as it stands and moved down to carry
 /// `load` (N > 0). Throws std::runtime_error when no top node is within
-/// the candidate margin of the rigid surface (naming the closest gap), and
-/// as LayerContactProblem does.
+/// the candidate margin of the rigid surface (naming the closest gap), when
+/// a node outside the margin ends up pressed through it (the contact
+/// outgrew its candidates), and as LayerContactProblem does.
 FeLayerVerification verifyFeLayer(const SurfaceMesh& topInI, const ContactRegions& regions,
                                   const std::vector<double>& depths, const SurfaceMesh& rigidInI, double load,
                                   const FeVerificationOptions& options);

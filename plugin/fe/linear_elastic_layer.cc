@@ -2,6 +2,7 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -93,17 +94,23 @@ Eigen::VectorXd LinearElasticLayer::solve(const Eigen::VectorXd& given, const Ei
     return u;
 }
 
-Eigen::MatrixXd LinearElasticLayer::calcCompliance(const std::vector<int>& dofs) const {
+Eigen::MatrixXd LinearElasticLayer::calcCompliance(const std::vector<int>& dofs, double blockBytes) const {
     const Impl& m = *m_impl;
-    Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(m.Kff.rows(), dofs.size());
-    for (size_t j = 0; j < dofs.size(); ++j) {
-        if (m.freeIndex.at(dofs[j]) < 0)
-            throw std::invalid_argument("LinearElasticLayer::calcCompliance: dof " + std::to_string(dofs[j]) + " is prescribed");
-        unit(m.freeIndex[dofs[j]], j) = 1;
+    for (const int d : dofs)
+        if (m.freeIndex.at(d) < 0)
+            throw std::invalid_argument("LinearElasticLayer::calcCompliance: dof " + std::to_string(d) + " is prescribed");
+    // Blocks of right-hand sides: all of them at once would take rows x m
+    // doubles (29 GB for the fine insert's).
+    const Eigen::Index rows = m.Kff.rows(), count = static_cast<Eigen::Index>(dofs.size());
+    const Eigen::Index block = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(blockBytes / (8.0 * std::max<Eigen::Index>(rows, 1))));
+    Eigen::MatrixXd C(count, count);
+    for (Eigen::Index first = 0; first < count; first += block) {
+        const Eigen::Index n = std::min(block, count - first);
+        Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(rows, n);
+        for (Eigen::Index j = 0; j < n; ++j) unit(m.freeIndex[dofs[first + j]], j) = 1;
+        const Eigen::MatrixXd x = m.factor.solve(unit);
+        for (Eigen::Index i = 0; i < count; ++i) C.row(i).segment(first, n) = x.row(m.freeIndex[dofs[i]]);
     }
-    const Eigen::MatrixXd x = m.factor.solve(unit);
-    Eigen::MatrixXd C(dofs.size(), dofs.size());
-    for (size_t i = 0; i < dofs.size(); ++i) C.row(i) = x.row(m.freeIndex[dofs[i]]);
     return C;
 }
 

@@ -29,8 +29,9 @@ public:
     /// The displacements of free dofs `dofs` under a unit load on each of
     /// them in turn, the others held as prescribed at zero (m/N): the
     /// compliance C(i, j) = [K_ff^-1](dofs_i, dofs_j), by one solve with m
-    /// right-hand sides. Throws std::invalid_argument for a prescribed dof.
-    Eigen::MatrixXd calcCompliance(const std::vector<int>& dofs) const;
+    /// right-hand sides, taken in blocks of at most `blockBytes` (bytes) of
+    /// right-hand side. Throws std::invalid_argument for a prescribed dof.
+    Eigen::MatrixXd calcCompliance(const std::vector<int>& dofs, double blockBytes = 256e6) const;
     /// solve(given) with forces `loads` (N, 3 per node) on the free dofs too.
     Eigen::VectorXd solve(const Eigen::VectorXd& given, const Eigen::VectorXd& loads) const;
     /// K u (N, 3 per node): the reactions at prescribed dofs, ~0 at free ones.

@@ -4,10 +4,10 @@
 # symmetric default implant loads its condyles alike in both models, the
 # matching foundation modulus scales E by the forces' ratio, the pressure
 # maps integrate to the forces, the stress peak lies inside the layer, and
-# the JSON holds the fields a user scripts against. Then the worn insert a
-# short run leaves: the foundation's contact grows with wear. A frame past
-# the cycle and --simulation without --run are refused (a frame without
-# contact: FeVerification's unit test).
+# the JSON holds the fields a user scripts against. Then the worn insert
+# the default run leaves: the contact grows and the models come closer. A
+# frame past the cycle and --simulation without --run are refused (a frame
+# without contact: FeVerification's unit test).
 # Usage: verify_fe.sh KNEEWEAR SOURCE_DIR WORK_DIR
 kneewear=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
@@ -62,15 +62,22 @@ assert "VV moment" in v["note"] and "replaced by linear" in v["material"], v
 PY
 [ $? -eq 0 ] || fail "verify_fe.json: $(head -c 600 v/verify_fe.json)"
 
-# The worn insert after a short run (3 simulations), at the same pose.
-expect_rc 0 log_run "$kneewear" run "$study" --set run.cycles_Mc=0.3 --out r --no-figures
-expect_rc 0 log_worn "$kneewear" verify fe "$study" --run r --static --layers 2 --out vw --json --no-figures
-/usr/bin/python3 - v/verify_fe.json vw/verify_fe.json <<'PY'
-import json, sys
+# The worn insert after the default 5 Mc, against the unworn one at the
+# peak load: the contact grows, and the two models' areas and peaks come
+# closer (docs/method.md section 8: the error shrinks as the surface
+# conforms; measured at 2 layers: EF/FE area 1.13 -> 1.02, peak 1.23 -> 0.95).
+expect_rc 0 log_run "$kneewear" run "$study" --out r --no-figures
+expect_rc 0 log_peak "$kneewear" verify fe "$study" --layers 2 --out vp --json --no-figures
+expect_rc 0 log_worn "$kneewear" verify fe "$study" --run r --layers 2 --out vw --json --no-figures
+python3 - vp/verify_fe.json vw/verify_fe.json <<'PY'
+import json, math, sys
 unworn, worn = (json.load(open(p)) for p in sys.argv[1:])
-assert worn["insert"].startswith("worn"), worn["insert"]
-assert worn["ef"]["total"]["contact_area_mm2"] > unworn["ef"]["total"]["contact_area_mm2"], (worn["ef"], unworn["ef"])
-assert worn["fe"]["total"]["contact_area_mm2"] > unworn["fe"]["total"]["contact_area_mm2"], (worn["fe"], unworn["fe"])
+assert worn["insert"].startswith("worn") and "5.0" in worn["insert"], worn["insert"]
+for model in ("ef", "fe"):
+    assert worn[model]["total"]["contact_area_mm2"] > unworn[model]["total"]["contact_area_mm2"], (model, worn[model], unworn[model])
+for key in ("contact_area_mm2", "peak_pressure_MPa"):
+    gap = lambda v: abs(math.log(v["ef"]["total"][key] / v["fe"]["total"][key]))
+    assert gap(worn) < gap(unworn), (key, gap(unworn), gap(worn))
 PY
 [ $? -eq 0 ] || fail "worn: $(head -c 600 vw/verify_fe.json)"
 echo "verify_fe.sh: ok"

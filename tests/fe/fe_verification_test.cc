@@ -6,7 +6,8 @@
 //    with the centres of pressure under the spheres;
 //  - the largest stresses lie inside the layer, von Mises' at least sqrt(3)
 //    times the largest shear;
-//  - a rigid surface out of reach is refused, naming the gap.
+//  - a rigid surface out of reach is refused, naming the gap, and so is a
+//    contact that outgrows its candidates.
 #include "fe/fe_verification.h"
 
 #include <gtest/gtest.h>
@@ -80,6 +81,13 @@ TEST(FeVerification, ARigidSurfaceOutOfReachIsRefusedWithItsGap) {
         FAIL() << "no contact was accepted";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("the closest is 2.0"), std::string::npos) << e.what();
+    }
+    options.candidateMargin = 1e-6;  // candidates only where the spheres already touch
+    try {
+        verifyFeLayer(f.top, f.regions, f.depths, makeSpheres(-5e-6), 200, options);
+        FAIL() << "a contact beyond its candidates was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("outgrew the candidate margin"), std::string::npos) << e.what();
     }
 }
 

@@ -128,6 +128,26 @@ TEST(LinearElasticLayer, FullIntegrationLocksAndTheMeanDilatationDoesNot) {
 namespace kneewear {
 namespace {
 
+TEST(LinearElasticLayer, TheComplianceIsTheLoadsResponseInAnyBlocking) {
+    // C(i, j): the displacement of dof i under a unit load at dof j, as
+    // solve() with that load gives it; symmetric (Maxwell-Betti); the same
+    // when the right-hand sides go in blocks of 7 columns.
+    const SurfaceMesh top = testing::makeFlatSurface(0.01, 0.01, 8, 8);
+    const LayerMesh mesh = extrudeLayer(top, std::vector<double>(top.vertices.size(), 2e-3), 2);
+    const LinearElasticLayer layer(mesh, 463e6, 0.46, WedgeIntegration::MeanDilatation, makeTraySupport(mesh, TraySupport::Bonded));
+    std::vector<int> dofs;
+    for (int v = 0; v < mesh.numVertices; v += 2) dofs.push_back(3 * mesh.getNode(v, 0) + 2);
+    const Eigen::MatrixXd C = layer.calcCompliance(dofs);
+    const double rows = layer.getNumFreeDofs();
+    EXPECT_LT((layer.calcCompliance(dofs, 8.0 * rows * 7) - C).cwiseAbs().maxCoeff(), 1e-12 * C.cwiseAbs().maxCoeff());
+    EXPECT_LT((C - C.transpose()).cwiseAbs().maxCoeff(), 1e-9 * C.cwiseAbs().maxCoeff());
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(3 * mesh.nodes.size());
+    Eigen::VectorXd load = zero;
+    load(dofs[5]) = 1;
+    const Eigen::VectorXd u = layer.solve(zero, load);
+    for (size_t i = 0; i < dofs.size(); ++i) EXPECT_NEAR(u(dofs[i]), C(i, 5), 1e-12 * C.cwiseAbs().maxCoeff());
+}
+
 // The same mesh and prescribed displacements solved by CalculiX (ccx, an
 // independent solver): a curved, tapering layer bonded to its tray, a dimple
 // pressed into the middle of its top, nu = 0.3. CalculiX's C3D6 integrates

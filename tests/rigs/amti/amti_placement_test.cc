@@ -2,7 +2,7 @@
 // an implant in its maker's frame could only run after rewriting the meshes.
 // Frame invariance: the default implant written in foreign frames (metres,
 // CAD axes, rotated, offset) and placed back by the study gives the native
-// 5 Mc result.
+// 5 Mc result, and the native FE verification (kneewear verify fe's pieces).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/test_helpers.h"
+#include "fe/fe_verification.h"
 #include "io/study.h"
 #include "mesh/mesh_writer.h"
 #include "mesh/placement.h"
@@ -128,6 +129,41 @@ TEST(AmtiPlacement, VariableStepsInForeignFramesEndAtTheNativeResult) {
         EXPECT_NEAR(c[r].damageVolume / a[r].damageVolume, 1, 1e-4) << r;
         EXPECT_NEAR(c[r].damageDepth / a[r].damageDepth, 1, 2e-3) << r;
         EXPECT_NEAR(c[r].damageArea / a[r].damageArea, 1, 1e-2) << r;
+    }
+}
+
+// kneewear verify fe's steps at the static pose: the foundation, and the FE
+// layer (2 layers, the project's linear UHMWPE) from the placed meshes.
+std::pair<FoundationField, FeLayerVerification> verifyAtStaticPose(const Study& study) {
+    std::unique_ptr<Rig> rig = makeRig(study);
+    SimTK::State s = rig->findStaticPose();
+    const ElasticFoundationContact& contact = rig->getContact();
+    contact.getLayerBody().getMatterSubsystem().getSystem().realize(s, SimTK::Stage::Velocity);
+    const FoundationField ef = summarizeFoundation(contact, s);
+    const SurfaceMesh& top = contact.getLayerSurface();
+    const std::vector<double> depths = calcDepthsToBacking(top, loadPlacedSurfaceMesh(study.backingMesh, study.insertPlacement));
+    FeVerificationOptions options;
+    options.layers = 2;
+    return {ef, verifyFeLayer(top, contact.getParameters().regions, depths, findRigidSurfaceInLayer(contact, s),
+                              ef.loads.back().force, options)};
+}
+
+TEST(AmtiPlacement, TheDefaultImplantInForeignFramesVerifiesAsNative) {
+    // Forces, areas, peak pressures and the subsurface maximum per condyle
+    // within 1e-3 (the float-metre files move vertices by ~1e-8 m).
+    const std::string source = KNEEWEAR_SOURCE_DIR;
+    const auto [efNative, feNative] = verifyAtStaticPose(readStudy(source + "/rigs/amti/default.toml"));
+    const auto [efForeign, feForeign] = verifyAtStaticPose(makeForeignStudy(getTestDirectory()));
+    for (size_t k = 0; k < 3; ++k) {
+        for (const auto& [a, b] : {std::pair{efNative.loads[k], efForeign.loads[k]},
+                                   std::pair{feNative.loadMatched.loads[k], feForeign.loadMatched.loads[k]},
+                                   std::pair{feNative.samePose.loads[k], feForeign.samePose.loads[k]}}) {
+            EXPECT_NEAR(b.force / a.force, 1, 1e-3) << k;
+            EXPECT_NEAR(b.contactArea / a.contactArea, 1, 1e-3) << k;
+            EXPECT_NEAR(b.peakPressure / a.peakPressure, 1, 1e-3) << k;
+        }
+        EXPECT_NEAR(feForeign.subsurface[k].vonMises / feNative.subsurface[k].vonMises, 1, 1e-3) << k;
+        EXPECT_NEAR(feForeign.subsurface[k].vonMisesDepth, feNative.subsurface[k].vonMisesDepth, 1e-6) << k;
     }
 }
 
