@@ -2,9 +2,10 @@
 # kneewear verify fe on the default study at its static pose (2 layers, to
 # be quick): the load-matched FE layer carries EF's axial force, the
 # symmetric default implant loads its condyles alike in both models, the
-# matching foundation modulus scales E by the forces' ratio, the pressure
-# maps integrate to the forces, the stress peak lies inside the layer, and
-# the JSON holds the fields a user scripts against. Then the worn insert
+# matching foundation modulus scales E by the forces' ratio, --time picks
+# the nearest frame, the pressure maps integrate to the forces, the stress
+# peak lies inside the layer, and the JSON holds the fields a user scripts
+# against. Then the worn insert
 # the default run leaves: the contact grows and the models come closer. A
 # frame past the cycle and --simulation without --run are refused (a frame
 # without contact: FeVerification's unit test).
@@ -16,6 +17,9 @@ study=$src/rigs/amti/default.toml
 expect_rc 0 log "$kneewear" verify fe "$study" --static --layers 2 --tray both --out v --json --no-figures
 expect_rc 2 log_frame "$kneewear" verify fe "$study" --frame 500 --layers 1 --out w
 grep -q "past the cycle" log_frame || fail "$(cat log_frame)"
+# --time picks the cycle's nearest frame: 0.141 s of a 1 s cycle in 50 frames is frame 7.
+expect_rc 0 log_time "$kneewear" verify fe "$study" --time 0.141 --layers 1 --out t --json --no-figures
+grep -q '"frame_index": 7' t/verify_fe.json || fail "--time 0.141: $(grep frame t/verify_fe.json)"
 expect_rc 2 log_sim "$kneewear" verify fe "$study" --simulation 3 --out w
 grep -q "without --run" log_sim || fail "$(cat log_sim)"
 /usr/bin/python3 - v <<'PY'
