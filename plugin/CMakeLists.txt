@@ -50,6 +50,7 @@ add_library(kneewear
   mesh/closed_solid.cc
   mesh/implant_geometry.cc
   contact/contact_report.cc
+  contact/rigid_shape.cc
   contact/elastic_foundation_contact.cc
   run/figures.cc
   run/study_run.cc

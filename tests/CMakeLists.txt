@@ -94,6 +94,7 @@ add_test(NAME vtp_reads_back_in_vtk
 set_tests_properties(vtp_reads_back_in_vtk PROPERTIES LABELS unit ENVIRONMENT "KNEEWEAR_TEST_ROOT=${CMAKE_CURRENT_BINARY_DIR}/tmp/vtp_reads_back_in_vtk")
 kneewear_add_test(elastic_foundation_contact_test contact/elastic_foundation_contact_test.cc)
 kneewear_add_test(element_response_test contact/element_response_test.cc)
+kneewear_add_test(rigid_shape_test contact/rigid_shape_test.cc)
 kneewear_add_test(worn_surface_test measure/worn_surface_test.cc)
 kneewear_add_test(scan_registration_test measure/scan_registration_test.cc)
 kneewear_add_test(scan_depth_test measure/scan_depth_test.cc)

@@ -6,11 +6,13 @@
 #include <cmath>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/fork_join.h"
 #include "contact/element_response.h"
+#include "contact/rigid_shape.h"
 #include "mesh/triangle_bvh.h"
 
 namespace kneewear {
@@ -157,10 +159,11 @@ class ElasticFoundationContact::Impl : public SimTK::Force::Custom::Implementati
 public:
     Impl(SimTK::SubsystemIndex forces, const SimTK::MobilizedBody& rigidBody, SurfaceMesh rigid,
          const SimTK::MobilizedBody& layerBody, SurfaceMesh layer,
-         ElasticFoundationParameters params)
+         ElasticFoundationParameters params, std::optional<RigidShape> shape = std::nullopt)
         : m_forces(forces),
           m_rigidBody(rigidBody),
           m_layerBody(layerBody),
+          m_shape(std::move(shape)),
           m_rigid(std::move(rigid)),
           m_layer(std::move(layer)),
           m_params(withDefaultRegions(std::move(params), m_layer)),
@@ -240,6 +243,7 @@ public:
 
     const SurfaceMesh& getLayer() const { return m_layer; }
     const SurfaceMesh& getRigid() const { return m_rigid; }
+    const RigidShape* getShape() const { return m_shape ? &*m_shape : nullptr; }
     const ElasticFoundationParameters& getParams() const { return m_params; }
     const SimTK::MobilizedBody& getRigidBody() const { return m_rigidBody; }
     const SimTK::MobilizedBody& getLayerBody() const { return m_layerBody; }
@@ -330,12 +334,15 @@ private:
     void findContactsBroadPhase(const RelativePose& k, SearchCache& cache,
                                 std::vector<ElementContact>& found) const;
     void findContactsBruteForce(const RelativePose& k, std::vector<ElementContact>& found) const;
-    ElementContact calcElementContact(int e, const RayHit& hit, const RelativePose& k) const;
+    void findContactsOnShape(const RelativePose& k, std::vector<ElementContact>& found) const;
+    ElementContact calcElementContact(int e, const RayHit& hit, const SimTK::Vec3& rigidNormalInA,
+                                      const RelativePose& k) const;
     /// cache null: the reference search (brute force, no warm starts).
     void calcReport(const RelativePose& k, SearchCache* cache, ContactReport& r) const;
 
     SimTK::SubsystemIndex m_forces;
     SimTK::MobilizedBody m_rigidBody, m_layerBody;
+    std::optional<RigidShape> m_shape;  // an analytic counterface; m_rigid is then its tessellation
     SurfaceMesh m_rigid, m_layer;
     ElasticFoundationParameters m_params;
     TriangleBvh m_bvh;
@@ -396,7 +403,7 @@ void ElasticFoundationContact::Impl::testCandidates(const SubtreeCandidates& c, 
                 best.t = t;
             }
         }
-        if (best.triangle >= 0) w.found.push_back(calcElementContact(e, best, k));
+        if (best.triangle >= 0) w.found.push_back(calcElementContact(e, best, m_rigid.normals[best.triangle], k));
     }
 }
 
@@ -522,7 +529,8 @@ void ElasticFoundationContact::Impl::gatherCandidates(int subtree, const Relativ
             c.triangles.insert(c.triangles.end(), ray.candidates.begin(), ray.candidates.end());
             c.begin.push_back(static_cast<int>(c.triangles.size()));
         }
-        if (ray.best.triangle >= 0) w.found.push_back(calcElementContact(layerOrder[slot], ray.best, k));
+        if (ray.best.triangle >= 0)
+            w.found.push_back(calcElementContact(layerOrder[slot], ray.best, m_rigid.normals[ray.best.triangle], k));
     }
     w.touched.clear();
     shared = std::move(own);
@@ -594,11 +602,26 @@ void ElasticFoundationContact::Impl::findContactsBruteForce(const RelativePose& 
         if (m_bvh.findFirstHit(k.X_AB * m_layer.centroids[e],
                                k.X_AB.R() * SimTK::Vec3(m_layer.normals[e]), getRayStart(e),
                                getRayEnd(e), RayFacing::Opposing, -1, &hit))
-            found.push_back(calcElementContact(e, hit, k));
+            found.push_back(calcElementContact(e, hit, m_rigid.normals[hit.triangle], k));
+    }
+}
+
+// Every element's ray against the shape: exact, and cheap enough that no
+// broad phase pays (one quadratic per element).
+void ElasticFoundationContact::Impl::findContactsOnShape(const RelativePose& k, std::vector<ElementContact>& found) const {
+    for (int e = 0; e < m_layer.getNumElements(); ++e) {
+        RayHit hit;
+        SimTK::Vec3 normal;
+        if (intersectRigidShape(*m_shape, k.X_AB * m_layer.centroids[e], k.X_AB.R() * SimTK::Vec3(m_layer.normals[e]),
+                                getRayStart(e), getRayEnd(e), &hit.t, &normal)) {
+            hit.triangle = -1;
+            found.push_back(calcElementContact(e, hit, normal, k));
+        }
     }
 }
 
 ElementContact ElasticFoundationContact::Impl::calcElementContact(int e, const RayHit& hit,
+                                                                  const SimTK::Vec3& rigidNormalInA,
                                                                   const RelativePose& k) const {
     ElementContact c;
     c.element = e;
@@ -609,7 +632,7 @@ ElementContact ElasticFoundationContact::Impl::calcElementContact(int e, const R
     const SimTK::Vec3 n_G = k.X_GB.R() * SimTK::Vec3(m_layer.normals[e]);
     c.contactPointInG = k.X_GB * m_layer.centroids[e] + hit.t * n_G;
     c.layerNormalInG = n_G;
-    c.rigidNormalInG = k.X_GA.R() * SimTK::Vec3(m_rigid.normals[hit.triangle]);
+    c.rigidNormalInG = k.X_GA.R() * rigidNormalInA;
     if (c.deflection <= delta) return c;
     const SimTK::Vec3& p_GQ = c.contactPointInG;
     const SimTK::Vec3 v_GQA = k.V_GA[1] + SimTK::cross(k.V_GA[0], p_GQ - k.X_GA.p());
@@ -627,7 +650,8 @@ void ElasticFoundationContact::Impl::calcReport(const RelativePose& k, SearchCac
 
     r.damageRevision = getDamageRevision();
     r.proximity.clear();
-    if (cache) findContactsBroadPhase(k, *cache, r.proximity);
+    if (m_shape) findContactsOnShape(k, r.proximity);
+    else if (cache) findContactsBroadPhase(k, *cache, r.proximity);
     else findContactsBruteForce(k, r.proximity);
 
     // Sums in element order, on one thread: the totals do not depend on threads.
@@ -685,6 +709,14 @@ ElasticFoundationContact::ElasticFoundationContact(SimTK::GeneralForceSubsystem&
                                             std::move(rigidSurfaceInA), layerBody,
                                             std::move(layerSurfaceInB), std::move(parameters))) {}
 
+ElasticFoundationContact::ElasticFoundationContact(SimTK::GeneralForceSubsystem& forces,
+                                                   const SimTK::MobilizedBody& rigidBody, RigidShape rigidShapeInA,
+                                                   const SimTK::MobilizedBody& layerBody, SurfaceMesh layerSurfaceInB,
+                                                   ElasticFoundationParameters parameters, double drawnExtent)
+    : SimTK::Force::Custom(forces, new Impl(forces.getMySubsystemIndex(), rigidBody,
+                                            tessellateRigidShape(rigidShapeInA, drawnExtent), layerBody,
+                                            std::move(layerSurfaceInB), std::move(parameters), rigidShapeInA)) {}
+
 const ElasticFoundationContact::Impl& ElasticFoundationContact::getImpl() const {
     return static_cast<const Impl&>(getImplementation());
 }
@@ -694,6 +726,7 @@ int ElasticFoundationContact::getNumElements() const {
 }
 const SurfaceMesh& ElasticFoundationContact::getLayerSurface() const { return getImpl().getLayer(); }
 const SurfaceMesh& ElasticFoundationContact::getRigidSurface() const { return getImpl().getRigid(); }
+const RigidShape* ElasticFoundationContact::getRigidShape() const { return getImpl().getShape(); }
 const ElasticFoundationParameters& ElasticFoundationContact::getParameters() const {
     return getImpl().getParams();
 }

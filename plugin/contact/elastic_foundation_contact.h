@@ -5,8 +5,9 @@
 // For layer element e (centroid p_BC, original unit normal n_B, area A_e,
 // thickness h_e, damage depth delta_e from DamageOffsets it only reads):
 //   - cast a ray from p_BC along n_B, find the first rigid triangle facing it
-//     with t in [-(h_e + reach), reach - max(0, delta_e)] (the segment ends
-//     `reach` past the worn surface); the deflection is d = -t;
+//     (or the analytic shape's entry point, contact/rigid_shape.h) with t in
+//     [-(h_e + reach), reach - max(0, delta_e)] (the segment ends `reach`
+//     past the worn surface); the deflection is d = -t;
 //   - pressure p = law((d - delta) / (h - delta))  (docs/method.md E1-E3);
 //   - optional damping p <- p (1 + c_d ddot), ddot = -(v_rel . n) (approach rate);
 //   - slip v_t: the relative velocity of the rigid surface point at Q with
@@ -24,6 +25,7 @@
 #include "common/simbody.h"
 #include "contact/contact_report.h"
 #include "contact/damage_offsets.h"
+#include "contact/rigid_shape.h"
 #include "material/foundation_material.h"
 #include "mesh/surface_mesh.h"
 
@@ -52,10 +54,21 @@ public:
                              const SimTK::MobilizedBody& rigidBody, SurfaceMesh rigidSurfaceInA,
                              const SimTK::MobilizedBody& layerBody, SurfaceMesh layerSurfaceInB,
                              ElasticFoundationParameters parameters);
+    /// The same with an analytic counterface `rigidShapeInA` (contact/
+    /// rigid_shape.h): each element's ray meets it exactly. Its surface is
+    /// tessellated for getRigidSurface() (figures, checks), a plane or an
+    /// unbounded cylinder `drawnExtent` m across.
+    ElasticFoundationContact(SimTK::GeneralForceSubsystem& forces,
+                             const SimTK::MobilizedBody& rigidBody, RigidShape rigidShapeInA,
+                             const SimTK::MobilizedBody& layerBody, SurfaceMesh layerSurfaceInB,
+                             ElasticFoundationParameters parameters, double drawnExtent = 0.05);
 
     int getNumElements() const;
     const SurfaceMesh& getLayerSurface() const;
+    /// The rigid surface in A: the mesh given, or an analytic shape's tessellation.
     const SurfaceMesh& getRigidSurface() const;
+    /// The analytic counterface, or null for a mesh.
+    const RigidShape* getRigidShape() const;
     const ElasticFoundationParameters& getParameters() const;
     /// Body A, which carries the rigid surface.
     const SimTK::MobilizedBody& getRigidBody() const;

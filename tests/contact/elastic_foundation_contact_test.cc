@@ -49,8 +49,9 @@ struct FreeBodiesRig {
     SimTK::MobilizedBody::Free rigid, layerBody;
     std::unique_ptr<ElasticFoundationContact> contact;
 
-    FreeBodiesRig(SurfaceMesh rigidInA, SurfaceMesh layerInB, ElasticFoundationParameters p,
-                  bool layerOnFreeBody = false) {
+    // The counterface: a mesh or an analytic shape, in A.
+    template <class Rigid>
+    FreeBodiesRig(Rigid rigidInA, SurfaceMesh layerInB, ElasticFoundationParameters p, bool layerOnFreeBody = false) {
         const SimTK::Body::Rigid body(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::UnitInertia(1)));
         rigid = SimTK::MobilizedBody::Free(matter.updGround(), body);
         if (layerOnFreeBody) layerBody = SimTK::MobilizedBody::Free(matter.updGround(), body);
@@ -392,6 +393,88 @@ TEST(ElasticFoundationContact, StiffnessMatchesCentralDifferencesOnSphereAndCyli
                                         SimTK::Vec3(0.001, 0.002, 0.03 - 2e-4));
             EXPECT_LT(calcStiffnessError(cylinder, X_GB, X_GB * X_BC, 0.03), 1e-5) << worn;
         }
+}
+
+TEST(ElasticFoundationContact, StiffnessMatchesCentralDifferencesOnAnalyticShapes) {
+    // The same formula, with the shape's exact normal at the entry point: a
+    // curved surface only adds terms of second order in the motion.
+    const SimTK::Transform X_GB(SimTK::Rotation(0.3, SimTK::UnitVec3(1, 2, 3)), SimTK::Vec3(0.1, -0.2, 0.3));
+    const SurfaceMesh plate = makeRectangleMesh(0.04, 0.04, 60, 60);
+    const ElasticFoundationParameters p = makeParams(plate, 0.006, FoundationMaterial::nonlinearUhmwpe());
+    FreeBodiesRig sphere(RigidShape::makeSphere(SimTK::Vec3(0), 0.02), plate, p, true);
+    const SimTK::Transform X_BA(SimTK::Rotation(0.7, SimTK::UnitVec3(0.2, -0.1, 1)), SimTK::Vec3(0.003, -0.002, 0.02 - 3e-4));
+    EXPECT_LT(calcStiffnessError(sphere, X_GB, X_GB * X_BA, 0.02), 1e-5);
+    FreeBodiesRig cylinder(RigidShape::makeCylinder(SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0), 0.03), plate, p, true);
+    const SimTK::Transform X_BC(SimTK::Rotation(0.1, SimTK::ZAxis) * SimTK::Rotation(0.2, SimTK::YAxis),
+                                SimTK::Vec3(0.001, 0.002, 0.03 - 2e-4));
+    EXPECT_LT(calcStiffnessError(cylinder, X_GB, X_GB * X_BC, 0.03), 1e-5);
+}
+
+TEST(ElasticFoundationContact, AnAnalyticSphereGivesTheClosedFormAndMeshedSpheresConvergeToIt) {
+    // F = (K/h) pi delta^2 (R - delta/3) on a 60 mm plate of 0.25 mm cells:
+    // the shape leaves only the layer's cells; icospheres of 20 4^L facets
+    // approach the shape's force as L grows.
+    const double R = 0.02, h = 0.006, delta = 2e-4;
+    const SurfaceMesh plate = makeRectangleMesh(0.02, 0.02, 80, 80);
+    const ElasticFoundationParameters p = makeParams(plate, h);
+    const SimTK::Transform X_GA(SimTK::Vec3(0, 0, R - delta));
+    FreeBodiesRig shape(RigidShape::makeSphere(SimTK::Vec3(0), R), plate, p);
+    const double F = -shape.contact->getContactReport(shape.makeState(X_GA)).total.forceOnLayerInG[2];
+    EXPECT_NEAR(F / calcSphereOnLayerForce(kK, h, R, delta), 1, 0.005);
+    EXPECT_EQ(shape.contact->getRigidShape()->kind, RigidShape::Kind::Sphere);
+    double previous = SimTK::Infinity;
+    for (const int levels : {4, 5, 6, 7}) {
+        FreeBodiesRig mesh(makeIcosphereMesh(R, levels), plate, p);
+        const double error = std::abs(-mesh.contact->getContactReport(mesh.makeState(X_GA)).total.forceOnLayerInG[2] / F - 1);
+        EXPECT_LT(error, previous) << levels;
+        previous = error;
+    }
+    EXPECT_LT(previous, 0.01);
+}
+
+TEST(ElasticFoundationContact, AnAnalyticCylinderOnAPlateGivesItsClosedForm) {
+    // Across a plate W wide, springs along its normal: F = W (K/h) 2 [(delta - R) a + (a sqrt(R^2 - a^2) + R^2 asin(a/R)) / 2],
+    // a^2 = 2 R delta - delta^2 (the integral of E1 over the cylinder's cap).
+    const double R = 0.03, h = 0.006, delta = 1e-4, W = 0.02;
+    const SurfaceMesh plate = makeRectangleMesh(0.02, W, 200, 20);
+    FreeBodiesRig cylinder(RigidShape::makeCylinder(SimTK::Vec3(0), SimTK::UnitVec3(0, 1, 0), R), plate, makeParams(plate, h));
+    const double F = -cylinder.contact->getContactReport(cylinder.makeState(SimTK::Transform(SimTK::Vec3(0, 0, R - delta))))
+                          .total.forceOnLayerInG[2];
+    const double a = std::sqrt(2 * R * delta - delta * delta);
+    const double exact = W * kK / h * 2 * ((delta - R) * a + (a * std::sqrt(R * R - a * a) + R * R * std::asin(a / R)) / 2);
+    EXPECT_NEAR(F / exact, 1, 0.005);
+}
+
+TEST(ElasticFoundationContact, AnAnalyticHeadInASphericalLinerMatchesQuadrature) {
+    // A hip: a liner (the inside of a hemisphere of radius Rc, normals to its
+    // centre, h thick) and a head of radius Rh = Rc - c moved e towards the
+    // pole. The ray from the liner point at angle theta from the pole meets
+    // the head at s = e cos(theta) + sqrt(Rh^2 - e^2 sin^2(theta)) from the
+    // centre: d = s - Rc, F_z = -2 pi Rc^2 integral p(d / h) cos sin dtheta
+    // (linear p = K d / h), by the midpoint rule on 20,000 intervals. The
+    // liner's facets sag inside the sphere (their centroids, where the rays
+    // start, lie at a mean radius Rf < Rc: 0.7 um at 0.24 mm facets, a few
+    // per cent of d), so d takes Rf.
+    const double Rc = 0.014, c = 0.1e-3, e = 0.13e-3, h = 0.006;
+    const SurfaceMesh sphere = makeIcosphereMesh(Rc, 6);
+    std::vector<std::array<int, 3>> lower;
+    for (int t = 0; t < sphere.getNumElements(); ++t)
+        if (sphere.centroids[t][2] < 0) lower.push_back(sphere.triangles[t]);
+    MeshBuildOptions inward;
+    inward.flipNormals = true;
+    const SurfaceMesh liner = buildSurfaceMesh(sphere.vertices, lower, "liner", inward);
+    double Rf = 0;
+    for (const SimTK::Vec3& x : liner.centroids) Rf += x.norm() / liner.getNumElements();
+    FreeBodiesRig hip(RigidShape::makeSphere(SimTK::Vec3(0), Rc - c), liner, makeParams(liner, h));
+    const double F = hip.contact->getContactReport(hip.makeState(SimTK::Transform(SimTK::Vec3(0, 0, -e)))).total.forceOnLayerInG[2];
+    const int n = 20000;
+    double exact = 0;
+    for (int i = 0; i < n; ++i) {
+        const double theta = (i + 0.5) * SimTK::Pi / 2 / n;
+        const double d = e * std::cos(theta) + std::sqrt(SimTK::square(Rc - c) - SimTK::square(e * std::sin(theta))) - Rf;
+        if (d > 0) exact -= 2 * SimTK::Pi * Rc * Rc * kK * d / h * std::cos(theta) * std::sin(theta) * SimTK::Pi / 2 / n;
+    }
+    EXPECT_NEAR(F / exact, 1, 1e-3) << F << " N against " << exact << " N";  // measured: 5e-5
 }
 
 TEST(ElasticFoundationContact, StiffnessMatchesCentralDifferencesOnTheImplant) {
