@@ -106,6 +106,7 @@ kneewear_add_test(layer_mesh_test fe/layer_mesh_test.cc)
 kneewear_add_test(wedge_element_test fe/wedge_element_test.cc)
 kneewear_add_test(linear_elastic_layer_test fe/linear_elastic_layer_test.cc)
 kneewear_add_test(layer_contact_test fe/layer_contact_test.cc)
+kneewear_add_test(layer_contact_validation_test fe/layer_contact_validation_test.cc slow)
 kneewear_add_test(stress_invariants_test fe/stress_invariants_test.cc)
 kneewear_add_test(fe_verification_test fe/fe_verification_test.cc)
 # The test's counting operator new and delete (malloc and free) trip GCC's
@@ -169,7 +170,9 @@ kneewear_add_script_test(kneewear_export_worn cli/export_worn.sh export_worn uni
 kneewear_add_script_test(kneewear_relative_kinematics cli/relative_kinematics.sh relative_kinematics unit 300)
 kneewear_add_script_test(kneewear_measure cli/measure.sh measure unit 300)
 kneewear_add_script_test(kneewear_scan_round_trip cli/scan_round_trip.sh scan_round_trip unit 900)
-kneewear_add_script_test(kneewear_verify_fe cli/verify_fe.sh verify_fe unit 300)
+# slow: its verify fe runs take minutes each in the sanitizers' Debug build
+# (Eigen at -O0); the FE library's own tests run there.
+kneewear_add_script_test(kneewear_verify_fe cli/verify_fe.sh verify_fe slow 300)
 # The fine insert's FE layer: minutes and about 7 GB, so only on request.
 option(KNEEWEAR_HUGE_TESTS "Register the tests labelled huge (the fine insert's FE layer)" OFF)
 if(KNEEWEAR_HUGE_TESTS)
