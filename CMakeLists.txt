@@ -102,6 +102,8 @@ install(FILES rigs/iso14243/default.toml rigs/iso14243/default_waveforms.csv rig
 install(FILES rigs/pin_on_plate/default.toml DESTINATION ${KNEEWEAR_DATA_DESTINATION}/rigs/pin_on_plate)
 install(DIRECTORY rigs/amti/sweeps/ DESTINATION ${KNEEWEAR_DATA_DESTINATION}/rigs/amti/sweeps FILES_MATCHING PATTERN "*.toml")
 install(DIRECTORY meshes/default/ DESTINATION ${KNEEWEAR_DATA_DESTINATION}/meshes/default FILES_MATCHING PATTERN "*.stl")
+install(DIRECTORY examples/ DESTINATION ${KNEEWEAR_DATA_DESTINATION}/examples)
+install(FILES rigs/README.md DESTINATION ${KNEEWEAR_DATA_DESTINATION}/rigs)
 install(EXPORT kneewearTargets NAMESPACE kneewear::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/kneewear)
 configure_package_config_file(cmake/kneewearConfig.cmake.in

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Outside projects against the installed package alone: `cmake --install`
-# into a fresh prefix, then, each copied out of the source tree and
-# configured in Release with only that prefix:
+# into a fresh prefix, then, each copied out of the install's
+# share/kneewear/examples (with its README) and configured in Release with
+# only that prefix:
 # - examples/sphere_on_layer: built and run (its force against the closed form);
 # - examples/out_of_tree_rig: a pin-on-disc rig as a plug-in, listed by the
 #   installed `kneewear rigs --plugin`, run by `kneewear run --plugin` (its
@@ -18,7 +19,10 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log" 2>&1 || fail "
 if grep -rl -e "$(realpath "$src")" -e "$(realpath "$build")" "$prefix/lib/cmake" > "$work/leaks" 2>/dev/null; then
   fail "installed package files name the source or build tree: $(cat "$work/leaks")"
 fi
-cp -r "$src/examples/sphere_on_layer" "$work/project"  # outside the source tree, as a user's would be
+examples="$prefix/share/kneewear/examples"
+[ -s "$examples/README.md" ] || fail "the install ships no examples/README.md"
+[ -s "$prefix/share/kneewear/rigs/README.md" ] || fail "the install ships no rigs/README.md"
+cp -r "$examples/sphere_on_layer" "$work/project"  # out of the install, as a user's would be
 cmake -S "$work/project" -B "$work/project-build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
   > "$work/configure.log" 2>&1 || fail "configure: $(tail -20 "$work/configure.log")"
 cmake --build "$work/project-build" -j2 > "$work/build.log" 2>&1 || fail "build: $(tail -30 "$work/build.log")"
@@ -27,7 +31,7 @@ grep -q -- "-DNDEBUG" "$work/project-build/CMakeFiles/sphere_on_layer.dir/flags.
 "$work/project-build/sphere_on_layer" || fail "the example's force is off the closed form"
 
 rig="$work/rig"
-cp -r "$src/examples/out_of_tree_rig" "$rig"
+cp -r "$examples/out_of_tree_rig" "$rig"
 cmake -S "$rig" -B "$rig/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release > "$work/rig-configure.log" 2>&1 ||
   fail "rig configure: $(tail -20 "$work/rig-configure.log")"
 cmake --build "$rig/build" -j2 > "$work/rig-build.log" 2>&1 || fail "rig build: $(tail -30 "$work/rig-build.log")"
