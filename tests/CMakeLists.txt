@@ -206,6 +206,15 @@ add_test(NAME kneewear_bench_cycle_iso_variant
   COMMAND $<TARGET_FILE:kneewear_cli> bench cycle --json --seconds 0.001 --rig iso14243-1 --variant coarse)
 set_tests_properties(kneewear_bench_cycle_iso_variant PROPERTIES LABELS unit TIMEOUT 600
   PASS_REGULAR_EXPRESSION "\"elements\":2940,.*\"rig\":\"iso14243-1\",.*\"variant\":\"coarse\"")
+# A rig that reads no [implant] is timed on its example study as it is.
+add_test(NAME kneewear_bench_cycle_any_rig
+  COMMAND $<TARGET_FILE:kneewear_cli> bench cycle --json --seconds 0.001 --rig pin-on-plate)
+set_tests_properties(kneewear_bench_cycle_any_rig PROPERTIES LABELS unit TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "\"rig\":\"pin-on-plate\",.*\"variant\":\"example\"")
+add_test(NAME kneewear_bench_cycle_variant_needs_an_implant
+  COMMAND $<TARGET_FILE:kneewear_cli> bench cycle --seconds 0.001 --rig pin-on-plate --variant coarse)
+set_tests_properties(kneewear_bench_cycle_variant_needs_an_implant PROPERTIES LABELS unit TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "reads no \\[implant\\]")
 kneewear_add_script_test(kneewear_run_hardening cli/hardening.sh hardening unit 600)
 add_test(NAME kneewear_installed_command
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/installed.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/installed)

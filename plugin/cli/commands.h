@@ -27,15 +27,16 @@ int runContactDemo(double loadNewtons, int layerCells, std::ostream& out);
 /// Contact-evaluation benchmark, kneewear vs Simbody's ElasticFoundationForce.
 int runContactBench(bool json, double secondsPerCase, std::ostream& out);
 
-/// The rigs runCycleBench can time: knee stations (rigs that read every
-/// study table, the implant's included) with an example study.
+/// The rigs runCycleBench can time: every rig with an example study.
 std::vector<std::string> getCycleBenchRigNames();
 
-/// Per-cycle and per-evaluation cost of a knee station (`rig`: one of
-/// getCycleBenchRigNames() once `plugins` are loaded, its example study) for
-/// the default geometry at inserts of about 4k, 16k and 64k elements, or for
-/// the named implant variants (`variants` not empty), with peak memory.
-/// InputError naming the rig and the ones it can time otherwise.
+/// Per-cycle and per-evaluation cost of a rig's example study (`rig`: one of
+/// getCycleBenchRigNames() once `plugins` are loaded), with peak memory: a
+/// knee station (it reads [implant] and [waveforms]) for the default
+/// geometry at inserts of about 4k, 16k and 64k elements, or for the named
+/// implant variants (`variants` not empty); any other rig as its example
+/// study is. InputError naming the rig and the ones it can time, or a
+/// variant given for a rig that reads no [implant].
 int runCycleBench(bool json, double secondsPerCase, const std::vector<std::string>& variants, const std::string& rig,
                   const std::vector<std::string>& plugins, std::ostream& out);
 

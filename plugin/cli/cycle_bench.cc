@@ -1,9 +1,10 @@
-// `kneewear bench cycle`: cost of one simulated cycle of a knee station (the
-// AMTI or the ISO 14243-1 example study: static pose + 50 quasi-static
-// frames), its contact evaluations per frame, and the cost of one
-// contact evaluation, on the default implant geometry with inserts of about
-// 4k, 16k and 64k elements, or on named implant variants at their own sizes,
-// with peak memory, on one thread and on all processors side by side.
+// `kneewear bench cycle`: cost of one simulated cycle of a rig's example
+// study (static pose + 50 quasi-static frames), its contact evaluations per
+// frame, and the cost of one contact evaluation, with peak memory, on one
+// thread and on all processors side by side. A knee station (the AMTI, the
+// ISO 14243-1 or a plug-in's) runs on the default implant geometry with
+// inserts of about 4k, 16k and 64k elements, or on named implant variants
+// at their own sizes; any other rig on its example study as it is.
 #include <stdlib.h>
 
 #include <algorithm>
@@ -95,7 +96,7 @@ HandOffTiming timeHandOff(int threads) {
 std::vector<std::string> getCycleBenchRigNames() {
     std::vector<std::string> names;
     for (const RigType& t : getRigTypes())
-        if (readsTable(t, "implant") && readsTable(t, "waveforms") && !t.exampleStudy.empty()) names.push_back(t.name);
+        if (!t.exampleStudy.empty()) names.push_back(t.name);
     return names;
 }
 
@@ -106,12 +107,19 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
         std::find(names.begin(), names.end(), rig) == names.end()) {
         std::string known;
         for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-        throw InputError("--rig", "'" + rig + "' is not a knee station with an example study",
+        throw InputError("--rig", "'" + rig + "' is not a rig with an example study",
                          "Name one of: " + known + " (a plug-in's rig after --plugin LIB)");
     }
     Study named;
     named.rig = rig;
-    const std::string studyPath = findRigType(named).exampleStudy;
+    const RigType& type = findRigType(named);
+    const std::string studyPath = type.exampleStudy;
+    // Implant variants are knee geometries: a rig that reads no [implant] is
+    // timed on its example study as it is.
+    const bool knee = readsTable(type, "implant") && readsTable(type, "waveforms");
+    if (!knee && !variants.empty())
+        throw InputError("--variant", "'" + variants.front() + "' is an implant geometry; rig '" + rig + "' reads no [implant]",
+                         "Leave out --variant: the rig's example study is timed as it is");
     const int frames = 50;
     const int threads = std::max(2, ForkJoinPool::getNumProcessors());
     const HandOffTiming handOff = timeHandOff(threads);
@@ -127,7 +135,7 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
             << " us\n";
     if (!json)
         out << "kneewear bench cycle: " << rig << " station (" << studyPath << "), "
-            << (variants.empty() ? "default implant geometry" : "implant variants") << ", " << frames
+            << (!knee ? "its example study" : variants.empty() ? "default implant geometry" : "implant variants") << ", " << frames
             << " quasi-static frames; one evaluation = set q + realize(Dynamics); 1 vs " << threads
             << " threads per evaluation\n"
             << std::setw(16) << "variant" << std::setw(10) << "elements" << std::setw(12) << "in_contact" << std::setw(12) << "cycle_s_1"
@@ -144,7 +152,7 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
     const std::unique_ptr<std::string, void (*)(std::string*)> removeFolder(
         &folder, [](std::string* f) { std::filesystem::remove_all(*f); });
     std::vector<std::pair<std::string, CruciateRetainingImplantSpec>> implants;
-    if (variants.empty())
+    if (knee && variants.empty())
         for (const int cellsMl : {56, 110, 220}) {
             CruciateRetainingImplantSpec implant;
             implant.insertCellsMl = cellsMl;
@@ -152,14 +160,17 @@ int runCycleBench(bool json, double secondsPerCase, const std::vector<std::strin
             implants.emplace_back("default", implant);
         }
     for (const std::string& name : variants) implants.emplace_back(name, makeImplantVariant(name));
+    std::vector<std::pair<std::string, Study>> cases;
+    if (!knee) cases.emplace_back("example", readStudy(studyPath));
     for (size_t i = 0; i < implants.size(); ++i) {
-        const auto& [variant, implant] = implants[i];
         const std::string dir = folder + "/" + std::to_string(i);
         std::ostringstream quiet;
-        writeImplant(implant, dir, true, quiet);  // its own temporary folder
-        const Study study = readStudy(studyPath, {"implant.femoral=\"" + dir + "/femoral_component.stl\"",
-                                                  "implant.insert=\"" + dir + "/insert_articular.stl\"",
-                                                  "implant.backing=\"" + dir + "/insert_backing.stl\""});
+        writeImplant(implants[i].second, dir, true, quiet);  // its own temporary folder
+        cases.emplace_back(implants[i].first, readStudy(studyPath, {"implant.femoral=\"" + dir + "/femoral_component.stl\"",
+                                                                    "implant.insert=\"" + dir + "/insert_articular.stl\"",
+                                                                    "implant.backing=\"" + dir + "/insert_backing.stl\""}));
+    }
+    for (const auto& [variant, study] : cases) {
         const CycleTiming one = timeCycle(study, 1, frames, secondsPerCase);
         const CycleTiming many = timeCycle(study, threads, frames, secondsPerCase);
         const double peakMb = getPeakMemoryMegabytes();

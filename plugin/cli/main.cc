@@ -278,7 +278,7 @@ void addBenchCommand(CLI::App& app, Action& action) {
                       "Named implant variants at their own mesh sizes instead of the default geometry's three sizes "
                       "(repeatable; kneewear mesh implant --help)")
         ->check(CLI::IsMember(kneewear::getImplantVariantNames()));
-    cycle->add_option("--rig", o->rig, "The knee station whose example study is timed (a built-in one, or a plug-in's)");
+    cycle->add_option("--rig", o->rig, "The rig whose example study is timed (a built-in one, or a plug-in's)");
     cycle->add_option("--plugin", o->plugins, "Rig plug-in to load first; repeatable");
     cycle->callback([o, &action] {
         action = [o] {
