@@ -79,7 +79,7 @@ sed -e 's|^rig = "amti"|rig = "amti-alias"|' base.toml > alias_example.toml
 expect_rc 0 log_alias_bench "$kneewear" bench cycle --plugin ./alias.so --rig amti-alias --variant coarse --json --seconds 0.01
 grep -q '"rig":"amti-alias"' log_alias_bench || fail "bench cycle of a plug-in's rig: $(cat log_alias_bench)"
 expect_rc 2 log_bench_unknown "$kneewear" bench cycle --rig amti-alias --variant coarse --seconds 0.01
-grep -q "is not a knee station with an example study" log_bench_unknown || fail "$(cat log_bench_unknown)"
+grep -q "is not a rig with an example study" log_bench_unknown || fail "$(cat log_bench_unknown)"
 
 # 1. A model name with a line break cannot write study lines: refused, nothing written.
 mkdir -p model/Geometry
