@@ -306,8 +306,9 @@ void addVerifyCommand(CLI::App& app, Action& action) {
     CLI::App* verify = app.add_subcommand("verify", "Checks the elastic foundation on a study's own implant");
     verify->require_subcommand(1);
     CLI::App* fe = verify->add_subcommand(
-        "fe", "The elastic foundation against a linear finite-element layer (CHOLMOD) at one frame: force, area and "
-              "peak pressure per condyle, at the same pose and load-matched");
+        "fe", "The elastic foundation against a linear finite-element layer (CHOLMOD) at one frame, unworn or worn: "
+              "force, area, pressures and centre of pressure per condyle, at the same pose and load-matched, with the "
+              "FE layer's subsurface stresses, pressure maps and a section");
     auto c = std::make_shared<kneewear::cli::VerifyFeCommand>();
     c->study = kneewear::getDataDirectory() + "/rigs/amti/default.toml";
     c->outDir = "kneewear-verify";

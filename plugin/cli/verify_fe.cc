@@ -39,9 +39,8 @@ struct FrameChoice {
 };
 
 // Realizes a copied state again: its cache is not copied up to date.
-SimTK::State realized(const Rig& rig, SimTK::State s) {
+void realizeCopy(const Rig& rig, SimTK::State& s) {
     rig.getContact().getLayerBody().getMatterSubsystem().getSystem().realize(s, SimTK::Stage::Velocity);
-    return s;
 }
 
 // The frame to verify (realized): the static pose, frame N of the first
@@ -50,7 +49,8 @@ SimTK::State findFrame(Rig& rig, const Study& study, const VerifyFeCommand& c, F
     SimTK::State s = rig.findStaticPose();
     if (c.atStatic) {
         *choice = {-1, "the static pose"};
-        return realized(rig, s);
+        realizeCopy(rig, s);
+        return s;
     }
     std::vector<SimTK::State> cycle = rig.simulateCycle(s, study.framesPerCycle);
     const int n = static_cast<int>(cycle.size());
@@ -59,7 +59,7 @@ SimTK::State findFrame(Rig& rig, const Study& study, const VerifyFeCommand& c, F
     if (frame >= n)
         throw InputError(study.source, "--frame " + std::to_string(frame) + " is past the cycle's " + std::to_string(n) + " frames",
                          "Give 0 to " + std::to_string(n - 1));
-    for (SimTK::State& f : cycle) f = realized(rig, f);
+    for (SimTK::State& f : cycle) realizeCopy(rig, f);
     if (frame < 0) {
         double peak = -SimTK::Infinity;
         for (int i = 0; i < n; ++i)
@@ -70,7 +70,9 @@ SimTK::State findFrame(Rig& rig, const Study& study, const VerifyFeCommand& c, F
     std::ostringstream d;
     d << "frame " << frame << " (t = " << cycle[frame].getTime() - cycle[0].getTime() << " s into the cycle)";
     *choice = {frame, d.str()};
-    return realized(rig, cycle[frame]);
+    SimTK::State chosen = cycle[frame];
+    realizeCopy(rig, chosen);
+    return chosen;
 }
 
 // The articular surface the FE layer is meshed from, in the insert's frame,

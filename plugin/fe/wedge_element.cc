@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace kneewear {
 namespace {
@@ -21,6 +22,15 @@ const std::array<GaussPoint, 6>& getGaussPoints() {
                                                       {2.0 / 3, 1.0 / 6, -z, 1.0 / 6},
                                                       {1.0 / 6, 2.0 / 3, -z, 1.0 / 6}}};
     return points;
+}
+
+// The stiffness's integration points: the 6-point rule, or the two on the
+// centroid line (CalculiX's C3D6).
+const std::vector<GaussPoint>& getStiffnessPoints(WedgeIntegration integration) {
+    static const double z = 1 / std::sqrt(3.0);
+    static const std::vector<GaussPoint> sixPoints(getGaussPoints().begin(), getGaussPoints().end());
+    static const std::vector<GaussPoint> centroidLine = {{1.0 / 3, 1.0 / 3, z, 0.5}, {1.0 / 3, 1.0 / 3, -z, 0.5}};
+    return integration == WedgeIntegration::CentroidLine ? centroidLine : sixPoints;
 }
 
 // The shape functions' gradients in x (3 x 6, m^-1) and |det J| at a point.
@@ -100,12 +110,7 @@ WedgeStiffness calcWedgeStiffness(const WedgeNodes& x, const Eigen::Matrix<doubl
     (void)volume;
     const Eigen::Matrix<double, 3, 6>* bar = integration == WedgeIntegration::MeanDilatation ? &mean : nullptr;
     WedgeStiffness K = WedgeStiffness::Zero();
-    static const double z = 1 / std::sqrt(3.0);
-    static const std::array<GaussPoint, 2> centroidLine = {{{1.0 / 3, 1.0 / 3, z, 0.5}, {1.0 / 3, 1.0 / 3, -z, 0.5}}};
-    const auto points = integration == WedgeIntegration::CentroidLine
-                            ? std::vector<GaussPoint>(centroidLine.begin(), centroidLine.end())
-                            : std::vector<GaussPoint>(getGaussPoints().begin(), getGaussPoints().end());
-    for (const GaussPoint& g : points) {
+    for (const GaussPoint& g : getStiffnessPoints(integration)) {
         const Gradients G = calcGradients(x, g.xi, g.eta, g.zeta);
         const StrainMatrix B = calcStrainMatrix(G.dN, bar);
         K += B.transpose() * D * B * (G.detJ * g.weight);

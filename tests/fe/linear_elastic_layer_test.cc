@@ -183,7 +183,11 @@ CalculixResult runCalculix(const LayerMesh& mesh, const std::vector<int>& presse
     for (size_t i = 0; i < pressed.size(); ++i) inp << pressed[i] + 1 << ", 3, 3, " << uz[i] << '\n';
     inp << "*NODE PRINT, NSET=NPRESSED\nRF\n*EL PRINT, ELSET=EALL\nS\n*END STEP\n";
     inp.close();
+    // ccx writes spooles.out into its working folder: run it in `dir`.
+    const std::filesystem::path caller = std::filesystem::current_path();
+    std::filesystem::current_path(dir);
     const ProcessResult r = runProcess({ccx, "-i", dir + "/layer"});
+    std::filesystem::current_path(caller);
     EXPECT_TRUE(r.succeeded()) << r.describeEnd() << ": " << r.output.substr(0, 2000);
     // The .dat lists "forces (fx,fy,fz) for set NPRESSED" then node, fx, fy, fz;
     // "stresses (elem, integ.pnt.,sxx,syy,szz,sxy,sxz,syz)" then one line per point.
